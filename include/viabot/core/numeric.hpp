@@ -1,0 +1,52 @@
+#pragma once
+// Small numeric vocabulary shared by every layer: vector types with inline
+// storage (no heap on the per-step path), tolerances that scale with the size
+// of the coordinates, and the documented coordinate range.
+#include <Eigen/Core>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+namespace viabot {
+
+using Vector2 = Eigen::Vector2d;
+using Vector = Eigen::VectorXd;
+
+/// Largest state and input sizes a robot model may have. States and inputs
+/// use Eigen vectors with inline storage of this capacity, so that stepping
+/// never allocates.
+inline constexpr int kMaxStateSize = 6;
+inline constexpr int kMaxInputSize = 4;
+using StateVector = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxStateSize, 1>;
+using InputVector = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxInputSize, 1>;
+
+inline constexpr double kEps = std::numeric_limits<double>::epsilon();
+
+/// Coordinates (positions, offsets of half-planes) must satisfy |c| <= this.
+/// Beyond it the scaled tolerances below stop being meaningful (1e6 m gives a
+/// tolerance of ~1.4e-8 m); scenarios and sets outside are refused.
+inline constexpr double kMaxCoordinate = 1e6;
+
+/// Multiplier k of the scaled tolerance k·ε·scale.
+inline constexpr double kToleranceFactor = 64.0;
+
+/// The tolerance used to decide "on the border" and "inside" for numbers of
+/// magnitude `scale` (metres): kToleranceFactor·ε·max(1, scale). At scale 1 it
+/// is 1.4e-14; at 1e4 m it is 1.4e-10.
+inline double scaled_tolerance(double scale) {
+  return kToleranceFactor * kEps * std::max(1.0, std::abs(scale));
+}
+
+/// Wraps an angle to (−π, π].
+inline double wrap_angle(double a) {
+  constexpr double kPi = std::numbers::pi;
+  constexpr double kTwoPi = 2.0 * std::numbers::pi;
+  if (a > -kPi && a <= kPi) return a;
+  double r = std::remainder(a, kTwoPi);  // in [−π, π]
+  if (r <= -kPi) r += kTwoPi;
+  return r;
+}
+
+inline bool all_finite(const Eigen::Ref<const Eigen::MatrixXd>& m) { return m.allFinite(); }
+
+}  // namespace viabot

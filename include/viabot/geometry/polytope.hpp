@@ -1,0 +1,145 @@
+#pragma once
+// Closed convex polytopes in H-representation.
+//
+//     P = { x ∈ Rⁿ : A x ≤ b },   A ∈ R^{m×n}, b ∈ R^m,
+//
+// with every row normalized, ‖aᵢ‖₂ = 1, so that bᵢ − aᵢ·x is the Euclidean
+// distance from x to the i-th facet's supporting hyperplane (positive inside).
+// m = 0 is the whole space Rⁿ. Unbounded sets are allowed (a half-plane, a
+// strip, a cone); sets that are empty or have empty interior can be
+// represented (an intersection may produce them), and is_empty() tells which.
+//
+// Guarantees:
+//  - Construction validates: a zero normal, a NaN or Inf, a coordinate beyond
+//    kMaxCoordinate throws GeometryError naming the row and the value.
+//  - Rows are stored normalized and in the order given (or, for
+//    intersections, in a canonical order: see intersect()).
+//  - project() is the exact Euclidean projection (a finite active-set
+//    method; the KKT residual is at rounding level), not an iterative
+//    approximation.
+//  - No member allocates except constructors, intersect(), tangent_cone(),
+//    without_redundant() and vertices_2d(). max_violation(), contains() and
+//    facet access are allocation-free, for the per-step path.
+//
+// Tolerances: a "tol" argument is absolute (metres); scaled_tolerance(scale())
+// is the default the rest of viabot uses (see core/numeric.hpp).
+#include <Eigen/Core>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "viabot/core/numeric.hpp"
+
+namespace viabot {
+
+class Polytope {
+ public:
+  using Matrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+  /// The whole space Rⁿ (no facets). dim ≥ 1.
+  explicit Polytope(int dim = 2);
+
+  /// { x : A x ≤ b }. Rows are normalized; a row whose normal has norm below
+  /// 1e-12·max|row| (or zero) throws GeometryError("... row i has a zero
+  /// normal ..."). Non-finite entries throw. A.rows() == b.size().
+  static Polytope from_halfspaces(const Matrix& A, const Vector& b);
+  /// Convenience for the plane: rows (a1, a2, b) meaning a1 x + a2 y ≤ b.
+  static Polytope from_halfplanes(std::span<const Eigen::Vector3d> rows);
+
+  /// The whole space Rⁿ.
+  static Polytope whole_space(int dim);
+  /// The axis-aligned box [lo, hi]; lo ≤ hi componentwise (lo == hi allowed:
+  /// a degenerate box).
+  static Polytope box(const Vector& lo, const Vector& hi);
+  /// The regular polygon inscribed in the circle of `radius` about `center`:
+  /// vertex k at center + radius·(cos a_k, sin a_k), a_k = 2πk/facets +
+  /// rotation. facets ≥ 3, radius > 0. Facet k joins vertex k to vertex k+1.
+  static Polytope regular_polygon(int facets, double radius, const Vector2& center = Vector2::Zero(),
+                                  double rotation = 0.0);
+  /// Convex hull of points in the plane. Needs at least three points that are
+  /// not collinear (GeometryError "collinear" otherwise). Duplicates and
+  /// interior points are allowed and dropped. Facets are in counter-clockwise
+  /// order of the hull.
+  static Polytope convex_hull(std::span<const Vector2> points);
+
+  int dim() const { return static_cast<int>(A_.cols()); }
+  int num_facets() const { return static_cast<int>(A_.rows()); }
+  const Matrix& A() const { return A_; }
+  const Vector& b() const { return b_; }
+  bool is_whole_space() const { return A_.rows() == 0; }
+
+  /// max_i (aᵢ·x − bᵢ): positive outside (the distance past the worst
+  /// facet), ≤ 0 inside. −∞ for the whole space.
+  double max_violation(const Eigen::Ref<const Vector>& x) const;
+  /// max_violation(x) ≤ tol.
+  bool contains(const Eigen::Ref<const Vector>& x, double tol) const;
+  /// other ⊆ P within tol: for every row of P, max over `other` of aᵢ·x is
+  /// ≤ bᵢ + tol (one LP per row; unbounded maxima mean "not contained").
+  /// An empty `other` is contained in everything.
+  bool contains(const Polytope& other, double tol) const;
+
+  /// Exact Euclidean projection π(y, P) = argmin_{x ∈ P} ‖x − y‖.
+  /// Throws GeometryError if P is empty.
+  Vector project(const Eigen::Ref<const Vector>& y) const;
+  /// Euclidean distance from y to P (0 inside).
+  double distance(const Eigen::Ref<const Vector>& y) const;
+
+  /// The tangent cone T(x, P) of Def. 4, for x ∈ P: { y : aᵢ·y ≤ 0 for every
+  /// facet with bᵢ − aᵢ·x ≤ tol }. The whole space at interior points.
+  Polytope tangent_cone(const Eigen::Ref<const Vector>& x, double tol) const;
+  /// Indices of the facets with bᵢ − aᵢ·x ≤ tol (the active set at x).
+  std::vector<int> active_facets(const Eigen::Ref<const Vector>& x, double tol) const;
+
+  /// P ∩ Q: the rows of both, sorted in a canonical (lexicographic) order and
+  /// with exact duplicates removed, so that the result is bit-identical
+  /// whatever order the operands came in. Dimensions must agree.
+  Polytope intersect(const Polytope& other) const;
+
+  /// Exact emptiness test: true iff no x satisfies A x ≤ b + tol, with tol a
+  /// rounding-level tolerance (scaled_tolerance(scale())). A set of zero
+  /// width (a segment, a point) is not empty.
+  bool is_empty() const;
+
+  /// The largest ball { x : ‖x − c‖ ≤ r } ⊂ P (Chebyshev center), found by a
+  /// linear program. radius < 0 when P is empty (−radius is then the least
+  /// amount by which all b must grow to make P non-empty), 0 for sets with
+  /// empty interior, +∞ if P contains arbitrarily large balls (a half-plane,
+  /// the whole space); center is then some point of P.
+  struct Ball {
+    Vector center;
+    double radius = 0.0;
+  };
+  Ball chebyshev_ball() const;
+
+  /// The same set with redundant rows (rows that do not touch the set, and
+  /// duplicates) removed, remaining rows in their original order.
+  Polytope without_redundant() const;
+
+  /// For dim() == 2 and a bounded, non-empty set: its vertices in
+  /// counter-clockwise order, without repeats. Throws GeometryError for an
+  /// unbounded set; use the clipped form.
+  std::vector<Vector2> vertices_2d() const;
+  /// The vertices of P ∩ clip, counter-clockwise; empty if that is empty.
+  std::vector<Vector2> vertices_2d(const Polytope& clip) const;
+  /// True if P is bounded (has no recession direction).
+  bool is_bounded() const;
+
+  /// The magnitude of the coordinates this set deals in: max(1, max|bᵢ|).
+  /// Tolerances scale with it.
+  double scale() const { return scale_; }
+
+  /// Human-readable rows, for messages: "{x + 0 y <= 1, ...}".
+  std::string to_string() const;
+
+  /// Row-wise equality of the stored representation (bit-identical rows).
+  bool operator==(const Polytope& other) const;
+
+ private:
+  Polytope(Matrix A, Vector b);  // rows already normalized and validated
+  Matrix A_;
+  Vector b_;
+  double scale_ = 1.0;
+};
+
+}  // namespace viabot

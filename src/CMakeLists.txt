@@ -1,0 +1,31 @@
+# viabot_add_layer(NAME SOURCES... DEPENDS layers...)
+# Each layer is an object library; viabot::viabot is their union.
+function(viabot_add_layer name)
+  cmake_parse_arguments(L "" "" "SOURCES;DEPENDS" ${ARGN})
+  add_library(viabot_${name} OBJECT ${L_SOURCES})
+  target_include_directories(viabot_${name} PUBLIC
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
+  target_link_libraries(viabot_${name} PUBLIC viabot_flags Eigen3::Eigen)
+  foreach(dep IN LISTS L_DEPENDS)
+    target_link_libraries(viabot_${name} PUBLIC viabot_${dep})
+  endforeach()
+  set_property(GLOBAL APPEND PROPERTY VIABOT_LAYERS viabot_${name})
+endfunction()
+
+# Layers, each depending only on those before it.
+add_subdirectory(geometry)
+add_subdirectory(models)
+add_subdirectory(behavior)
+
+get_property(layers GLOBAL PROPERTY VIABOT_LAYERS)
+set(objects)
+foreach(layer IN LISTS layers)
+  list(APPEND objects $<TARGET_OBJECTS:${layer}>)
+endforeach()
+add_library(viabot STATIC ${objects})
+add_library(viabot::viabot ALIAS viabot)
+set_target_properties(viabot PROPERTIES EXPORT_NAME viabot)
+target_include_directories(viabot PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(viabot PUBLIC viabot_flags Eigen3::Eigen)
