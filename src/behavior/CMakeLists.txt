@@ -1,0 +1,6 @@
+viabot_add_layer(behavior
+  SOURCES
+    velocity_profile.cpp
+    behavior.cpp
+    behavior_automaton.cpp
+  DEPENDS geometry models)

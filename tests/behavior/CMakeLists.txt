@@ -1,0 +1,3 @@
+viabot_add_test(test_velocity_profile SOURCES test_velocity_profile.cpp LAYERS geometry models behavior)
+viabot_add_test(test_behavior SOURCES test_behavior.cpp LAYERS geometry models behavior)
+viabot_add_test(test_behavior_automaton SOURCES test_behavior_automaton.cpp LAYERS geometry models behavior)

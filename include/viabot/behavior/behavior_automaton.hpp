@@ -1,0 +1,187 @@
+#pragma once
+// The behavior automaton Γ(C_τ, p) of Eq. (8) and Fig. 2, for one robot.
+//
+// Two discrete states:
+//   z0  Mode::kViable     the position is in the soft set C_s. The command is
+//                         the behavior-active controller V0 (Eq. (9)) made
+//                         sampled-data exact (DESIGN point 3):
+//                           u = argmin ‖f(q, u) − p(t, q)‖ over inputs u ∈ U
+//                               whose held motion over [t, t + dt] stays in
+//                               C_s ∩ C_h at every instant,
+//                         which is π(p, F(q, U)) (Eq. (5)) whenever that is
+//                         admissible.
+//   z1  Mode::kNotViable  outside C_s. The command is the model's stabilizer
+//                         (V1 = F(q, U), Eqs. (13)–(15)) towards the target
+//                         point of C_s, replaced by the admissible input
+//                         nearest to it with respect to the hard set C_h only.
+//
+// Guards (evaluated at each sample, on the position x = (q₀, q₁)):
+//   z1 → z0  when  max_violation(C_s, x) ≤ tol_in,
+//   z0 → z1  when  max_violation(C_s, x) > tol_out,
+// with tol_in = scaled_tolerance(scale) (core/numeric.hpp; scale = the larger
+// of the set's and the position's coordinate magnitude) and tol_out =
+// kExitToleranceFactor·tol_in. The band between them is the hysteresis: a
+// robot that rounding leaves 1e-17 m outside its set stays in z0, and the
+// z0 command never lets a facet's value grow past max(bᵢ, aᵢ·x) — so it
+// neither freezes on the border nor creeps out.
+//
+// Event times. A switch is reported in the StepResult of the sample at which
+// the guard first holds, with
+//   - the located crossing time, when motion caused it: the first instant of
+//     the previous interval at which the held motion reaches the border
+//     (bracketing on 16 sub-intervals, then bisection to 1e-13·dt). For a
+//     transversal crossing the error is at rounding level (≪ 1e-9 s). At a
+//     grazing crossing, where the violation behaves like c·(s − s*)², a
+//     rounding error δ in the violation moves the root by up to √(δ/c), and
+//     a dip into the set shorter than dt/16 between two sub-interval points
+//     may be missed (then the switch is reported at the sample where the
+//     guard holds, with that interval's first crossing found by bisection);
+//   - the time of the jump, when a set update (update_sets) caused it.
+//
+// Target of z1 (DESIGN point 4): the Chebyshev center of C = C_s ∩ C_h if C is
+// bounded (of C_s if C is empty); for an unbounded set, the Chebyshev center
+// of C ∩ B∞(π(x, C), L), L = max(10·r_min, dist(x, C)), a point inside C at a
+// margin from its nearest facet, recomputed whenever the set changes or the
+// robot enters z1.
+//
+// Statuses a caller must look at (StepStatus bits in StepResult::status):
+//   kEnteredSet / kLeftSet   mode switches, with event_time;
+//   kStuck                   DESIGN point 5: in z0, at rest (‖f(q,u)‖ ≤
+//                            rest_speed) for stuck_time while ‖p‖ >
+//                            rest_speed: only the trivial trajectory is
+//                            viable. Raised once per episode; is_stuck().
+//   kOutsideWindow           t ∉ τ: the behavior no longer applies and the
+//                            robot is given the stop input (DESIGN point 10).
+//   kEmptySet                C_s ∩ C_h became empty at run time; fallback:
+//                            follow p subject to C_h alone if C_h ≠ ∅, else
+//                            stop (DESIGN point 6).
+//   kThinSet                 a set update left C_s thinner than the model's
+//                            min_reachable_radius; the robot is driven as
+//                            usual but entry is not guaranteed.
+//
+// step() allocates nothing and throws nothing. Construction and update_sets()
+// may allocate (they run at the supervisor's rate).
+#include <cstdint>
+#include <vector>
+
+#include "viabot/behavior/behavior.hpp"
+#include "viabot/models/robot_model.hpp"
+
+namespace viabot {
+
+enum class Mode : std::uint8_t {
+  kViable = 0,     // z0
+  kNotViable = 1,  // z1
+};
+const char* to_string(Mode m);
+
+namespace StepStatus {
+inline constexpr std::uint32_t kNone = 0;
+inline constexpr std::uint32_t kEnteredSet = 1u << 0;
+inline constexpr std::uint32_t kLeftSet = 1u << 1;
+inline constexpr std::uint32_t kStuck = 1u << 2;
+inline constexpr std::uint32_t kOutsideWindow = 1u << 3;
+inline constexpr std::uint32_t kEmptySet = 1u << 4;
+inline constexpr std::uint32_t kThinSet = 1u << 5;
+}  // namespace StepStatus
+
+inline constexpr double kExitToleranceFactor = 8.0;
+
+struct AutomatonOptions {
+  /// [s] at rest in z0 with p ≠ 0 before kStuck is raised. > 0.
+  double stuck_time = 1.0;
+  /// [m/s, rad/s] below this ‖f(q, u)‖ counts as at rest, above it ‖p‖ counts
+  /// as non-zero. > 0.
+  double rest_speed = 1e-9;
+  void validate() const;
+};
+
+struct StepResult {
+  InputVector u;             // the input to hold over [t, t + dt]
+  Mode mode = Mode::kViable; // the mode in force over [t, t + dt]
+  std::uint32_t status = StepStatus::kNone;
+  double event_time = 0.0;   // for kEnteredSet / kLeftSet
+  double soft_violation = 0.0;  // max_violation(C_s, x) at the sample
+  double hard_violation = 0.0;  // max_violation(C_h, x) at the sample
+  bool has(std::uint32_t bit) const { return (status & bit) != 0; }
+};
+
+class BehaviorAutomaton {
+ public:
+  /// `model` must outlive the automaton. dt > 0 is the control period.
+  /// Throws BehaviorError if the behavior is invalid, its set is empty, or
+  /// its soft set (if bounded) is thinner than model.min_reachable_radius(dt).
+  BehaviorAutomaton(const RobotModel& model, Behavior behavior, double dt,
+                    AutomatonOptions options = {});
+
+  /// Sets the initial mode from q at time t (no event) and clears the
+  /// history. Call before the first step().
+  void reset(double t, const StateVector& q);
+
+  /// One control step at sample time t with state q: guards, then the
+  /// command to hold over [t, t + dt].
+  StepResult step(double t, const StateVector& q);
+
+  /// The supervisor's update (Fig. 1): C jumps to (soft, hard) at time t,
+  /// and the sets move at `set_velocity` [m/s] (the z1 feed-forward). The
+  /// mode is re-evaluated at the next step(); a switch it causes reports t.
+  /// Returns the StepStatus bits kEmptySet / kThinSet that apply to the new
+  /// sets.
+  std::uint32_t update_sets(const Polytope& soft, const Polytope& hard, double t,
+                            const Vector2& set_velocity = Vector2::Zero());
+  /// Replaces the profile (e.g. a formation slot's motion). Takes effect at
+  /// the next step().
+  void update_profile(VelocityProfile profile);
+  /// Replaces the time window.
+  void update_window(TimeWindow window);
+
+  Mode mode() const { return mode_; }
+  bool is_stuck() const { return stuck_reported_; }
+  const Behavior& behavior() const { return behavior_; }
+  const RobotModel& model() const { return *model_; }
+  double dt() const { return dt_; }
+  /// The z1 target (DESIGN point 4) currently in force.
+  const Vector2& target() const { return target_; }
+
+ private:
+  struct Row {
+    double a0, a1, b;
+  };
+  void load_rows(const Polytope& soft, const Polytope& hard);
+  void compute_target(const Vector2& x);
+  double violation(const std::vector<Row>& rows, const Vector2& x) const;
+  Mode guard(const std::vector<Row>& rows, const Vector2& x, Mode from) const;
+  double tolerance_at(const Vector2& x) const;
+  double locate_crossing(const std::vector<Row>& rows) const;
+  int gather_constraints(const Vector2& x, bool include_soft);
+
+  const RobotModel* model_;
+  Behavior behavior_;
+  double dt_;
+  AutomatonOptions options_;
+
+  std::vector<Row> soft_rows_, previous_soft_rows_, hard_rows_;
+  std::vector<PathConstraint> constraints_;  // scratch, capacity = rows
+  double set_scale_ = 1.0;
+  bool viable_set_empty_ = false;
+  bool hard_set_empty_ = false;
+  bool soft_bounded_ = false;
+  Vector2 set_velocity_ = Vector2::Zero();
+  Vector2 target_ = Vector2::Zero();
+  bool target_valid_ = false;
+
+  Mode mode_ = Mode::kViable;
+  StabilizerMemory stabilizer_memory_;
+  double rest_time_ = 0.0;
+  bool stuck_reported_ = false;
+
+  // The previous sample, for locating crossings inside its interval.
+  bool has_previous_ = false;
+  double previous_t_ = 0.0;
+  StateVector previous_q_;
+  InputVector previous_u_;
+  bool sets_jumped_ = false;
+  double jump_time_ = 0.0;
+};
+
+}  // namespace viabot

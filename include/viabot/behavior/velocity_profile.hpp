@@ -1,0 +1,92 @@
+#pragma once
+// Velocity profiles p(t, q) of Eq. (5): the velocity the supervisor would
+// like the robot to have, in state-velocity space (ẋ, ẏ, θ̇, …). The active
+// controller follows the admissible velocity nearest to p.
+//
+// A profile is a weighted sum of terms
+//
+//     p(t, q) = Σₖ wₖ · termₖ(t, q),
+//
+// each term one of
+//   constant  c                                  (a fixed vector),
+//   forward   R(q)·[1 0 0]′ = (cos θ, sin θ, 0)    Eq. (17), p₁,
+//   turn_left R(q)·[0 0 1]′ = (0, 0, 1)           Eq. (17), p₂,
+//   goto      (s·ê, k·wrap(β − θ))               DESIGN point 11: ê the unit
+//             vector to the goal, β its bearing, s = speed·min(1, d/slow_radius)
+//             (slower near arrival), k the heading gain; 0 at the goal,
+//   callable  f(t, q), a user function with a unique name.
+//
+// Sums flatten (a sum of sums is one sum) and keep their terms in a canonical
+// order (by kind, then parameters, then name), so that a composed profile is
+// bit-identical however its parts were written: floating-point addition is
+// not associative, and the order of addition is thereby fixed. The identity
+// of the sum is the zero profile (no terms).
+//
+// evaluate() allocates nothing and does not throw (a callable must not
+// throw either; see callable()). Every term is Lipschitz in (t, q), as Eq. (5)
+// requires, except goto at its goal, where the heading term is 0 by
+// definition.
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "viabot/core/numeric.hpp"
+
+namespace viabot {
+
+class VelocityProfile {
+ public:
+  /// A user profile: (t [s], q) ↦ p, an n-vector with n = q.size().
+  using Function = std::function<StateVector(double t, const StateVector& q)>;
+
+  enum class Kind { kConstant = 0, kForward = 1, kTurnLeft = 2, kGoTo = 3, kCallable = 4 };
+
+  struct Term {
+    Kind kind = Kind::kConstant;
+    double weight = 1.0;
+    StateVector constant;        // kConstant
+    Vector2 goal = Vector2::Zero();  // kGoTo
+    double speed = 0.0;          // kGoTo [m/s]
+    double heading_gain = 1.0;   // kGoTo [1/s]
+    double slow_radius = 0.0;    // kGoTo [m]
+    std::string name;            // kCallable
+    Function function;           // kCallable
+  };
+
+  /// The zero profile (the identity of the sum).
+  VelocityProfile() = default;
+
+  static VelocityProfile zero() { return {}; }
+  /// p = c. All entries finite.
+  static VelocityProfile constant(const StateVector& c);
+  /// p = R(q)[1 0 0]′, Eq. (17).
+  static VelocityProfile forward();
+  /// p = R(q)[0 0 1]′, Eq. (17).
+  static VelocityProfile turn_left();
+  /// Towards `goal` at `speed` > 0, heading gain k > 0, slowing inside
+  /// slow_radius ≥ 0 (0: no slowing). DESIGN point 11.
+  static VelocityProfile go_to(const Vector2& goal, double speed, double heading_gain = 1.0,
+                               double slow_radius = 0.0);
+  /// A user function. `name` must be non-empty; it orders the term in sums,
+  /// and two callables with the same name in one sum are refused.
+  static VelocityProfile callable(std::string name, Function f);
+
+  /// Σ profiles, flattened and canonically ordered.
+  static VelocityProfile sum(const std::vector<VelocityProfile>& profiles);
+  /// k·p, k finite.
+  VelocityProfile scaled(double k) const;
+
+  /// p(t, q) as an n-vector, n = q.size() ≥ 3 (the pose comes first).
+  StateVector evaluate(double t, const StateVector& q) const;
+
+  bool is_zero() const { return terms_.empty(); }
+  const std::vector<Term>& terms() const { return terms_; }
+  /// e.g. "forward + turn_left", for messages and logs.
+  std::string to_string() const;
+
+ private:
+  void canonicalize();
+  std::vector<Term> terms_;
+};
+
+}  // namespace viabot

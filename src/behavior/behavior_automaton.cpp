@@ -1,0 +1,266 @@
+#include "viabot/behavior/behavior_automaton.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "viabot/core/error.hpp"
+#include "viabot/core/format.hpp"
+
+namespace viabot {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// Sub-intervals scanned for the first crossing before bisection.
+constexpr int kCrossingBrackets = 16;
+constexpr int kCrossingBisections = 60;
+
+}  // namespace
+
+const char* to_string(Mode m) { return m == Mode::kViable ? "viable" : "not_viable"; }
+
+void AutomatonOptions::validate() const {
+  if (!(stuck_time > 0) || !std::isfinite(stuck_time)) {
+    throw BehaviorError("automaton option stuck_time must be a finite number > 0 s (got " +
+                        format_value(stuck_time) + ")");
+  }
+  if (!(rest_speed > 0) || !std::isfinite(rest_speed)) {
+    throw BehaviorError("automaton option rest_speed must be a finite number > 0 (got " +
+                        format_value(rest_speed) + ")");
+  }
+}
+
+BehaviorAutomaton::BehaviorAutomaton(const RobotModel& model, Behavior behavior, double dt,
+                                     AutomatonOptions options)
+    : model_(&model), behavior_(std::move(behavior)), dt_(dt), options_(options) {
+  const std::string who = "behavior '" + behavior_.name + "'";
+  if (!(dt > 0) || !std::isfinite(dt)) {
+    throw BehaviorError(who + ": control period dt must be a finite number > 0 s (got " + format_value(dt) +
+                        ")");
+  }
+  options_.validate();
+  behavior_.validate();
+  if (behavior_.viable_set().is_empty()) {
+    throw BehaviorError(who + ": its viable set (soft set ∩ hard set) is empty");
+  }
+  if (behavior_.soft_set.is_bounded()) {
+    const double r = behavior_.soft_set.chebyshev_ball().radius;
+    const double r_min = model.min_reachable_radius(dt);
+    if (r < r_min) {
+      std::ostringstream msg;
+      msg << who << ": its set is too thin to be reached: Chebyshev radius " << r
+          << " m is below the minimum " << r_min << " m that a " << model.type_name()
+          << " is guaranteed to enter at dt = " << dt << " s";
+      throw BehaviorError(msg.str());
+    }
+  }
+  previous_q_ = StateVector::Zero(model.state_size());
+  previous_u_ = InputVector::Zero(model.input_size());
+  update_sets(behavior_.soft_set, behavior_.hard_set, 0.0);
+  sets_jumped_ = false;
+}
+
+void BehaviorAutomaton::load_rows(const Polytope& soft, const Polytope& hard) {
+  auto fill = [](std::vector<Row>& rows, const Polytope& p) {
+    rows.clear();
+    for (int i = 0; i < p.num_facets(); ++i) rows.push_back({p.A()(i, 0), p.A()(i, 1), p.b()[i]});
+  };
+  fill(soft_rows_, soft);
+  fill(hard_rows_, hard);
+  constraints_.resize(soft_rows_.size() + hard_rows_.size());
+  set_scale_ = std::max(soft.scale(), hard.scale());
+}
+
+std::uint32_t BehaviorAutomaton::update_sets(const Polytope& soft, const Polytope& hard, double t,
+                                             const Vector2& set_velocity) {
+  VIABOT_ASSERT(soft.dim() == 2 && hard.dim() == 2, "behavior sets are planar");
+  previous_soft_rows_.swap(soft_rows_);
+  load_rows(soft, hard);
+  behavior_.soft_set = soft;
+  behavior_.hard_set = hard;
+  set_velocity_ = set_velocity;
+  sets_jumped_ = true;
+  jump_time_ = t;
+  hard_set_empty_ = hard.is_empty();
+  viable_set_empty_ = hard_set_empty_ || soft.intersect(hard).is_empty();
+  soft_bounded_ = soft.is_bounded();
+  target_valid_ = false;
+  std::uint32_t status = StepStatus::kNone;
+  if (viable_set_empty_) status |= StepStatus::kEmptySet;
+  if (soft_bounded_ && !soft.is_empty() && soft.chebyshev_ball().radius < model_->min_reachable_radius(dt_)) {
+    status |= StepStatus::kThinSet;
+  }
+  return status;
+}
+
+void BehaviorAutomaton::update_profile(VelocityProfile profile) { behavior_.profile = std::move(profile); }
+
+void BehaviorAutomaton::update_window(TimeWindow window) { behavior_.window = window; }
+
+double BehaviorAutomaton::violation(const std::vector<Row>& rows, const Vector2& x) const {
+  double worst = -kInf;
+  for (const Row& r : rows) worst = std::max(worst, r.a0 * x.x() + r.a1 * x.y() - r.b);
+  return worst;
+}
+
+double BehaviorAutomaton::tolerance_at(const Vector2& x) const {
+  return scaled_tolerance(std::max({set_scale_, std::abs(x.x()), std::abs(x.y())}));
+}
+
+Mode BehaviorAutomaton::guard(const std::vector<Row>& rows, const Vector2& x, Mode from) const {
+  const double v = violation(rows, x);
+  const double tol_in = tolerance_at(x);
+  if (from == Mode::kNotViable) return v <= tol_in ? Mode::kViable : Mode::kNotViable;
+  return v > kExitToleranceFactor * tol_in ? Mode::kNotViable : Mode::kViable;
+}
+
+void BehaviorAutomaton::compute_target(const Vector2& x) {
+  // DESIGN point 4: the center of C. Prefer C = C_s ∩ C_h so that the target
+  // is safe; fall back to C_s when that intersection is empty.
+  Polytope c = viable_set_empty_ ? behavior_.soft_set : behavior_.soft_set.intersect(behavior_.hard_set);
+  if (c.is_bounded()) {
+    target_ = c.chebyshev_ball().center.head<2>();
+  } else {
+    const Vector p = c.project(x);
+    const double r_min = model_->min_reachable_radius(dt_);
+    const double half = std::max(10.0 * r_min, (p - x).norm());
+    const Vector2 lo(p[0] - half, p[1] - half), hi(p[0] + half, p[1] + half);
+    const Polytope local = c.intersect(Polytope::box(lo, hi));
+    target_ = local.chebyshev_ball().center.head<2>();
+  }
+  target_valid_ = true;
+}
+
+void BehaviorAutomaton::reset(double t, const StateVector& q) {
+  const Vector2 x = RobotModel::position(q);
+  mode_ = guard(soft_rows_, x, Mode::kNotViable);
+  stabilizer_memory_ = {};
+  rest_time_ = 0.0;
+  stuck_reported_ = false;
+  has_previous_ = false;
+  sets_jumped_ = false;
+  previous_t_ = t;
+  target_valid_ = false;
+}
+
+double BehaviorAutomaton::locate_crossing(const std::vector<Row>& rows) const {
+  // First instant s ∈ (0, dt] at which the held motion from the previous
+  // sample is inside `rows` (violation ≤ 0); the end of the interval is
+  // known to be inside within tolerance.
+  auto inside_at = [&](double s) {
+    const StateVector qs = model_->advance(previous_q_, previous_u_, s);
+    return violation(rows, RobotModel::position(qs)) <= 0.0;
+  };
+  double lo = 0.0, hi = dt_;
+  for (int k = 1; k <= kCrossingBrackets; ++k) {
+    const double s = dt_ * k / kCrossingBrackets;
+    if (inside_at(s)) {
+      hi = s;
+      break;
+    }
+    lo = s;
+  }
+  if (lo >= hi) return previous_t_ + dt_;  // inside only within the tolerance, at the end
+  for (int i = 0; i < kCrossingBisections && hi - lo > 1e-13 * dt_; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (inside_at(mid) ? hi : lo) = mid;
+  }
+  return previous_t_ + hi;
+}
+
+int BehaviorAutomaton::gather_constraints(const Vector2& x, bool include_soft) {
+  // Only facets within reach in one period can be touched by the held motion.
+  const double reach = model_->max_speed() * dt_ + tolerance_at(x);
+  int count = 0;
+  auto add = [&](const std::vector<Row>& rows) {
+    for (const Row& r : rows) {
+      const double slack = r.b - (r.a0 * x.x() + r.a1 * x.y());
+      if (slack > reach) continue;
+      // A facet already crossed by rounding may not grow further, but the
+      // robot is not frozen: motion along or into the facet stays allowed.
+      constraints_[count++] = {Vector2(r.a0, r.a1), std::max(slack, 0.0)};
+    }
+  };
+  if (include_soft) add(soft_rows_);
+  add(hard_rows_);
+  return count;
+}
+
+StepResult BehaviorAutomaton::step(double t, const StateVector& q) {
+  StepResult out;
+  const Vector2 x = RobotModel::position(q);
+  const Mode before = mode_;
+
+  // Guards: first the motion over the previous interval, judged against the
+  // set that was in force then; then the jump of the set, if any.
+  const std::vector<Row>& motion_rows = sets_jumped_ ? previous_soft_rows_ : soft_rows_;
+  const Mode after_motion = guard(motion_rows, x, before);
+  const Mode after_jump = sets_jumped_ ? guard(soft_rows_, x, after_motion) : after_motion;
+  mode_ = after_jump;
+  if (mode_ != before) {
+    out.status |= mode_ == Mode::kViable ? StepStatus::kEnteredSet : StepStatus::kLeftSet;
+    if (sets_jumped_ && after_jump != after_motion) {
+      out.event_time = jump_time_;
+    } else if (has_previous_ && mode_ == Mode::kViable) {
+      out.event_time = locate_crossing(motion_rows);
+    } else {
+      out.event_time = t;
+    }
+    if (mode_ == Mode::kNotViable) target_valid_ = false;
+  }
+  sets_jumped_ = false;
+  out.soft_violation = violation(soft_rows_, x);
+  out.hard_violation = violation(hard_rows_, x);
+
+  if (!behavior_.window.contains(t)) {
+    out.status |= StepStatus::kOutsideWindow;
+    out.u = model_->stop_input(q);
+  } else if (viable_set_empty_) {
+    out.status |= StepStatus::kEmptySet;
+    if (hard_set_empty_) {
+      out.u = model_->stop_input(q);
+    } else {
+      const int n = gather_constraints(x, /*include_soft=*/false);
+      out.u = model_->nearest_admissible_input(q, behavior_.profile.evaluate(t, q), dt_,
+                                               std::span<const PathConstraint>(constraints_.data(), n))
+                  .u;
+    }
+  } else if (mode_ == Mode::kViable) {
+    const StateVector p = behavior_.profile.evaluate(t, q);
+    const int n = gather_constraints(x, /*include_soft=*/true);
+    out.u = model_->nearest_admissible_input(q, p, dt_, std::span<const PathConstraint>(constraints_.data(), n)).u;
+    // DESIGN point 5: at rest in z0 while the profile asks for motion.
+    const bool at_rest = model_->velocity(q, out.u).norm() <= options_.rest_speed;
+    if (at_rest && p.norm() > options_.rest_speed) {
+      rest_time_ += dt_;
+      if (rest_time_ >= options_.stuck_time * (1.0 - 1e-12) && !stuck_reported_) {
+        stuck_reported_ = true;
+        out.status |= StepStatus::kStuck;
+      }
+    } else {
+      rest_time_ = 0.0;
+      stuck_reported_ = false;
+    }
+  } else {
+    if (!target_valid_) compute_target(x);
+    const InputVector u_stab = model_->stabilizing_input(q, target_, set_velocity_, stabilizer_memory_);
+    const int n = gather_constraints(x, /*include_soft=*/false);
+    out.u = n == 0 ? u_stab
+                   : model_->nearest_admissible_input(q, model_->velocity(q, u_stab), dt_,
+                                                      std::span<const PathConstraint>(constraints_.data(), n))
+                         .u;
+    rest_time_ = 0.0;
+    stuck_reported_ = false;
+  }
+  if (mode_ == Mode::kViable) stabilizer_memory_ = {};
+  out.mode = mode_;
+
+  has_previous_ = true;
+  previous_t_ = t;
+  previous_q_ = q;
+  previous_u_ = out.u;
+  return out;
+}
+
+}  // namespace viabot

@@ -1,0 +1,218 @@
+#include "viabot/behavior/velocity_profile.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <tuple>
+
+#include "viabot/core/error.hpp"
+#include "viabot/core/format.hpp"
+
+namespace viabot {
+namespace {
+
+void require_finite(double value, const char* what) {
+  if (!std::isfinite(value)) {
+    std::ostringstream msg;
+    msg << "velocity profile: " << what << " must be finite (got " << value << ")";
+    throw BehaviorError(msg.str());
+  }
+}
+
+// Lexicographic order of the parameters of two terms of the same kind. Two
+// terms that compare equal are interchangeable, so their relative order does
+// not affect the sum.
+bool parameters_less(const VelocityProfile::Term& x, const VelocityProfile::Term& y) {
+  using K = VelocityProfile::Kind;
+  switch (x.kind) {
+    case K::kConstant: {
+      if (x.constant.size() != y.constant.size()) return x.constant.size() < y.constant.size();
+      for (int i = 0; i < x.constant.size(); ++i) {
+        if (x.constant[i] != y.constant[i]) return x.constant[i] < y.constant[i];
+      }
+      return false;
+    }
+    case K::kGoTo:
+      return std::tie(x.goal.x(), x.goal.y(), x.speed, x.heading_gain, x.slow_radius) <
+             std::tie(y.goal.x(), y.goal.y(), y.speed, y.heading_gain, y.slow_radius);
+    case K::kCallable:
+      return x.name < y.name;
+    case K::kForward:
+    case K::kTurnLeft:
+      return false;
+  }
+  return false;
+}
+
+bool term_less(const VelocityProfile::Term& x, const VelocityProfile::Term& y) {
+  if (x.kind != y.kind) return x.kind < y.kind;
+  if (parameters_less(x, y)) return true;
+  if (parameters_less(y, x)) return false;
+  return x.weight < y.weight;
+}
+
+}  // namespace
+
+VelocityProfile VelocityProfile::constant(const StateVector& c) {
+  if (c.size() < 3) {
+    throw BehaviorError("velocity profile: constant needs at least 3 components (x, y, theta), got " +
+                        std::to_string(c.size()));
+  }
+  for (int i = 0; i < c.size(); ++i) require_finite(c[i], "constant component");
+  VelocityProfile p;
+  Term t;
+  t.kind = Kind::kConstant;
+  t.constant = c;
+  p.terms_.push_back(std::move(t));
+  return p;
+}
+
+VelocityProfile VelocityProfile::forward() {
+  VelocityProfile p;
+  Term t;
+  t.kind = Kind::kForward;
+  p.terms_.push_back(std::move(t));
+  return p;
+}
+
+VelocityProfile VelocityProfile::turn_left() {
+  VelocityProfile p;
+  Term t;
+  t.kind = Kind::kTurnLeft;
+  p.terms_.push_back(std::move(t));
+  return p;
+}
+
+VelocityProfile VelocityProfile::go_to(const Vector2& goal, double speed, double heading_gain,
+                                       double slow_radius) {
+  require_finite(goal.x(), "goto point x");
+  require_finite(goal.y(), "goto point y");
+  require_finite(speed, "goto speed");
+  require_finite(heading_gain, "goto gain");
+  require_finite(slow_radius, "goto slow_radius");
+  if (!(speed > 0)) {
+    throw BehaviorError("velocity profile: goto speed must be > 0 m/s (got " + format_value(speed) + ")");
+  }
+  if (!(heading_gain > 0)) {
+    throw BehaviorError("velocity profile: goto gain must be > 0 1/s (got " +
+                        format_value(heading_gain) + ")");
+  }
+  if (!(slow_radius >= 0)) {
+    throw BehaviorError("velocity profile: goto slow_radius must be >= 0 m (got " +
+                        format_value(slow_radius) + ")");
+  }
+  VelocityProfile p;
+  Term t;
+  t.kind = Kind::kGoTo;
+  t.goal = goal;
+  t.speed = speed;
+  t.heading_gain = heading_gain;
+  t.slow_radius = slow_radius;
+  p.terms_.push_back(std::move(t));
+  return p;
+}
+
+VelocityProfile VelocityProfile::callable(std::string name, Function f) {
+  if (name.empty()) throw BehaviorError("velocity profile: a callable profile needs a non-empty name");
+  if (!f) throw BehaviorError("velocity profile: callable '" + name + "' is empty");
+  VelocityProfile p;
+  Term t;
+  t.kind = Kind::kCallable;
+  t.name = std::move(name);
+  t.function = std::move(f);
+  p.terms_.push_back(std::move(t));
+  return p;
+}
+
+VelocityProfile VelocityProfile::sum(const std::vector<VelocityProfile>& profiles) {
+  VelocityProfile out;
+  for (const auto& p : profiles) {
+    out.terms_.insert(out.terms_.end(), p.terms_.begin(), p.terms_.end());
+  }
+  out.canonicalize();
+  return out;
+}
+
+VelocityProfile VelocityProfile::scaled(double k) const {
+  require_finite(k, "scale factor");
+  VelocityProfile out = *this;
+  for (auto& t : out.terms_) t.weight *= k;
+  out.canonicalize();
+  return out;
+}
+
+void VelocityProfile::canonicalize() {
+  std::stable_sort(terms_.begin(), terms_.end(), term_less);
+  for (std::size_t i = 1; i < terms_.size(); ++i) {
+    if (terms_[i].kind == Kind::kCallable && terms_[i - 1].kind == Kind::kCallable &&
+        terms_[i].name == terms_[i - 1].name) {
+      throw BehaviorError("velocity profile: two callable profiles are both named '" + terms_[i].name +
+                          "'; callable names must be unique within a sum");
+    }
+  }
+}
+
+StateVector VelocityProfile::evaluate(double t, const StateVector& q) const {
+  const int n = static_cast<int>(q.size());
+  StateVector p = StateVector::Zero(n);
+  const double theta = q[2];
+  for (const Term& term : terms_) {
+    switch (term.kind) {
+      case Kind::kConstant:
+        for (int i = 0; i < n && i < term.constant.size(); ++i) p[i] += term.weight * term.constant[i];
+        break;
+      case Kind::kForward:
+        p[0] += term.weight * std::cos(theta);
+        p[1] += term.weight * std::sin(theta);
+        break;
+      case Kind::kTurnLeft:
+        p[2] += term.weight;
+        break;
+      case Kind::kGoTo: {
+        const double dx = term.goal.x() - q[0];
+        const double dy = term.goal.y() - q[1];
+        const double d = std::hypot(dx, dy);
+        if (d == 0.0) break;  // at the goal: p = 0 by definition
+        double s = term.speed;
+        if (term.slow_radius > 0.0 && d < term.slow_radius) s *= d / term.slow_radius;
+        const double bearing = std::atan2(dy, dx);
+        p[0] += term.weight * s * (dx / d);
+        p[1] += term.weight * s * (dy / d);
+        p[2] += term.weight * term.heading_gain * wrap_angle(bearing - theta);
+        break;
+      }
+      case Kind::kCallable: {
+        const StateVector v = term.function(t, q);
+        for (int i = 0; i < n && i < v.size(); ++i) p[i] += term.weight * v[i];
+        break;
+      }
+    }
+  }
+  return p;
+}
+
+std::string VelocityProfile::to_string() const {
+  if (terms_.empty()) return "zero";
+  std::ostringstream out;
+  for (std::size_t i = 0; i < terms_.size(); ++i) {
+    const Term& t = terms_[i];
+    if (i) out << " + ";
+    if (t.weight != 1.0) out << t.weight << "*";
+    switch (t.kind) {
+      case Kind::kConstant:
+        out << "constant(";
+        for (int k = 0; k < t.constant.size(); ++k) out << (k ? ", " : "") << t.constant[k];
+        out << ")";
+        break;
+      case Kind::kForward: out << "forward"; break;
+      case Kind::kTurnLeft: out << "turn_left"; break;
+      case Kind::kGoTo:
+        out << "goto(" << t.goal.x() << ", " << t.goal.y() << " @ " << t.speed << ")";
+        break;
+      case Kind::kCallable: out << "callable(" << t.name << ")"; break;
+    }
+  }
+  return out.str();
+}
+
+}  // namespace viabot

@@ -1,0 +1,503 @@
+#include "viabot/behavior/behavior_automaton.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <numbers>
+
+#include "support/random.hpp"
+#include "viabot/core/error.hpp"
+#include "viabot/models/unicycle.hpp"
+
+namespace viabot {
+namespace {
+
+using testing::Random;
+
+StateVector pose(double x, double y, double theta) {
+  StateVector q(3);
+  q << x, y, theta;
+  return q;
+}
+
+Behavior behavior_in(Polytope set, VelocityProfile profile, std::string name = "b") {
+  Behavior b;
+  b.name = std::move(name);
+  b.soft_set = std::move(set);
+  b.profile = std::move(profile);
+  return b;
+}
+
+VelocityProfile elliptic() { return VelocityProfile::sum({VelocityProfile::forward(), VelocityProfile::turn_left()}); }
+
+// The largest amount by which the held motion from q under u leaves `set`
+// beyond max(bᵢ, aᵢ·x(0)), checked two independent ways: analytically with
+// the model's path_support, and on a sub-grid of exact positions.
+struct Exit {
+  double analytic = 0.0;
+  double sampled = 0.0;
+};
+Exit exit_over_interval(const RobotModel& model, const Polytope& set, const StateVector& q, const InputVector& u,
+                        double dt, int grid = 32) {
+  Exit e;
+  const Vector2 x0 = RobotModel::position(q);
+  for (int i = 0; i < set.num_facets(); ++i) {
+    const Vector2 a(set.A()(i, 0), set.A()(i, 1));
+    const double start = a.dot(x0);
+    const double bound = std::max(set.b()[i], start);
+    e.analytic = std::max(e.analytic, start + model.path_support(q, u, dt, a) - bound);
+  }
+  for (int k = 1; k <= grid; ++k) {
+    const Vector2 x = RobotModel::position(model.advance(q, u, dt * k / grid));
+    for (int i = 0; i < set.num_facets(); ++i) {
+      const double start = set.A()(i, 0) * x0.x() + set.A()(i, 1) * x0.y();
+      const double bound = std::max(set.b()[i], start);
+      e.sampled = std::max(e.sampled, set.A()(i, 0) * x.x() + set.A()(i, 1) * x.y() - bound);
+    }
+  }
+  return e;
+}
+
+Polytope random_polygon(Random& rng, const Vector2& around, double size) {
+  if (rng.coin()) {
+    return Polytope::regular_polygon(rng.integer(3, 20), size * rng.uniform(0.3, 1.0), around + rng.point(0.1 * size),
+                                     rng.uniform(0, 2 * std::numbers::pi));
+  }
+  std::vector<Vector2> pts;
+  const int n = rng.integer(4, 12);
+  for (int i = 0; i < n; ++i) pts.push_back(around + rng.point(size));
+  return Polytope::convex_hull(pts);
+}
+
+VelocityProfile random_profile(Random& rng) {
+  std::vector<VelocityProfile> parts;
+  if (rng.coin(0.8)) parts.push_back(VelocityProfile::forward().scaled(rng.uniform(-0.5, 2.0)));
+  if (rng.coin(0.6)) parts.push_back(VelocityProfile::turn_left().scaled(rng.uniform(-2.0, 2.0)));
+  if (rng.coin(0.3)) {
+    StateVector c(3);
+    c << rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1);
+    parts.push_back(VelocityProfile::constant(c));
+  }
+  if (parts.empty()) parts.push_back(VelocityProfile::forward());
+  return VelocityProfile::sum(parts);
+}
+
+// A point inside `set`, drawn between its Chebyshev center and the border.
+Vector2 random_interior_point(Random& rng, const Polytope& set) {
+  const auto ball = set.chebyshev_ball();
+  const Vector2 c = ball.center.head<2>();
+  for (int attempt = 0; attempt < 100; ++attempt) {
+    const Vector2 dir(std::cos(rng.uniform(0, 7)), std::sin(rng.uniform(0, 7)));
+    // Walk towards the border: a fraction near 1 puts the start on it.
+    double lo = 0, hi = 1e3;
+    for (int i = 0; i < 80; ++i) {
+      const double mid = 0.5 * (lo + hi);
+      (set.max_violation(c + mid * dir) <= 0 ? lo : hi) = mid;
+    }
+    const double f = rng.coin(0.3) ? 1.0 : rng.unit();
+    const Vector2 x = c + f * lo * dir;
+    if (set.max_violation(x) <= 0) return x;
+  }
+  return c;
+}
+
+// Prop. 2 made sampled-data: a unicycle in C and in z0 at a sample stays in
+// C at every instant of the following interval. Random polygons, starts
+// (a third of them on the border), headings, profiles and dt in [1e-3, 0.2].
+void check_sampled_data_viability(std::uint64_t seed, const Vector2& where, int trajectories, int steps,
+                                  long& intervals) {
+  Random rng(seed);
+  for (int trial = 0; trial < trajectories; ++trial) {
+    SCOPED_TRACE("seed " + std::to_string(seed) + " trajectory " + std::to_string(trial));
+    const Unicycle model(rng.uniform(0.05, 2.0), rng.uniform(0.2, 4.0));
+    const double dt = rng.log_uniform(1e-3, 0.2);
+    const Polytope set = random_polygon(rng, where, rng.uniform(0.2, 2.0));
+    if (set.chebyshev_ball().radius < model.min_reachable_radius(dt)) continue;
+    BehaviorAutomaton automaton(model, behavior_in(set, random_profile(rng)), dt);
+    StateVector q(3);
+    const Vector2 x0 = random_interior_point(rng, set);
+    q << x0.x(), x0.y(), rng.uniform(-std::numbers::pi, std::numbers::pi);
+    automaton.reset(0.0, q);
+    ASSERT_EQ(automaton.mode(), Mode::kViable);
+    for (int k = 0; k < steps; ++k) {
+      const StepResult r = automaton.step(k * dt, q);
+      ASSERT_EQ(r.mode, Mode::kViable) << "left z0 at step " << k;
+      ASSERT_TRUE(model.input_set().contains(r.u, 1e-12));
+      const Exit e = exit_over_interval(model, set, q, r.u, dt);
+      ASSERT_LE(e.analytic, 1e-9) << "step " << k;
+      ASSERT_LE(e.sampled, 1e-9) << "step " << k;
+      q = model.advance(q, r.u, dt);
+      ++intervals;
+    }
+    // Never more than rounding outside, at the end either.
+    EXPECT_LE(set.max_violation(RobotModel::position(q)), 1e-9);
+  }
+}
+
+TEST(SampledDataViability, RandomPolygonsNearTheOrigin) {
+  long intervals = 0;
+  check_sampled_data_viability(1001, Vector2(0, 0), 1400, 50, intervals);
+  std::printf("sampled-data viability: %ld intervals checked near the origin\n", intervals);
+  EXPECT_GT(intervals, 50000);
+}
+
+TEST(SampledDataViability, RandomPolygonsTenKilometresAway) {
+  long intervals = 0;
+  check_sampled_data_viability(1002, Vector2(1e4, -1e4), 500, 50, intervals);
+  std::printf("sampled-data viability: %ld intervals checked at 1e4 m\n", intervals);
+  EXPECT_GT(intervals, 15000);
+}
+
+TEST(Proposition1, FromAnInteriorStartWithNonZeroProfileTheRobotMoves) {
+  Random rng(2002);
+  for (int trial = 0; trial < 3000; ++trial) {
+    SCOPED_TRACE("seed 2002 trial " + std::to_string(trial));
+    const Unicycle model(rng.uniform(0.05, 2.0), rng.uniform(0.2, 4.0));
+    const double dt = rng.log_uniform(1e-3, 0.2);
+    const Polytope set = random_polygon(rng, Vector2::Zero(), 1.0);
+    if (set.chebyshev_ball().radius < model.min_reachable_radius(dt)) continue;
+    const auto ball = set.chebyshev_ball();
+    StateVector q = pose(ball.center[0], ball.center[1], rng.uniform(-3, 3));
+    BehaviorAutomaton automaton(model, behavior_in(set, random_profile(rng)), dt);
+    automaton.reset(0, q);
+    const StepResult r = automaton.step(0, q);
+    const StateVector p = automaton.behavior().profile.evaluate(0, q);
+    if (p.norm() < 1e-6) continue;
+    EXPECT_GT(model.velocity(q, r.u).norm(), 0.0);
+  }
+}
+
+TEST(Proposition2, ZeroSolutionsStayInCOverLongRuns) {
+  // The paper's first simulation, run for long: the robot never leaves.
+  const Unicycle model(0.1, 1.0);
+  const Polytope set = Polytope::regular_polygon(15, 0.3);
+  BehaviorAutomaton automaton(model, behavior_in(set, elliptic()), 0.01);
+  StateVector q = pose(0.0, 0.0, 0.0);
+  automaton.reset(0, q);
+  double worst = -1;
+  for (int k = 0; k < 20000; ++k) {
+    const StepResult r = automaton.step(k * 0.01, q);
+    ASSERT_EQ(r.mode, Mode::kViable);
+    worst = std::max(worst, exit_over_interval(model, set, q, r.u, 0.01, 8).sampled);
+    q = model.advance(q, r.u, 0.01);
+  }
+  EXPECT_LE(worst, 1e-12);
+}
+
+TEST(Fig4, EntersThroughTheInactiveControllerThenNeverLeaves) {
+  const Unicycle model(0.1, 1.0);
+  const Polytope set = Polytope::regular_polygon(15, 0.3);
+  BehaviorAutomaton automaton(model, behavior_in(set, elliptic(), "elliptic"), 0.01);
+  StateVector q = pose(0.6, 0.4, 0.0);
+  automaton.reset(0, q);
+  ASSERT_EQ(automaton.mode(), Mode::kNotViable);
+  double entered = -1;
+  int on_border = 0, interior_after_border = 0;
+  bool seen_border = false;
+  for (int k = 0; k < 6000; ++k) {
+    const double t = k * 0.01;
+    const StepResult r = automaton.step(t, q);
+    if (r.has(StepStatus::kEnteredSet)) {
+      ASSERT_LT(entered, 0) << "entered twice";
+      entered = r.event_time;
+      EXPECT_GT(entered, t - 0.01);
+      EXPECT_LE(entered, t);
+    }
+    if (entered >= 0) {
+      ASSERT_EQ(r.mode, Mode::kViable) << "left the set at t = " << t;
+      EXPECT_LE(exit_over_interval(model, set, q, r.u, 0.01, 8).sampled, 1e-12);
+      if (r.soft_violation > -1e-9) {
+        ++on_border;
+        seen_border = true;
+      } else if (seen_border && r.soft_violation < -1e-3) {
+        ++interior_after_border;
+      }
+    }
+    q = model.advance(q, r.u, 0.01);
+  }
+  EXPECT_GT(entered, 0);
+  EXPECT_GT(on_border, 10) << "it should slide along the border";
+  EXPECT_GT(interior_after_border, 10) << "and move back into the interior";
+}
+
+TEST(CrossingTime, StraightRunIntoTheSetIsDOverV) {
+  // The set is straight ahead: the stabilizer drives in a straight line
+  // (α = 0, ω = 0), and the crossing of x = 0 inside the interval [t_k,
+  // t_k + dt] is t_k + d_k / v_k.
+  const Unicycle model(0.5, 1.0);
+  const Polytope set = Polytope::box(Vector2(0, -0.5), Vector2(1, 0.5));
+  for (double start : {-0.3, -0.123456789, -1.7}) {
+    for (double dt : {0.01, 0.05, 0.2}) {
+      SCOPED_TRACE("start " + std::to_string(start) + " dt " + std::to_string(dt));
+      BehaviorAutomaton automaton(model, behavior_in(set, VelocityProfile::forward()), dt);
+      StateVector q = pose(start, 0.0, 0.0);
+      automaton.reset(0, q);
+      StateVector q_prev = q;
+      InputVector u_prev;
+      double t_prev = 0;
+      bool found = false;
+      for (int k = 0; k < 100000 && !found; ++k) {
+        const double t = k * dt;
+        const StepResult r = automaton.step(t, q);
+        if (r.has(StepStatus::kEnteredSet)) {
+          ASSERT_EQ(q_prev[1], 0.0);
+          const double expected = t_prev + (0.0 - q_prev[0]) / u_prev[0];
+          EXPECT_NEAR(r.event_time, expected, 1e-9);
+          found = true;
+        }
+        q_prev = q;
+        u_prev = r.u;
+        t_prev = t;
+        q = model.advance(q, r.u, dt);
+      }
+      EXPECT_TRUE(found);
+    }
+  }
+}
+
+TEST(InactiveLaw, ReachesAnyBoundedSetAtLeastTheMinimumRadius) {
+  Random rng(3003);
+  int reached = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    SCOPED_TRACE("seed 3003 trial " + std::to_string(trial));
+    const Unicycle model(rng.uniform(0.1, 1.0), rng.uniform(0.5, 3.0));
+    const double dt = rng.log_uniform(1e-3, 0.1);
+    const double r_min = model.min_reachable_radius(dt);
+    const double radius = r_min * rng.log_uniform(1.0, 1e4);
+    const Polytope set = Polytope::regular_polygon(rng.integer(3, 16), radius / std::cos(std::numbers::pi / 3),
+                                                   rng.point(2.0), rng.uniform(0, 6));
+    if (set.chebyshev_ball().radius < r_min) continue;
+    BehaviorAutomaton automaton(model, behavior_in(set, VelocityProfile::forward()), dt);
+    StateVector q = pose(rng.uniform(-3, 3), rng.uniform(-3, 3), rng.uniform(-3, 3));
+    automaton.reset(0, q);
+    bool in = automaton.mode() == Mode::kViable;
+    const int max_steps = static_cast<int>(600.0 / dt);
+    for (int k = 0; k < max_steps && !in; ++k) {
+      const StepResult r = automaton.step(k * dt, q);
+      in = r.mode == Mode::kViable;
+      q = model.advance(q, r.u, dt);
+    }
+    EXPECT_TRUE(in);
+    reached += in;
+  }
+  EXPECT_GT(reached, 250);
+}
+
+TEST(InactiveLaw, RefusesSetsThinnerThanTheMinimum) {
+  const Unicycle model(0.1, 1.0);
+  const double dt = 0.01;
+  const double r_min = model.min_reachable_radius(dt);
+  const Polytope thin = Polytope::box(Vector2(0, 0), Vector2(1, r_min));  // Chebyshev radius r_min / 2
+  try {
+    BehaviorAutomaton automaton(model, behavior_in(thin, VelocityProfile::forward(), "slit"), dt);
+    FAIL();
+  } catch (const BehaviorError& e) {
+    EXPECT_NE(std::string(e.what()).find("behavior 'slit': its set is too thin to be reached"), std::string::npos)
+        << e.what();
+  }
+  // A set of zero width: geometry represents it, a behavior refuses it.
+  const Polytope segment = Polytope::box(Vector2(0, 0), Vector2(1, 0));
+  EXPECT_FALSE(segment.is_empty());
+  EXPECT_THROW(BehaviorAutomaton(model, behavior_in(segment, VelocityProfile::forward()), dt), BehaviorError);
+}
+
+TEST(HardSets, HoldInTheNotViableMode) {
+  // The soft set lies beyond a wall; the hard set is the robot's side of the
+  // wall. In z1 the stabilizer heads for the soft set, but never crosses.
+  Random rng(4004);
+  long checked = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    SCOPED_TRACE("seed 4004 trial " + std::to_string(trial));
+    const Unicycle model(rng.uniform(0.1, 1.0), rng.uniform(0.5, 3.0));
+    const double dt = rng.log_uniform(1e-3, 0.2);
+    const double angle = rng.uniform(-3, 3);
+    const Vector2 n(std::cos(angle), std::sin(angle));
+    const double wall = rng.uniform(-0.5, 0.5);
+    const Eigen::Vector3d row(n.x(), n.y(), wall);  // hard: n·x <= wall
+    Behavior b = behavior_in(Polytope::regular_polygon(8, 0.3, (wall + 1.0) * n), VelocityProfile::forward());
+    b.hard_set = Polytope::from_halfplanes(std::span<const Eigen::Vector3d>(&row, 1));
+    b.soft_set = b.soft_set.intersect(Polytope::regular_polygon(8, 2.0, wall * n));  // overlap the hard side a bit
+    if (b.viable_set().is_empty()) continue;
+    BehaviorAutomaton automaton(model, b, dt);
+    StateVector q = pose(0, 0, rng.uniform(-3, 3));
+    const Vector2 start = (wall - rng.uniform(0.0, 1.0)) * n + rng.uniform(-1, 1) * Vector2(-n.y(), n.x());
+    q[0] = start.x();
+    q[1] = start.y();
+    automaton.reset(0, q);
+    for (int k = 0; k < 400; ++k) {
+      const StepResult r = automaton.step(k * dt, q);
+      const Exit e = exit_over_interval(model, b.hard_set, q, r.u, dt);
+      ASSERT_LE(e.sampled, 1e-9) << "step " << k << " mode " << to_string(r.mode);
+      ASSERT_LE(e.analytic, 1e-9);
+      q = model.advance(q, r.u, dt);
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 100000);
+}
+
+TEST(Degenerate, StartExactlyOnAVertex) {
+  const Unicycle model(0.2, 1.0);
+  const Polytope set = Polytope::regular_polygon(5, 0.5);
+  const Vector2 vertex(0.5, 0.0);
+  for (double heading : {0.0, 0.5, 1.0, 2.0, 3.14159, -1.0}) {
+    BehaviorAutomaton automaton(model, behavior_in(set, elliptic()), 0.05);
+    StateVector q = pose(vertex.x(), vertex.y(), heading);
+    automaton.reset(0, q);
+    EXPECT_EQ(automaton.mode(), Mode::kViable);
+    for (int k = 0; k < 200; ++k) {
+      const StepResult r = automaton.step(k * 0.05, q);
+      ASSERT_EQ(r.mode, Mode::kViable);
+      ASSERT_LE(exit_over_interval(model, set, q, r.u, 0.05).sampled, 1e-12);
+      q = model.advance(q, r.u, 0.05);
+    }
+  }
+}
+
+TEST(Degenerate, TinyTurnRate) {
+  // A profile with ω* = 1e-8: the arc is all but a segment.
+  const Unicycle model(1.0, 1.0);
+  const Polytope set = Polytope::box(Vector2(-1, -1), Vector2(1, 1));
+  StateVector c(3);
+  c << 0, 0, 1e-8;
+  BehaviorAutomaton automaton(model, behavior_in(set, VelocityProfile::sum({VelocityProfile::forward(),
+                                                                             VelocityProfile::constant(c)})),
+                              0.01);
+  StateVector q = pose(0.99, 0.0, 0.0);
+  automaton.reset(0, q);
+  for (int k = 0; k < 500; ++k) {
+    const StepResult r = automaton.step(k * 0.01, q);
+    ASSERT_LE(exit_over_interval(model, set, q, r.u, 0.01).sampled, 1e-12);
+    q = model.advance(q, r.u, 0.01);
+  }
+}
+
+TEST(Degenerate, ParallelFacetsStrip) {
+  const Unicycle model(0.5, 2.0);
+  const Eigen::Vector3d rows[] = {{0, 1, 0.1}, {0, -1, 0.1}, {0, 1, 0.1}};  // a strip, one row repeated
+  const Polytope strip = Polytope::from_halfplanes(rows);
+  BehaviorAutomaton automaton(model, behavior_in(strip, elliptic()), 0.02);
+  StateVector q = pose(0, 0, 0.3);
+  automaton.reset(0, q);
+  for (int k = 0; k < 2000; ++k) {
+    const StepResult r = automaton.step(k * 0.02, q);
+    ASSERT_EQ(r.mode, Mode::kViable);
+    ASSERT_LE(exit_over_interval(model, strip, q, r.u, 0.02).sampled, 1e-12);
+    q = model.advance(q, r.u, 0.02);
+  }
+}
+
+TEST(Degenerate, TangentHeadingOnTheBorderTurningOutward) {
+  // On the top facet y = 1 heading along it (+x), with a profile that turns
+  // right (outward): the arc would leave at once, so it must not be taken.
+  const Unicycle model(0.5, 2.0);
+  const Polytope set = Polytope::box(Vector2(-5, -5), Vector2(5, 1));
+  const auto outward = VelocityProfile::sum({VelocityProfile::forward(), VelocityProfile::turn_left().scaled(-1)});
+  BehaviorAutomaton automaton(model, behavior_in(set, outward), 0.1);
+  StateVector q = pose(0, 1, 0);
+  automaton.reset(0, q);
+  const StepResult r = automaton.step(0, q);
+  EXPECT_EQ(r.mode, Mode::kViable);
+  EXPECT_LE(exit_over_interval(model, set, q, r.u, 0.1).analytic, 1e-15);
+  const bool stopped_or_inward = r.u[0] == 0.0 || r.u[1] >= 0.0;
+  EXPECT_TRUE(stopped_or_inward) << "v " << r.u[0] << " w " << r.u[1];
+}
+
+TEST(Degenerate, HeadingStraightOutWithPureForwardProfileStopsAndIsStuck) {
+  // DESIGN point 5: only the trivial trajectory is viable.
+  const Unicycle model(0.5, 2.0);
+  const Polytope set = Polytope::box(Vector2(-1, -1), Vector2(1, 1));
+  AutomatonOptions options;
+  options.stuck_time = 0.5;
+  BehaviorAutomaton automaton(model, behavior_in(set, VelocityProfile::forward()), 0.1, options);
+  StateVector q = pose(1, 0, 0);
+  automaton.reset(0, q);
+  int stuck_reports = 0;
+  double stuck_at = -1;
+  for (int k = 0; k < 20; ++k) {
+    const StepResult r = automaton.step(k * 0.1, q);
+    EXPECT_EQ(r.u[0], 0.0);
+    if (r.has(StepStatus::kStuck)) {
+      ++stuck_reports;
+      stuck_at = k * 0.1;
+    }
+    q = model.advance(q, r.u, 0.1);
+  }
+  EXPECT_EQ(stuck_reports, 1);
+  EXPECT_NEAR(stuck_at, 0.4, 1e-12);  // the fifth step at rest completes 0.5 s
+  EXPECT_TRUE(automaton.is_stuck());
+  EXPECT_EQ(q[0], 1.0);
+}
+
+TEST(TimeWindow, OutsideItsWindowTheRobotStops) {
+  const Unicycle model(0.5, 2.0);
+  Behavior b = behavior_in(Polytope::box(Vector2(-1, -1), Vector2(1, 1)), VelocityProfile::forward());
+  b.window = {1.0, 2.0};
+  BehaviorAutomaton automaton(model, b, 0.1);
+  StateVector q = pose(0, 0, 0);
+  automaton.reset(0, q);
+  const StepResult before = automaton.step(0.5, q);
+  EXPECT_TRUE(before.has(StepStatus::kOutsideWindow));
+  EXPECT_EQ(model.velocity(q, before.u).norm(), 0.0);
+  const StepResult during = automaton.step(1.5, q);
+  EXPECT_FALSE(during.has(StepStatus::kOutsideWindow));
+  EXPECT_GT(during.u[0], 0.0);
+  EXPECT_TRUE(automaton.step(2.5, q).has(StepStatus::kOutsideWindow));
+}
+
+TEST(SetJump, ASwitchCausedByTheSetJumpingReportsTheJumpTime) {
+  const Unicycle model(0.5, 2.0);
+  BehaviorAutomaton automaton(model, behavior_in(Polytope::box(Vector2(-1, -1), Vector2(1, 1)), {}), 0.1);
+  StateVector q = pose(0, 0, 0);
+  automaton.reset(0, q);
+  EXPECT_EQ(automaton.step(0.0, q).mode, Mode::kViable);
+  automaton.update_sets(Polytope::box(Vector2(2, 2), Vector2(3, 3)), Polytope(2), 0.1);
+  const StepResult r = automaton.step(0.1, q);
+  EXPECT_TRUE(r.has(StepStatus::kLeftSet));
+  EXPECT_EQ(r.mode, Mode::kNotViable);
+  EXPECT_EQ(r.event_time, 0.1);
+  automaton.update_sets(Polytope::box(Vector2(-1, -1), Vector2(1, 1)), Polytope(2), 0.2);
+  const StepResult back = automaton.step(0.2, q);
+  EXPECT_TRUE(back.has(StepStatus::kEnteredSet));
+  EXPECT_EQ(back.event_time, 0.2);
+}
+
+TEST(RunTimeEmptySet, IsAStatusWithTheDocumentedFallback) {
+  const Unicycle model(0.5, 2.0);
+  BehaviorAutomaton automaton(model, behavior_in(Polytope::box(Vector2(-1, -1), Vector2(1, 1)),
+                                                 VelocityProfile::forward()),
+                              0.1);
+  StateVector q = pose(0, 0, 0);
+  automaton.reset(0, q);
+  const Eigen::Vector3d wall(1, 0, 0.2);  // hard: x <= 0.2
+  const auto status = automaton.update_sets(Polytope::box(Vector2(2, 2), Vector2(3, 3)),
+                                            Polytope::from_halfplanes(std::span<const Eigen::Vector3d>(&wall, 1)), 0.0);
+  EXPECT_TRUE(status & StepStatus::kEmptySet);
+  for (int k = 0; k < 50; ++k) {
+    const StepResult r = automaton.step(k * 0.1, q);
+    EXPECT_TRUE(r.has(StepStatus::kEmptySet));
+    q = model.advance(q, r.u, 0.1);
+    ASSERT_LE(q[0], 0.2 + 1e-12);  // stays inside the hard set
+  }
+  EXPECT_GT(q[0], 0.19);  // and still followed its profile up to the wall
+}
+
+TEST(Automaton, RefusesBadArguments) {
+  const Unicycle model(0.5, 2.0);
+  const Behavior b = behavior_in(Polytope::box(Vector2(-1, -1), Vector2(1, 1)), {}, "box");
+  try {
+    BehaviorAutomaton(model, b, 0.0);
+    FAIL();
+  } catch (const BehaviorError& e) {
+    EXPECT_STREQ(e.what(), "behavior 'box': control period dt must be a finite number > 0 s (got 0)");
+  }
+  AutomatonOptions bad;
+  bad.stuck_time = -1;
+  EXPECT_THROW(BehaviorAutomaton(model, b, 0.1, bad), BehaviorError);
+  Behavior empty = b;
+  empty.hard_set = Polytope::box(Vector2(5, 5), Vector2(6, 6));
+  EXPECT_THROW(BehaviorAutomaton(model, empty, 0.1), BehaviorError);
+}
+
+}  // namespace
+}  // namespace viabot

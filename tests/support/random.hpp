@@ -1,0 +1,29 @@
+#pragma once
+// Seeded random numbers for property tests. Doubles are made from the raw
+// engine output, not std::uniform_real_distribution, whose results differ
+// between standard libraries: a failing case must reproduce anywhere.
+#include <cstdint>
+#include <random>
+
+#include "viabot/core/numeric.hpp"
+
+namespace viabot::testing {
+
+class Random {
+ public:
+  explicit Random(std::uint64_t seed) : engine_(seed) {}
+  /// Uniform in [0, 1), 53 random bits.
+  double unit() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }
+  double uniform(double lo, double hi) { return lo + (hi - lo) * unit(); }
+  /// Log-uniform in [lo, hi], lo > 0.
+  double log_uniform(double lo, double hi) { return lo * std::pow(hi / lo, unit()); }
+  int integer(int lo, int hi) { return lo + static_cast<int>(unit() * (hi - lo + 1)); }
+  bool coin(double p = 0.5) { return unit() < p; }
+  Vector2 point(double half) { return {uniform(-half, half), uniform(-half, half)}; }
+  std::uint64_t raw() { return engine_(); }
+
+ private:
+  std::mt19937_64 engine_;
+};
+
+}  // namespace viabot::testing
