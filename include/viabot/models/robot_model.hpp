@@ -101,6 +101,16 @@ class RobotModel {
                                         const Vector2& target_velocity,
                                         StabilizerMemory& memory) const = 0;
 
+  /// The same law, knowing that the command is held for the control period
+  /// dt > 0: a model may then limit its command so that one held step does
+  /// not overshoot (the heading or the target). min_reachable_radius(dt) is
+  /// guaranteed for this form. The default ignores dt.
+  virtual InputVector stabilizing_input(const StateVector& q, const Vector2& target,
+                                        const Vector2& target_velocity, double /*dt*/,
+                                        StabilizerMemory& memory) const {
+    return stabilizing_input(q, target, target_velocity, memory);
+  }
+
   /// The smallest Chebyshev radius of a set the stabilizer is guaranteed to
   /// enter in finite time at control period dt. Behaviors refuse thinner
   /// viable sets.

@@ -1,0 +1,427 @@
+#include "viabot/models/arc_model.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "viabot/core/error.hpp"
+
+namespace viabot {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+Polytope make_input_set(const std::array<Vector2, 4>& verts, int n) {
+  // Half-planes of the counter-clockwise polygon: outward normal (e_y, −e_x).
+  Polytope::Matrix A(n, 2);
+  Vector b(n);
+  for (int i = 0; i < n; ++i) {
+    const Vector2& a = verts[i];
+    const Vector2& c = verts[(i + 1) % n];
+    const Vector2 nrm(c.y() - a.y(), a.x() - c.x());
+    A(i, 0) = nrm.x();
+    A(i, 1) = nrm.y();
+    b[i] = nrm.dot(a);
+  }
+  return Polytope::from_halfspaces(A, b);
+}
+
+// Nearest point of the segment [a, c] to p; exact clamping for axis-parallel edges.
+Vector2 nearest_on_segment(const Vector2& a, const Vector2& c, const Vector2& p) {
+  if (a.x() == c.x()) {
+    return {a.x(), std::clamp(p.y(), std::min(a.y(), c.y()), std::max(a.y(), c.y()))};
+  }
+  if (a.y() == c.y()) {
+    return {std::clamp(p.x(), std::min(a.x(), c.x()), std::max(a.x(), c.x())), a.y()};
+  }
+  const Vector2 e = c - a;
+  const double t = std::clamp((p - a).dot(e) / e.squaredNorm(), 0.0, 1.0);
+  if (t == 0.0) return a;
+  if (t == 1.0) return c;
+  return a + t * e;
+}
+
+struct Candidate {
+  double omega = 0.0;
+  double v = 0.0;
+  double h = kInf;
+};
+
+// Deterministic total order: smaller cost, then nearer ω*, then smaller ω.
+bool better(const Candidate& a, const Candidate& b, double wstar) {
+  if (a.h != b.h) return a.h < b.h;
+  const double da = std::abs(a.omega - wstar);
+  const double db = std::abs(b.omega - wstar);
+  if (da != db) return da < db;
+  return a.omega < b.omega;
+}
+
+struct NearConstraint {
+  arc::FacetFrame frame;
+  double growth;
+};
+
+// Everything one search needs; evaluates h(ω).
+class Search {
+ public:
+  Search(double dt, double v_max, double turn_radius, double vstar, double wstar,
+         std::span<const NearConstraint> near, std::span<const PathConstraint> overflow,
+         double heading_cos, double heading_sin)
+      : dt_(dt), v_max_(v_max), r_(turn_radius), vstar_(vstar), wstar_(wstar), near_(near),
+        overflow_(overflow), hc_(heading_cos), hs_(heading_sin) {}
+
+  // Largest admissible speed at ω, V(ω).
+  double speed_limit(double omega) const {
+    const arc::ArcStep st = arc::make_step(omega, dt_);
+    double V = v_max_;
+    for (const NearConstraint& c : near_) V = limit(V, arc::unit_arc_support(st, c.frame), c.growth);
+    for (const PathConstraint& c : overflow_) {
+      if (c.allowed_growth >= v_max_ * dt_) continue;
+      const arc::FacetFrame f = arc::make_frame(hc_, hs_, c.normal);
+      V = limit(V, arc::unit_arc_support(st, f), std::max(0.0, c.allowed_growth));
+    }
+    return V;
+  }
+
+  Candidate eval(double omega) {
+    ++evaluations_;
+    Candidate c;
+    c.omega = omega;
+    const double V = speed_limit(omega);
+    const double lo = r_ * std::abs(omega);
+    if (lo > V) return c;  // infeasible for the car: h = ∞
+    c.v = std::min(std::clamp(vstar_, lo, v_max_), V);
+    const double dv = c.v - vstar_;
+    const double dw = omega - wstar_;
+    c.h = dv * dv + dw * dw;
+    return c;
+  }
+
+  // Brent's minimization on [a, b] starting from x (a ≤ x ≤ b), a known value.
+  Candidate refine(double a, double b, Candidate x, double tol) {
+    constexpr double kGolden = 0.3819660112501051;  // (3 − √5)/2
+    Candidate best = x;
+    Candidate w = x, v = x;
+    double d = 0.0, e = 0.0;
+    for (int iter = 0; iter < 100; ++iter) {
+      const double m = 0.5 * (a + b);
+      const double tol1 = tol + 1e-15 * std::abs(best.omega);
+      const double tol2 = 2.0 * tol1;
+      if (std::abs(best.omega - m) <= tol2 - 0.5 * (b - a)) break;
+      bool golden = true;
+      if (std::abs(e) > tol1 && std::isfinite(best.h) && std::isfinite(w.h) && std::isfinite(v.h)) {
+        const double xo = best.omega;
+        double r = (xo - w.omega) * (best.h - v.h);
+        double q = (xo - v.omega) * (best.h - w.h);
+        double p = (xo - v.omega) * q - (xo - w.omega) * r;
+        q = 2.0 * (q - r);
+        if (q > 0.0) p = -p;
+        q = std::abs(q);
+        const double etemp = e;
+        e = d;
+        if (std::abs(p) < std::abs(0.5 * q * etemp) && p > q * (a - xo) && p < q * (b - xo)) {
+          d = p / q;
+          const double u = xo + d;
+          if (u - a < tol2 || b - u < tol2) d = (m >= xo) ? tol1 : -tol1;
+          golden = false;
+        }
+      }
+      if (golden) {
+        e = (best.omega >= m) ? a - best.omega : b - best.omega;
+        d = kGolden * e;
+      }
+      const double u = (std::abs(d) >= tol1) ? best.omega + d : best.omega + (d > 0.0 ? tol1 : -tol1);
+      const Candidate cu = eval(u);
+      if (!better(best, cu, wstar_)) {
+        if (u >= best.omega) a = best.omega; else b = best.omega;
+        v = w;
+        w = best;
+        best = cu;
+      } else {
+        if (u < best.omega) a = u; else b = u;
+        if (!better(w, cu, wstar_) || w.omega == best.omega) {
+          v = w;
+          w = cu;
+        } else if (!better(v, cu, wstar_) || v.omega == best.omega || v.omega == w.omega) {
+          v = cu;
+        }
+      }
+    }
+    return best;
+  }
+
+  int evaluations() const { return evaluations_; }
+
+ private:
+  static double limit(double V, double m, double g) {
+    if (m > 0.0 && V * m > g) return g / m;
+    return V;
+  }
+
+  double dt_, v_max_, r_, vstar_, wstar_;
+  std::span<const NearConstraint> near_;
+  std::span<const PathConstraint> overflow_;
+  double hc_, hs_;
+  int evaluations_ = 0;
+};
+
+}  // namespace
+
+ArcModel::ArcModel(double v_max, double omega_bound, double turn_radius)
+    : v_max_(v_max), omega_bound_(omega_bound), turn_radius_(turn_radius), vertices_{}, num_vertices_(0),
+      input_set_(2) {
+  VIABOT_ASSERT(v_max_ > 0.0 && omega_bound_ > 0.0 && turn_radius_ >= 0.0, "validated by the model");
+  while (turn_radius_ * omega_bound_ > v_max_) omega_bound_ = std::nextafter(omega_bound_, 0.0);
+  if (turn_radius_ == 0.0) {
+    vertices_ = {Vector2(0.0, -omega_bound_), Vector2(v_max_, -omega_bound_),
+                 Vector2(v_max_, omega_bound_), Vector2(0.0, omega_bound_)};
+    num_vertices_ = 4;
+  } else {
+    // Only the triangle case is needed: W = v_max / r makes |ω| ≤ W redundant.
+    VIABOT_ASSERT(turn_radius_ * std::nextafter(omega_bound_, kInf) > v_max_ ||
+                      turn_radius_ * omega_bound_ == v_max_,
+                  "a turning-radius model has W = v_max / r");
+    vertices_ = {Vector2(0.0, 0.0), Vector2(v_max_, -omega_bound_), Vector2(v_max_, omega_bound_),
+                 Vector2(0.0, 0.0)};
+    num_vertices_ = 3;
+  }
+  input_set_ = make_input_set(vertices_, num_vertices_);
+}
+
+StateVector ArcModel::velocity(const StateVector& q, const InputVector& u) const {
+  StateVector f(3);
+  f << u[0] * std::cos(q[2]), u[0] * std::sin(q[2]), u[1];
+  return f;
+}
+
+InputVector ArcModel::stop_input(const StateVector& /*q*/) const {
+  InputVector u(2);
+  u << 0.0, 0.0;
+  return u;
+}
+
+StateVector ArcModel::advance(const StateVector& q, const InputVector& u, double dt) const {
+  const arc::ArcStep st = arc::make_step(u[1], dt);
+  const Vector2 d = arc::displacement(q[2], u[0], st);
+  StateVector out(3);
+  out << q[0] + d.x(), q[1] + d.y(), wrap_angle(q[2] + u[1] * dt);
+  return out;
+}
+
+bool ArcModel::contains_input(const InputVector& u) const {
+  const double v = u[0], w = u[1];
+  return std::abs(w) <= omega_bound_ && v <= v_max_ && v >= turn_radius_ * std::abs(w);
+}
+
+InputVector ArcModel::clamp_into_input_set(double v, double omega) const {
+  const double w = std::clamp(omega, -omega_bound_, omega_bound_);
+  InputVector u(2);
+  u << std::clamp(v, turn_radius_ * std::abs(w), v_max_), w;
+  return u;
+}
+
+Vector2 ArcModel::desired_velocity(const Vector2& rho, const Vector2& target_velocity, double dt) const {
+  const double dist = rho.norm();
+  if (dist == 0.0) return target_velocity;
+  double s = v_max_ * std::tanh(dist);
+  if (dt > 0.0) s = std::min(s, dist / dt);
+  return target_velocity + (s / dist) * rho;
+}
+
+Vector2 ArcModel::project_input(double v, double omega) const {
+  const Vector2 p(v, omega);
+  bool inside = true;
+  for (int i = 0; i < num_vertices_ && inside; ++i) {
+    const Vector2& a = vertices_[i];
+    const Vector2& c = vertices_[(i + 1) % num_vertices_];
+    const double cross = (c.x() - a.x()) * (p.y() - a.y()) - (c.y() - a.y()) * (p.x() - a.x());
+    inside = cross >= 0.0;
+  }
+  Vector2 best = p;
+  if (!inside) {
+    double best_d = kInf;
+    for (int i = 0; i < num_vertices_; ++i) {
+      const Vector2 x = nearest_on_segment(vertices_[i], vertices_[(i + 1) % num_vertices_], p);
+      const double d = (x - p).squaredNorm();
+      if (d < best_d) {
+        best_d = d;
+        best = x;
+      }
+    }
+  }
+  // A point computed on a slanted edge may sit an ulp outside; snap it in.
+  const InputVector u = clamp_into_input_set(best.x(), best.y());
+  return {u[0], u[1]};
+}
+
+InputVector ArcModel::project_velocity(const StateVector& q, const StateVector& p) const {
+  const double c = std::cos(q[2]), s = std::sin(q[2]);
+  const Vector2 x = project_input(p[0] * c + p[1] * s, p[2]);
+  InputVector u(2);
+  u << x.x(), x.y();
+  return u;
+}
+
+double ArcModel::path_support(const StateVector& q, const InputVector& u, double dt,
+                              const Vector2& normal) const {
+  const double v = u[0];
+  if (v == 0.0 || dt <= 0.0) return 0.0;
+  double c = std::cos(q[2]), s = std::sin(q[2]);
+  if (v < 0.0) {  // backwards: forward motion with the heading reversed
+    c = -c;
+    s = -s;
+  }
+  const arc::ArcStep st = arc::make_step(u[1], dt);
+  return std::abs(v) * arc::unit_arc_support(st, arc::make_frame(c, s, normal));
+}
+
+AdmissibleInput ArcModel::nearest_admissible_input(const StateVector& q, const StateVector& p,
+                                                   double dt,
+                                                   std::span<const PathConstraint> constraints) const {
+  return nearest_admissible_input(q, p, dt, constraints, nullptr);
+}
+
+AdmissibleInput ArcModel::nearest_admissible_input(const StateVector& q, const StateVector& p,
+                                                   double dt,
+                                                   std::span<const PathConstraint> constraints,
+                                                   AdmissibleSearchStats* stats) const {
+  VIABOT_ASSERT(dt >= 0.0 && std::isfinite(dt), "dt is a finite period >= 0");
+  const double hc = std::cos(q[2]), hs = std::sin(q[2]);
+  const double vstar = p[0] * hc + p[1] * hs;
+  const double perp = -p[0] * hs + p[1] * hc;
+  const double wstar = p[2];
+  const double perp2 = perp * perp;
+  auto result = [&](double v, double w, bool is_projection) {
+    AdmissibleInput r;
+    r.u = InputVector(2);
+    r.u << v, w;
+    const double dv = v - vstar, dw = w - wstar;
+    r.cost = dv * dv + dw * dw + perp2;
+    r.is_projection = is_projection;
+    return r;
+  };
+  AdmissibleSearchStats local;
+  AdmissibleSearchStats& st = stats ? *stats : local;
+  st = AdmissibleSearchStats{};
+
+  const Vector2 proj = project_input(vstar, wstar);
+  const double reach = v_max_ * dt;
+
+  // Constraints within reach, with their per-facet trigonometry done once.
+  std::array<NearConstraint, kMaxNearConstraints> near_buf;
+  int num_near = 0;
+  std::size_t overflow_from = constraints.size();
+  for (std::size_t i = 0; i < constraints.size(); ++i) {
+    const PathConstraint& c = constraints[i];
+    VIABOT_ASSERT(!std::isnan(c.allowed_growth), "allowed_growth is a number");
+    if (c.allowed_growth >= reach) continue;
+    if (num_near == kMaxNearConstraints) {
+      overflow_from = i;
+      break;
+    }
+    near_buf[num_near++] = {arc::make_frame(hc, hs, c.normal), std::max(0.0, c.allowed_growth)};
+  }
+  st.near_constraints = num_near;
+  const std::span<const NearConstraint> near(near_buf.data(), static_cast<std::size_t>(num_near));
+  const std::span<const PathConstraint> overflow = constraints.subspan(overflow_from);
+  for (const PathConstraint& c : overflow)
+    if (c.allowed_growth < reach) ++st.near_constraints;
+
+  Search search(dt, v_max_, turn_radius_, vstar, wstar, near, overflow, hc, hs);
+
+  // 1. Fast path: the projection itself.
+  if (st.near_constraints == 0 || proj.x() == 0.0) {
+    st.fast_path = true;
+    return result(proj.x(), proj.y(), true);
+  }
+  {
+    const arc::ArcStep step = arc::make_step(proj.y(), dt);
+    st.evaluations = 1;
+    bool ok = true;
+    for (const NearConstraint& c : near)
+      ok = ok && proj.x() * arc::unit_arc_support(step, c.frame) <= c.growth;
+    for (const PathConstraint& c : overflow) {
+      if (!ok || c.allowed_growth >= reach) continue;
+      ok = proj.x() * arc::unit_arc_support(step, arc::make_frame(hc, hs, c.normal)) <=
+           std::max(0.0, c.allowed_growth);
+    }
+    if (ok) {
+      st.fast_path = true;
+      return result(proj.x(), proj.y(), true);
+    }
+  }
+
+  // 2. Bracket, grid, refine.
+  const double W = omega_bound_;
+  const double wclamp = std::clamp(wstar, -W, W);
+  Candidate best = search.eval(wclamp);
+  auto consider = [&](const Candidate& c) {
+    if (better(c, best, wstar)) best = c;
+  };
+  consider(search.eval(proj.y()));
+  if (turn_radius_ > 0.0) consider(search.eval(0.0));
+  const double vlo = std::clamp(vstar, 0.0, v_max_) - vstar;
+  const double R = std::sqrt(std::max(0.0, best.h - vlo * vlo));
+  const double lo = std::max(-W, wstar - R);
+  const double hi = std::min(W, wstar + R);
+
+  // Nodes: uniform grid plus the special turn rates, sorted.
+  constexpr int kMaxNodes = kGridIntervals + 1 + 3 + 2 * kMaxNearConstraints;
+  std::array<double, kMaxNodes> nodes;
+  int num_nodes = 0;
+  if (hi > lo) {
+    for (int k = 0; k <= kGridIntervals; ++k)
+      nodes[num_nodes++] = k == kGridIntervals ? hi : lo + (hi - lo) * (static_cast<double>(k) / kGridIntervals);
+  } else {
+    nodes[num_nodes++] = lo;
+  }
+  auto add_node = [&](double w) {
+    if (w > lo && w < hi) nodes[num_nodes++] = w;
+  };
+  add_node(wclamp);
+  add_node(proj.y());
+  if (turn_radius_ > 0.0) add_node(0.0);
+  if (dt > 0.0) {
+    // Tangency turn rates: heading inward, the path returns to the facet's
+    // level at s = dt after turning 2δ − 2π (δ ∈ (π, 2π)).
+    constexpr double kTwoPi = 2.0 * std::numbers::pi;
+    for (const NearConstraint& c : near) {
+      if (c.frame.delta_pos > std::numbers::pi) add_node((2.0 * c.frame.delta_pos - kTwoPi) / dt);
+      if (c.frame.delta_neg > std::numbers::pi) add_node(-(2.0 * c.frame.delta_neg - kTwoPi) / dt);
+    }
+  }
+  std::sort(nodes.begin(), nodes.begin() + num_nodes);
+
+  std::array<Candidate, kMaxNodes> values;
+  int best_node = -1;
+  for (int k = 0; k < num_nodes; ++k) {
+    values[k] = search.eval(nodes[k]);
+    if (best_node < 0 || better(values[k], values[best_node], wstar)) best_node = k;
+  }
+  consider(values[best_node]);
+  {
+    const double a = nodes[std::max(0, best_node - 1)];
+    const double b = nodes[std::min(num_nodes - 1, best_node + 1)];
+    if (b > a) consider(search.refine(a, b, values[best_node], kOmegaTolerance * W));
+  }
+
+  // 3. Exact admissibility of the chosen input.
+  double v = best.v;
+  double w = best.omega;
+  const arc::ArcStep step = arc::make_step(w, dt);
+  auto lower_to = [&v](double m, double g) {
+    if (v * m <= g) return;
+    v = g / m;
+    while (v > 0.0 && v * m > g) v = std::nextafter(v, 0.0);
+  };
+  for (const NearConstraint& c : near) lower_to(arc::unit_arc_support(step, c.frame), c.growth);
+  for (const PathConstraint& c : overflow) {
+    if (c.allowed_growth >= reach) continue;
+    lower_to(arc::unit_arc_support(step, arc::make_frame(hc, hs, c.normal)), std::max(0.0, c.allowed_growth));
+  }
+  st.evaluations += search.evaluations();
+  if (v < turn_radius_ * std::abs(w)) return result(0.0, 0.0, false);
+  return result(v, w, false);
+}
+
+}  // namespace viabot
