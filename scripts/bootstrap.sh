@@ -1,0 +1,89 @@
+#!/usr/bin/env bash
+# Installs the Debian packages viabot needs to build, test and benchmark.
+#
+# Idempotent: it asks dpkg which packages are already installed and runs
+# apt-get only for the missing ones (after one `apt-get update`). Nothing is
+# downloaded from anywhere but Debian's archive. Works as root; otherwise
+# uses sudo when it is available.
+#
+# Usage: scripts/bootstrap.sh           install what is missing
+#        scripts/bootstrap.sh --check   only report what is missing (exit 1 if any)
+set -euo pipefail
+
+# The one list of build, test and tool dependencies. Add a package on its own
+# line; a layer that needs a new library adds it here and nowhere else.
+PACKAGES=(
+  build-essential
+  cmake
+  pkg-config
+  libeigen3-dev
+  libyaml-cpp-dev
+  libcli11-dev
+  libcairo2-dev
+  nlohmann-json3-dev
+  libgtest-dev
+  libgmock-dev
+  libbenchmark-dev
+  clang                 # sanitizer build and libFuzzer
+  libclang-rt-14-dev    # clang's sanitizer and fuzzer runtimes
+  valgrind              # scripts/callgrind_step.sh
+)
+
+check_only=0
+case "${1:-}" in
+  --check) check_only=1 ;;
+  "") ;;
+  *) echo "bootstrap.sh: unknown argument '$1' (allowed: --check)" >&2; exit 2 ;;
+esac
+
+is_installed() {
+  [[ "$(dpkg-query -W -f='${db:Status-Status}' "$1" 2>/dev/null || true)" == installed ]]
+}
+
+missing=()
+for pkg in "${PACKAGES[@]}"; do
+  is_installed "$pkg" || missing+=("$pkg")
+done
+
+if ((${#missing[@]} == 0)); then
+  echo "bootstrap: all ${#PACKAGES[@]} packages present"
+  exit 0
+fi
+if ((check_only)); then
+  echo "bootstrap: missing packages: ${missing[*]}"
+  exit 1
+fi
+
+if ((EUID == 0)); then
+  as_root=()
+elif command -v sudo >/dev/null 2>&1; then
+  as_root=(sudo)
+else
+  echo "bootstrap: missing packages (${missing[*]}) and not root, and sudo is not available;" \
+       "install them as root: apt-get install ${missing[*]}" >&2
+  exit 1
+fi
+
+echo "bootstrap: installing ${missing[*]}"
+log="$(mktemp -t viabot-bootstrap.XXXXXX)"
+trap 'rm -f "$log"' EXIT
+export DEBIAN_FRONTEND=noninteractive
+run_apt() {
+  if ! "${as_root[@]}" env DEBIAN_FRONTEND=noninteractive "$@" >"$log" 2>&1 </dev/null; then
+    echo "bootstrap: '$*' failed; its output:" >&2
+    tail -n 40 "$log" >&2
+    exit 1
+  fi
+}
+run_apt apt-get update -q
+run_apt apt-get install -y -q --no-install-recommends "${missing[@]}"
+
+still=()
+for pkg in "${missing[@]}"; do
+  is_installed "$pkg" || still+=("$pkg")
+done
+if ((${#still[@]})); then
+  echo "bootstrap: apt-get finished but these are still not installed: ${still[*]}" >&2
+  exit 1
+fi
+echo "bootstrap: installed ${#missing[@]} package(s)"

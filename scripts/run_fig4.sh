@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# The README's main job: the paper's first simulation (Fig. 4), one unicycle
+# with the elliptic profile in the regular 15-gon of radius 0.3 m. Installs
+# what is missing, builds the example program fig4_elliptic in Release and
+# runs it; it prints where the robot entered the set and that it never left.
+#
+# Usage: scripts/run_fig4.sh [arguments for fig4_elliptic]
+# Environment: VIABOT_BUILD_DIR (default build/), VIABOT_JOBS (default nproc).
+set -euo pipefail
+
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+build="${VIABOT_BUILD_DIR:-$root/build}"
+jobs="${VIABOT_JOBS:-$(nproc)}"
+
+"$root/scripts/bootstrap.sh" >/dev/null
+mkdir -p "$build"
+if ! cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release >"$build/configure.log" 2>&1; then
+  cat "$build/configure.log" >&2
+  echo "run_fig4.sh: configure failed" >&2
+  exit 1
+fi
+if ! cmake --build "$build" --target fig4_elliptic -j "$jobs" >"$build/build-fig4.log" 2>&1; then
+  grep -E -A3 'error|Error' "$build/build-fig4.log" >&2 || tail -n 40 "$build/build-fig4.log" >&2
+  echo "run_fig4.sh: building fig4_elliptic failed (full log: $build/build-fig4.log)" >&2
+  exit 1
+fi
+exec "$build/examples/fig4_elliptic" "$@"
