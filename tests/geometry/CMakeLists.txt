@@ -1,0 +1,4 @@
+viabot_add_test(geometry_polytope_test SOURCES polytope_test.cpp LAYERS geometry)
+viabot_add_test(geometry_projection_test SOURCES polytope_projection_test.cpp LAYERS geometry)
+viabot_add_test(geometry_queries_test SOURCES polytope_queries_test.cpp LAYERS geometry)
+viabot_add_test(geometry_linear_program_test SOURCES linear_program_test.cpp LAYERS geometry)

@@ -85,6 +85,23 @@ class Polytope {
   /// Euclidean distance from y to P (0 inside).
   double distance(const Eigen::Ref<const Vector>& y) const;
 
+  /// The allocation-free path of project() for dim() == 2 (the per-step
+  /// path): returns y itself when y ∈ P (max_violation(y) ≤ 0), otherwise the
+  /// dual active-set solution with at most two active facets. Same result as
+  /// project(). Throws GeometryError only if P is empty.
+  Vector2 project_2d(const Vector2& y) const;
+
+  /// The projection together with its KKT certificate:
+  ///   point − y + Σ_k multipliers[k]·a_{active[k]} = 0,  multipliers ≥ 0,
+  ///   a_{active[k]}·point = b_{active[k]} (to rounding), point ∈ P.
+  /// The active normals are linearly independent (at most dim() of them).
+  struct Projection {
+    Vector point;
+    std::vector<int> active;
+    std::vector<double> multipliers;
+  };
+  Projection project_with_multipliers(const Eigen::Ref<const Vector>& y) const;
+
   /// The tangent cone T(x, P) of Def. 4, for x ∈ P: { y : aᵢ·y ≤ 0 for every
   /// facet with bᵢ − aᵢ·x ≤ tol }. The whole space at interior points.
   Polytope tangent_cone(const Eigen::Ref<const Vector>& x, double tol) const;

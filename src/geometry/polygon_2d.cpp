@@ -1,0 +1,192 @@
+// Planar constructors (half-planes, regular polygons, convex hulls) and the
+// vertices of a planar polytope.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <numeric>
+
+#include "format.hpp"
+#include "viabot/core/error.hpp"
+#include "viabot/geometry/polytope.hpp"
+
+namespace viabot {
+namespace {
+
+std::string point_text(const Vector2& p) {
+  std::string s = "(";
+  s += detail::fmt(p.x());
+  s += ", ";
+  s += detail::fmt(p.y());
+  s += ")";
+  return s;
+}
+
+void check_coordinate(const char* who, const std::string& what, double v) {
+  if (!std::isfinite(v) || std::abs(v) > kMaxCoordinate)
+    throw GeometryError(std::string(who) + ": " + what + " = " + detail::fmt(v) +
+                        " must be finite with |value| <= kMaxCoordinate = " +
+                        detail::fmt(kMaxCoordinate));
+}
+
+double cross(const Vector2& o, const Vector2& a, const Vector2& b) {
+  return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
+}
+
+// Rows through consecutive counter-clockwise vertices: facet k joins v_k and
+// v_{k+1}, outward normal = edge direction turned clockwise.
+Polytope from_ccw_vertices(const std::vector<Vector2>& v) {
+  const int m = static_cast<int>(v.size());
+  Polytope::Matrix A(m, 2);
+  Vector b(m);
+  for (int k = 0; k < m; ++k) {
+    const Vector2& p = v[k];
+    const Vector2& q = v[(k + 1) % m];
+    const Vector2 normal(q.y() - p.y(), p.x() - q.x());
+    A(k, 0) = normal.x();
+    A(k, 1) = normal.y();
+    // The midpoint makes b symmetric in the two vertices.
+    b[k] = normal.dot(0.5 * (p + q));
+  }
+  return Polytope::from_halfspaces(A, b);
+}
+
+}  // namespace
+
+Polytope Polytope::from_halfplanes(std::span<const Eigen::Vector3d> rows) {
+  Matrix A(static_cast<int>(rows.size()), 2);
+  Vector b(static_cast<int>(rows.size()));
+  for (int i = 0; i < static_cast<int>(rows.size()); ++i) {
+    A(i, 0) = rows[i][0];
+    A(i, 1) = rows[i][1];
+    b[i] = rows[i][2];
+  }
+  return from_halfspaces(A, b);
+}
+
+Polytope Polytope::regular_polygon(int facets, double radius, const Vector2& center,
+                                   double rotation) {
+  constexpr const char* kWho = "Polytope::regular_polygon";
+  if (facets < 3)
+    throw GeometryError(std::string(kWho) + ": facets = " + std::to_string(facets) +
+                        "; a polygon needs at least 3 facets");
+  if (!std::isfinite(radius) || radius <= 0.0)
+    throw GeometryError(std::string(kWho) + ": radius = " + detail::fmt(radius) +
+                        " must be finite and > 0");
+  check_coordinate(kWho, "radius", radius);
+  check_coordinate(kWho, "center.x", center.x());
+  check_coordinate(kWho, "center.y", center.y());
+  if (!std::isfinite(rotation))
+    throw GeometryError(std::string(kWho) + ": rotation = " + detail::fmt(rotation) +
+                        " must be finite");
+  // Facet k joins vertex k (angle a_k) and vertex k+1: its outward normal
+  // points at the mid angle a_k + π/facets, at distance r·cos(π/facets).
+  const double half = std::numbers::pi / facets;
+  const double apothem = radius * std::cos(half);
+  Matrix A(facets, 2);
+  Vector b(facets);
+  for (int k = 0; k < facets; ++k) {
+    const double mid = 2.0 * std::numbers::pi * k / facets + rotation + half;
+    A(k, 0) = std::cos(mid);
+    A(k, 1) = std::sin(mid);
+    b[k] = A(k, 0) * center.x() + A(k, 1) * center.y() + apothem;
+  }
+  return from_halfspaces(A, b);
+}
+
+Polytope Polytope::convex_hull(std::span<const Vector2> points) {
+  constexpr const char* kWho = "Polytope::convex_hull";
+  for (int i = 0; i < static_cast<int>(points.size()); ++i) {
+    const std::string what = "point " + std::to_string(i) + " " + point_text(points[i]) + " coordinate";
+    check_coordinate(kWho, what, points[i].x());
+    check_coordinate(kWho, what, points[i].y());
+  }
+  if (points.size() < 3)
+    throw GeometryError(std::string(kWho) + ": got " + std::to_string(points.size()) +
+                        " points; needs at least 3 points that are not collinear");
+  // Andrew's monotone chain; points on an edge are dropped (cross <= 0 pops).
+  std::vector<Vector2> p(points.begin(), points.end());
+  std::sort(p.begin(), p.end(), [](const Vector2& a, const Vector2& b) {
+    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
+  });
+  p.erase(std::unique(p.begin(), p.end()), p.end());
+  std::vector<Vector2> hull(2 * p.size());
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {  // lower chain
+    while (k >= 2 && cross(hull[k - 2], hull[k - 1], p[i]) <= 0.0) --k;
+    hull[k++] = p[i];
+  }
+  for (std::size_t i = p.size() - 1, lower = k + 1; i-- > 0;) {  // upper chain
+    while (k >= lower && cross(hull[k - 2], hull[k - 1], p[i]) <= 0.0) --k;
+    hull[k++] = p[i];
+  }
+  hull.resize(k > 0 ? k - 1 : 0);  // the last point repeats the first
+  if (hull.size() < 3)
+    throw GeometryError(std::string(kWho) + ": the " + std::to_string(points.size()) +
+                        " points are collinear (or coincide); a hull needs 3 points not on one line");
+  return from_ccw_vertices(hull);
+}
+
+std::vector<Vector2> Polytope::vertices_2d() const {
+  if (dim() != 2)
+    throw GeometryError("Polytope::vertices_2d: the set has dimension " + std::to_string(dim()) +
+                        "; vertices are only computed for planar sets");
+  if (is_whole_space())
+    throw GeometryError("Polytope::vertices_2d: the set " + to_string() +
+                        " is unbounded; use vertices_2d(clip)");
+  const int m = num_facets();
+  const double tol = scaled_tolerance(scale_);
+  // Facets in counter-clockwise order of their normals' angles; the piece of
+  // each facet's line inside P starts at a vertex, so the start points in
+  // this order are the vertices in counter-clockwise order.
+  std::vector<double> angle(m);
+  for (int i = 0; i < m; ++i) angle[i] = std::atan2(A_(i, 1), A_(i, 0));
+  std::vector<int> order(m);
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](int i, int j) { return angle[i] < angle[j]; });
+
+  std::vector<Vector2> out;
+  for (int i : order) {
+    const Vector2 a(A_(i, 0), A_(i, 1));
+    const Vector2 d(-a.y(), a.x());  // along the line, P on the left
+    const Vector2 p0 = b_[i] * a;
+    double t_lo = -std::numeric_limits<double>::infinity();
+    double t_hi = std::numeric_limits<double>::infinity();
+    int j_lo = -1;
+    bool feasible = true;
+    for (int j = 0; j < m && feasible; ++j) {
+      if (j == i) continue;
+      const Vector2 aj(A_(j, 0), A_(j, 1));
+      const double ad = aj.dot(d);
+      const double room = b_[j] - aj.dot(p0);
+      if (std::abs(ad) <= kEps) {
+        feasible = room >= -tol;  // parallel: the whole line is in or out
+      } else if (ad > 0.0) {
+        t_hi = std::min(t_hi, room / ad);
+      } else if (room / ad > t_lo) {
+        t_lo = room / ad;
+        j_lo = j;
+      }
+    }
+    if (!feasible || t_lo > t_hi + tol) continue;
+    if (!std::isfinite(t_lo) || !std::isfinite(t_hi))
+      throw GeometryError("Polytope::vertices_2d: the set " + to_string() +
+                          " is unbounded; use vertices_2d(clip)");
+    // The vertex as the exact intersection of lines i and j_lo (Cramer), not
+    // p0 + t·d, which loses digits when p0 is far from the vertex.
+    const Vector2 aj(A_(j_lo, 0), A_(j_lo, 1));
+    const double det = a.x() * aj.y() - a.y() * aj.x();
+    Vector2 v((b_[i] * aj.y() - a.y() * b_[j_lo]) / det, (a.x() * b_[j_lo] - b_[i] * aj.x()) / det);
+    const double dedupe = 16.0 * tol;
+    if (out.empty() || (v - out.back()).lpNorm<Eigen::Infinity>() > dedupe) out.push_back(v);
+  }
+  while (out.size() > 1 && (out.back() - out.front()).lpNorm<Eigen::Infinity>() <= 16.0 * tol)
+    out.pop_back();
+  return out;
+}
+
+std::vector<Vector2> Polytope::vertices_2d(const Polytope& clip) const {
+  return intersect(clip).vertices_2d();
+}
+
+}  // namespace viabot

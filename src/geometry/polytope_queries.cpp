@@ -1,0 +1,138 @@
+// Polytope queries answered by linear programs (linear_program.hpp):
+// Chebyshev ball, emptiness, containment of a polytope, redundancy,
+// boundedness.
+#include <cmath>
+#include <limits>
+
+#include "viabot/core/error.hpp"
+#include "viabot/geometry/linear_program.hpp"
+#include "viabot/geometry/polytope.hpp"
+
+namespace viabot {
+namespace {
+
+// max r s.t. aᵢ·x + r ≤ bᵢ, r ≤ cap, over (x, r). Feasible at x = 0 with
+// r = min(cap, min bᵢ), so no phase 1 is needed.
+LpSolution chebyshev_lp(const Polytope::Matrix& A, const Vector& b, double cap) {
+  const int m = static_cast<int>(A.rows());
+  const int n = static_cast<int>(A.cols());
+  LpMatrix M = LpMatrix::Zero(m + 1, n + 1);
+  Vector rhs(m + 1);
+  M.topLeftCorner(m, n) = A;
+  M.col(n).setOnes();
+  rhs.head(m) = b;
+  rhs[m] = cap;
+  Vector c = Vector::Zero(n + 1);
+  c[n] = 1.0;
+  Vector x0 = Vector::Zero(n + 1);
+  x0[n] = std::min(cap, b.minCoeff());
+  return maximize_linear(M, rhs, c, x0);
+}
+
+}  // namespace
+
+Polytope::Ball Polytope::chebyshev_ball() const {
+  Ball ball;
+  if (is_whole_space()) {
+    ball.center = Vector::Zero(dim());
+    ball.radius = std::numeric_limits<double>::infinity();
+    return ball;
+  }
+  // A finite optimum is a convex combination Σλᵢbᵢ ≤ scale() (the dual), so
+  // reaching the cap 2·scale() means the radius is unbounded.
+  const double cap = 2.0 * scale_;
+  LpSolution sol = chebyshev_lp(A_, b_, cap);
+  VIABOT_ASSERT(sol.status == LpSolution::Status::kOptimal, "Chebyshev LP is bounded by its cap");
+  const int n = dim();
+  if (sol.x[n] >= cap * (1.0 - 1e-9)) {
+    // Unbounded radius: report a center with clearance one metre (it exists)
+    // rather than one 2·scale() deep inside.
+    sol = chebyshev_lp(A_, b_, 1.0);
+    ball.center = sol.x.head(n);
+    ball.radius = std::numeric_limits<double>::infinity();
+    return ball;
+  }
+  ball.center = sol.x.head(n);
+  ball.radius = sol.x[n];
+  return ball;
+}
+
+bool Polytope::is_empty() const {
+  if (is_whole_space()) return false;
+  return chebyshev_ball().radius < -scaled_tolerance(scale_);
+}
+
+bool Polytope::contains(const Polytope& other, double tol) const {
+  if (dim() != other.dim())
+    throw GeometryError("Polytope::contains: dimensions differ (" + std::to_string(dim()) + " and " +
+                        std::to_string(other.dim()) + "); both sets must have the same");
+  if (is_whole_space()) return true;
+  const Ball ball = other.chebyshev_ball();
+  if (ball.radius < -scaled_tolerance(other.scale_)) return true;  // other is empty
+  if (other.is_whole_space()) return false;
+  for (int i = 0; i < num_facets(); ++i) {
+    const Vector c = A_.row(i).transpose();
+    const LpSolution sol = maximize_linear(other.A_, other.b_, c, ball.center);
+    if (sol.status == LpSolution::Status::kUnbounded || sol.value > b_[i] + tol) return false;
+  }
+  return true;
+}
+
+Polytope Polytope::without_redundant() const {
+  if (num_facets() == 0) return *this;
+  const Ball ball = chebyshev_ball();
+  // An empty set keeps its rows: there is no set for them to be redundant to.
+  if (ball.radius < -scaled_tolerance(scale_)) return *this;
+  const double tol = scaled_tolerance(scale_);
+  const int m = num_facets();
+  std::vector<char> enabled(m, 1);
+  // Row i is redundant if the other rows still kept already imply it:
+  // max aᵢ·x over them is ≤ bᵢ (+tol). Removing rows one at a time against
+  // the remaining ones keeps the set unchanged (one of two duplicates goes).
+  for (int i = 0; i < m; ++i) {
+    enabled[i] = 0;
+    const Vector c = A_.row(i).transpose();
+    const LpSolution sol = maximize_linear(A_, b_, c, ball.center, enabled);
+    const bool redundant = sol.status == LpSolution::Status::kOptimal && sol.value <= b_[i] + tol;
+    if (!redundant) enabled[i] = 1;
+  }
+  int kept = 0;
+  for (char e : enabled) kept += e;
+  Matrix A(kept, dim());
+  Vector b(kept);
+  for (int i = 0, k = 0; i < m; ++i) {
+    if (!enabled[i]) continue;
+    A.row(k) = A_.row(i);
+    b[k++] = b_[i];
+  }
+  return Polytope(std::move(A), std::move(b));
+}
+
+bool Polytope::is_bounded() const {
+  // P is bounded iff its recession cone {d : A d ≤ 0} is {0}. Within the box
+  // |d_k| ≤ 1 a nonzero cone reaches ‖d‖∞ = 1, so each LP max ±d_k gives 0
+  // or 1.
+  const int n = dim();
+  const int m = num_facets();
+  if (m <= n) return false;  // fewer than n + 1 half-spaces cannot bound Rⁿ
+  LpMatrix M = LpMatrix::Zero(m + 2 * n, n);
+  Vector rhs = Vector::Zero(m + 2 * n);
+  M.topRows(m) = A_;
+  for (int k = 0; k < n; ++k) {
+    M(m + 2 * k, k) = 1.0;
+    M(m + 2 * k + 1, k) = -1.0;
+    rhs[m + 2 * k] = 1.0;
+    rhs[m + 2 * k + 1] = 1.0;
+  }
+  const Vector zero = Vector::Zero(n);
+  for (int k = 0; k < n; ++k) {
+    for (double sign : {1.0, -1.0}) {
+      Vector c = Vector::Zero(n);
+      c[k] = sign;
+      if (maximize_linear(M, rhs, c, zero).value > 0.5) return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace viabot

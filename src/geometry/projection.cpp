@@ -1,0 +1,210 @@
+// Exact Euclidean projection onto {x : A x ≤ b} by the dual active-set method
+// of Goldfarb and Idnani (1983) with Hessian H = I (the algorithm is stated in
+// polytope.hpp at project()).
+#include <cmath>
+#include <limits>
+
+#include "active_basis.hpp"
+#include "viabot/core/error.hpp"
+#include "viabot/geometry/polytope.hpp"
+
+namespace viabot {
+namespace {
+
+// ‖z‖ below this (rows are unit vectors) means n_p lies in the span of the
+// active normals: exactly dependent normals leave a residual of ~1e-16.
+constexpr double kDependent = 64.0 * kEps;
+// r_j above this counts as positive in the step-length test; below it is
+// rounding noise of an exact zero.
+constexpr double kPositiveR = 1e-13;
+
+template <int N>
+struct DualState {
+  using Vec = Eigen::Matrix<double, N, 1>;
+  using Idx = Eigen::Matrix<int, N, 1>;
+  explicit DualState(int n) : x(n), u(n), active(n) {}
+  Vec x;       // the current primal point
+  Vec u;       // multipliers of the active rows (first q entries)
+  Idx active;  // indices of the active rows, linearly independent
+  int q = 0;
+};
+
+// Solves min ½‖x − y‖² s.t. A x ≤ b. On return (true) the state satisfies, to
+// rounding: x − y + Σ u_c a_{active[c]} = 0, u ≥ 0, a_{active}·x = b_active,
+// max_i (aᵢ·x − bᵢ) ≤ accept. Returns false iff the constraints are
+// inconsistent by more than `accept` (the set is empty).
+//
+// tau: a row is added only if violated by more than tau (< accept), so that
+// rounding-level violations at a degenerate vertex cannot make it cycle.
+template <int N>
+bool solve_projection(const Polytope::Matrix& A, const Vector& b, const double* y, double tau,
+                      double accept, DualState<N>& s) {
+  using Vec = typename DualState<N>::Vec;
+  const int n = static_cast<int>(A.cols());
+  const int m = static_cast<int>(A.rows());
+  const double* a = A.data();
+  auto row = [&](int i) { return a + static_cast<std::ptrdiff_t>(i) * n; };
+  auto dot = [n](const double* r, const Vec& v) {
+    double acc = 0.0;
+    for (int k = 0; k < n; ++k) acc += r[k] * v[k];
+    return acc;
+  };
+  detail::ActiveBasis<N> basis(n);
+  auto refactor = [&] { basis.factorize(s.q, [&](int c) { return row(s.active[c]); }); };
+  Vec w(n), z(n), r(n);
+  for (int k = 0; k < n; ++k) s.x[k] = y[k];
+  s.q = 0;
+
+  // Snap x onto the affine set of the active rows: x += Q R⁻ᵀ(b_A − N_Aᵀx).
+  // The residual is evaluated at x, not at the (possibly far) y, so the
+  // active rows hold to the rounding of |x|.
+  auto snap = [&] {
+    for (int c = 0; c < s.q; ++c) w[c] = b[s.active[c]] - dot(row(s.active[c]), s.x);
+    basis.solve_rt(w);
+    basis.apply_q(w, z);
+    for (int k = 0; k < n; ++k) s.x[k] += z[k];
+  };
+
+  const int max_steps = 100 + 20 * (m + n);
+  int steps = 0;
+  for (;;) {
+    // The most violated inactive row (the lowest index on ties).
+    int p = -1;
+    double worst = tau;
+    for (int i = 0; i < m; ++i) {
+      const double v = dot(row(i), s.x) - b[i];
+      if (v <= worst) continue;
+      bool is_active = false;
+      for (int c = 0; c < s.q; ++c) is_active = is_active || s.active[c] == i;
+      if (!is_active) {
+        worst = v;
+        p = i;
+      }
+    }
+    if (p < 0) break;
+
+    double u_p = 0.0;  // multiplier of p while it is being added
+    for (;;) {
+      VIABOT_ASSERT(++steps < max_steps, "projection active-set method did not terminate");
+      // z: the primal step direction (n_p projected off the active normals);
+      // r: how the active multipliers must change as u_p grows.
+      basis.decompose(row(p), w, z);
+      for (int c = 0; c < s.q; ++c) r[c] = w[c];
+      basis.solve_r(r);
+      double znorm2 = 0.0;
+      for (int k = 0; k < n; ++k) znorm2 += z[k] * z[k];
+      const bool independent = std::sqrt(znorm2) > kDependent;
+
+      double t_dual = std::numeric_limits<double>::infinity();  // partial step
+      int drop = -1;
+      for (int c = 0; c < s.q; ++c) {
+        if (r[c] > kPositiveR) {
+          const double t = s.u[c] / r[c];
+          if (t < t_dual) {
+            t_dual = t;
+            drop = c;
+          }
+        }
+      }
+      const double viol = dot(row(p), s.x) - b[p];
+      const double t_full =
+          independent ? viol / dot(row(p), z) : std::numeric_limits<double>::infinity();
+
+      if (!independent && drop < 0) {
+        // n_p = N r with r ≤ 0: a nonpositive combination of the active
+        // normals, so the rows are inconsistent unless the gap is rounding.
+        if (viol <= accept) {
+          tau = std::max(tau, viol);
+          break;
+        }
+        return false;
+      }
+      if (t_full <= t_dual) {
+        for (int k = 0; k < n; ++k) s.x[k] -= t_full * z[k];
+        for (int c = 0; c < s.q; ++c) s.u[c] = std::max(0.0, s.u[c] - t_full * r[c]);
+        s.active[s.q] = p;
+        s.u[s.q] = u_p + t_full;
+        ++s.q;
+        refactor();
+        snap();
+        break;
+      }
+      if (independent)
+        for (int k = 0; k < n; ++k) s.x[k] -= t_dual * z[k];
+      for (int c = 0; c < s.q; ++c) s.u[c] = std::max(0.0, s.u[c] - t_dual * r[c]);
+      u_p += t_dual;
+      for (int c = drop; c + 1 < s.q; ++c) {
+        s.active[c] = s.active[c + 1];
+        s.u[c] = s.u[c + 1];
+      }
+      --s.q;
+      refactor();
+    }
+  }
+
+  // Multipliers of the final point, recomputed from y − x = N u.
+  for (int k = 0; k < n; ++k) r[k] = y[k] - s.x[k];
+  basis.decompose(r.data(), w, z);
+  basis.solve_r(w);
+  for (int c = 0; c < s.q; ++c) s.u[c] = std::max(0.0, w[c]);
+  return true;
+}
+
+[[noreturn]] void throw_empty(const Polytope& P) {
+  throw GeometryError("Polytope::project: the set " + P.to_string() +
+                      " is empty; there is no point to project onto");
+}
+
+void check_point(const Polytope& P, Eigen::Index size, const char* who) {
+  if (size != P.dim())
+    throw GeometryError(std::string(who) + ": point has dimension " + std::to_string(size) +
+                        ", the set has dimension " + std::to_string(P.dim()));
+}
+
+}  // namespace
+
+Vector2 Polytope::project_2d(const Vector2& y) const {
+  VIABOT_ASSERT(dim() == 2, "project_2d on a set that is not planar");
+  if (max_violation(y) <= 0.0) return y;
+  DualState<2> s(2);
+  const double tol = scaled_tolerance(scale_);
+  if (!solve_projection<2>(A_, b_, y.data(), 0.25 * tol, tol, s)) throw_empty(*this);
+  return s.x;
+}
+
+Vector Polytope::project(const Eigen::Ref<const Vector>& y) const {
+  check_point(*this, y.size(), "Polytope::project");
+  if (dim() == 2) return project_2d(Vector2(y[0], y[1]));
+  if (max_violation(y) <= 0.0) return y;
+  DualState<Eigen::Dynamic> s(dim());
+  const double tol = scaled_tolerance(scale_);
+  const Vector yc = y;
+  if (!solve_projection<Eigen::Dynamic>(A_, b_, yc.data(), 0.25 * tol, tol, s)) throw_empty(*this);
+  return s.x;
+}
+
+Polytope::Projection Polytope::project_with_multipliers(const Eigen::Ref<const Vector>& y) const {
+  check_point(*this, y.size(), "Polytope::project_with_multipliers");
+  DualState<Eigen::Dynamic> s(dim());
+  const double tol = scaled_tolerance(scale_);
+  const Vector yc = y;
+  if (!solve_projection<Eigen::Dynamic>(A_, b_, yc.data(), 0.25 * tol, tol, s)) throw_empty(*this);
+  Projection out;
+  out.point = s.x;
+  for (int c = 0; c < s.q; ++c) {
+    out.active.push_back(s.active[c]);
+    out.multipliers.push_back(s.u[c]);
+  }
+  return out;
+}
+
+double Polytope::distance(const Eigen::Ref<const Vector>& y) const {
+  check_point(*this, y.size(), "Polytope::distance");
+  if (dim() == 2) {
+    const Vector2 p(y[0], y[1]);
+    return (project_2d(p) - p).norm();
+  }
+  return (project(y) - y).norm();
+}
+
+}  // namespace viabot

@@ -1,0 +1,121 @@
+#pragma once
+// Seeded random inputs and an independent brute-force projection for the
+// geometry property tests. Random doubles come from the engine's raw output
+// (53 high bits), never from std::*_distribution, so cases are the same on
+// every standard library.
+#include <Eigen/Dense>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <numbers>
+#include <optional>
+#include <random>
+#include <vector>
+
+#include "viabot/geometry/polytope.hpp"
+
+namespace viabot::test {
+
+using Rng = std::mt19937_64;
+
+/// Uniform in [0, 1).
+inline double uniform01(Rng& g) { return static_cast<double>(g() >> 11) * 0x1.0p-53; }
+inline double uniform(Rng& g, double lo, double hi) { return lo + (hi - lo) * uniform01(g); }
+inline int uniform_int(Rng& g, int lo, int hi) {  // [lo, hi]
+  return lo + static_cast<int>(g() % static_cast<std::uint64_t>(hi - lo + 1));
+}
+/// A uniformly distributed unit vector in Rⁿ (normalized Gaussian by Box–Muller).
+inline Vector unit_vector(Rng& g, int n) {
+  Vector v(n);
+  do {
+    for (int k = 0; k < n; ++k) {
+      const double u1 = 1.0 - uniform01(g), u2 = uniform01(g);
+      v[k] = std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
+    }
+  } while (v.norm() < 1e-3);
+  return v / v.norm();
+}
+inline Vector random_point(Rng& g, const Vector& center, double radius) {
+  Vector p = center;
+  for (int k = 0; k < center.size(); ++k) p[k] += uniform(g, -radius, radius);
+  return p;
+}
+
+/// Convex hull of 3..12 random points in a square of half-width r about c.
+inline Polytope random_hull(Rng& g, const Vector2& c, double r) {
+  for (;;) {
+    std::vector<Vector2> pts(uniform_int(g, 3, 12));
+    for (auto& p : pts) p = c + Vector2(uniform(g, -r, r), uniform(g, -r, r));
+    try {
+      return Polytope::convex_hull(pts);
+    } catch (const GeometryError&) {
+      // collinear draw (practically never): draw again
+    }
+  }
+}
+
+/// m random half-spaces aᵢ·(x − c) ≤ sᵢ with sᵢ ∈ [0.1 r, r]: non-empty
+/// (contains c), bounded when the normals surround c (not always).
+inline Polytope random_halfspaces(Rng& g, const Vector& c, double r, int m) {
+  const int n = static_cast<int>(c.size());
+  Polytope::Matrix A(m, n);
+  Vector b(m);
+  for (int i = 0; i < m; ++i) {
+    const Vector a = unit_vector(g, n);
+    A.row(i) = a.transpose();
+    b[i] = a.dot(c) + uniform(g, 0.1 * r, r);
+  }
+  return Polytope::from_halfspaces(A, b);
+}
+
+inline Polytope random_regular(Rng& g, const Vector2& c, double r) {
+  return Polytope::regular_polygon(uniform_int(g, 3, 16), uniform(g, 0.2 * r, r), c,
+                                   uniform(g, -4.0, 4.0));
+}
+
+/// Independent reference projection: every subset S of at most n rows, the
+/// equality-constrained projection x = y − N_S λ with N_Sᵀx = b_S solved by
+/// a dense LDLᵀ of N_SᵀN_S; keep x feasible within `tol` with λ ≥ −tol, return
+/// the nearest. Exponential, for small m only.
+inline std::optional<Vector> brute_force_projection(const Polytope& P, const Vector& y, double tol) {
+  const int n = P.dim(), m = P.num_facets();
+  std::optional<Vector> best;
+  double best_d = std::numeric_limits<double>::infinity();
+  auto consider = [&](const Vector& x) {
+    if (P.max_violation(x) > tol) return;
+    const double d = (x - y).norm();
+    if (d < best_d) {
+      best_d = d;
+      best = x;
+    }
+  };
+  consider(y);
+  std::vector<int> subset;
+  auto recurse = [&](auto&& self, int start) -> void {
+    if (!subset.empty()) {
+      const int q = static_cast<int>(subset.size());
+      Eigen::MatrixXd N(n, q);
+      Eigen::VectorXd bs(q);
+      for (int k = 0; k < q; ++k) {
+        N.col(k) = P.A().row(subset[k]).transpose();
+        bs[k] = P.b()[subset[k]];
+      }
+      const Eigen::MatrixXd G = N.transpose() * N;
+      Eigen::FullPivLU<Eigen::MatrixXd> lu(G);
+      if (lu.rank() == q) {
+        const Eigen::VectorXd lambda = lu.solve(N.transpose() * y - bs);
+        if (lambda.minCoeff() >= -tol) consider(y - N * lambda);
+      }
+    }
+    if (static_cast<int>(subset.size()) == n) return;
+    for (int i = start; i < m; ++i) {
+      subset.push_back(i);
+      self(self, i + 1);
+      subset.pop_back();
+    }
+  };
+  recurse(recurse, 0);
+  return best;
+}
+
+}  // namespace viabot::test
