@@ -65,6 +65,23 @@ foreach(_layer IN LISTS _viabot_layers)
   endforeach()
 endforeach()
 
+# viabot_flags is exported because its -ffp-contract=off (and, in a
+# sanitizer build, -fsanitize) must reach users' code that inlines viabot's
+# headers. The warning options are viabot's own policy: users do not inherit
+# them.
+get_target_property(_flags viabot_flags INTERFACE_COMPILE_OPTIONS)
+if(_flags)
+  set(_kept "")
+  foreach(_flag IN LISTS _flags)
+    if(_flag MATCHES "^-W")
+      list(APPEND _kept "$<BUILD_INTERFACE:${_flag}>")
+    else()
+      list(APPEND _kept "${_flag}")
+    endif()
+  endforeach()
+  set_target_properties(viabot_flags PROPERTIES INTERFACE_COMPILE_OPTIONS "${_kept}")
+endif()
+
 # The config file's find_dependency() block, one call per declared package.
 get_property(_viabot_deps GLOBAL PROPERTY VIABOT_PUBLIC_DEPENDENCIES)
 get_property(_viabot_pc_requires GLOBAL PROPERTY VIABOT_PKGCONFIG_REQUIRES)

@@ -46,9 +46,10 @@ trap 'rm -rf "$work"' EXIT
 total_ir() {
   local name="$1" iterations="$2" out="$work/callgrind.out"
   rm -f "$out"
-  # Anchored and escaped, so that BM_X/15 does not also run BM_X/150.
+  # Anchored and escaped, so that BM_X/15 does not also run BM_X/150; a
+  # fixed iteration count appends "/iterations:N" to the name.
   local regex
-  regex="^$(printf '%s' "$name" | sed 's/[][\.*^$(){}?+|]/\\&/g')\$"
+  regex="^$(printf '%s' "$name" | sed 's/[][\.*^$(){}?+|]/\\&/g')(/iterations:[0-9]+)?\$"
   VIABOT_BENCH_ITERATIONS="$iterations" valgrind --tool=callgrind --callgrind-out-file="$out" \
     "$bench" --benchmark_filter="$regex" >"$work/run.log" 2>&1 || {
     cat "$work/run.log" >&2
