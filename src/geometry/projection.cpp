@@ -31,14 +31,17 @@ struct DualState {
 
 // Solves min ½‖x − y‖² s.t. A x ≤ b. On return (true) the state satisfies, to
 // rounding: x − y + Σ u_c a_{active[c]} = 0, u ≥ 0, a_{active}·x = b_active,
-// max_i (aᵢ·x − bᵢ) ≤ accept. Returns false iff the constraints are
-// inconsistent by more than `accept` (the set is empty).
+// max_i (aᵢ·x − bᵢ) ≤ accept = scaled_tolerance(max(scale, ‖x‖∞)). Returns
+// false iff the constraints are inconsistent by more than `accept` (the set
+// is empty).
 //
-// tau: a row is added only if violated by more than tau (< accept), so that
+// A row is added only if violated by more than tau = accept/4, so that
 // rounding-level violations at a degenerate vertex cannot make it cycle.
+// Both scale with ‖x‖∞ too: aᵢ·x carries rounding of order ε‖x‖ even when
+// every bᵢ is small (an unbounded set far from the origin).
 template <int N>
-bool solve_projection(const Polytope::Matrix& A, const Vector& b, const double* y, double tau,
-                      double accept, DualState<N>& s) {
+bool solve_projection(const Polytope::Matrix& A, const Vector& b, const double* y, double scale,
+                      DualState<N>& s) {
   using Vec = typename DualState<N>::Vec;
   const int n = static_cast<int>(A.cols());
   const int m = static_cast<int>(A.rows());
@@ -67,7 +70,12 @@ bool solve_projection(const Polytope::Matrix& A, const Vector& b, const double* 
 
   const int max_steps = 100 + 20 * (m + n);
   int steps = 0;
+  double floor = 0.0;  // raised past rounding-level dependent rows (below)
   for (;;) {
+    double xmag = scale;
+    for (int k = 0; k < n; ++k) xmag = std::max(xmag, std::abs(s.x[k]));
+    const double accept = scaled_tolerance(xmag);
+    const double tau = std::max(0.25 * accept, floor);
     // The most violated inactive row (the lowest index on ties).
     int p = -1;
     double worst = tau;
@@ -114,7 +122,7 @@ bool solve_projection(const Polytope::Matrix& A, const Vector& b, const double* 
         // n_p = N r with r ≤ 0: a nonpositive combination of the active
         // normals, so the rows are inconsistent unless the gap is rounding.
         if (viol <= accept) {
-          tau = std::max(tau, viol);
+          floor = std::max(floor, viol);
           break;
         }
         return false;
@@ -167,8 +175,7 @@ Vector2 Polytope::project_2d(const Vector2& y) const {
   VIABOT_ASSERT(dim() == 2, "project_2d on a set that is not planar");
   if (max_violation(y) <= 0.0) return y;
   DualState<2> s(2);
-  const double tol = scaled_tolerance(scale_);
-  if (!solve_projection<2>(A_, b_, y.data(), 0.25 * tol, tol, s)) throw_empty(*this);
+  if (!solve_projection<2>(A_, b_, y.data(), scale_, s)) throw_empty(*this);
   return s.x;
 }
 
@@ -177,18 +184,16 @@ Vector Polytope::project(const Eigen::Ref<const Vector>& y) const {
   if (dim() == 2) return project_2d(Vector2(y[0], y[1]));
   if (max_violation(y) <= 0.0) return y;
   DualState<Eigen::Dynamic> s(dim());
-  const double tol = scaled_tolerance(scale_);
   const Vector yc = y;
-  if (!solve_projection<Eigen::Dynamic>(A_, b_, yc.data(), 0.25 * tol, tol, s)) throw_empty(*this);
+  if (!solve_projection<Eigen::Dynamic>(A_, b_, yc.data(), scale_, s)) throw_empty(*this);
   return s.x;
 }
 
 Polytope::Projection Polytope::project_with_multipliers(const Eigen::Ref<const Vector>& y) const {
   check_point(*this, y.size(), "Polytope::project_with_multipliers");
   DualState<Eigen::Dynamic> s(dim());
-  const double tol = scaled_tolerance(scale_);
   const Vector yc = y;
-  if (!solve_projection<Eigen::Dynamic>(A_, b_, yc.data(), 0.25 * tol, tol, s)) throw_empty(*this);
+  if (!solve_projection<Eigen::Dynamic>(A_, b_, yc.data(), scale_, s)) throw_empty(*this);
   Projection out;
   out.point = s.x;
   for (int c = 0; c < s.q; ++c) {

@@ -1,2 +1,283 @@
+// Polytope::project / project_2d / project_with_multipliers / distance:
+// closed forms, seeded property tests against the KKT conditions and an
+// independent brute-force active-set enumeration, and degenerate cases.
 #include <gtest/gtest.h>
-TEST(Placeholder, Builds) {}
+
+#include <cmath>
+#include <functional>
+#include <string>
+
+#include "random_sets.hpp"
+#include "viabot/core/error.hpp"
+#include "viabot/geometry/polytope.hpp"
+
+namespace viabot {
+namespace {
+
+using test::Rng;
+using test::uniform;
+
+// The documented feasibility of π(y): violation ≤ scaled_tolerance(max(scale, ‖π(y)‖∞)).
+double tol_of(const Polytope& P, const Vector& x) {
+  return scaled_tolerance(std::max(P.scale(), x.lpNorm<Eigen::Infinity>()));
+}
+
+// KKT conditions of min ½‖x − y‖² s.t. Ax ≤ b at the returned certificate,
+// scaled by the size of the numbers involved.
+void expect_kkt(const Polytope& P, const Vector& y, const Polytope::Projection& pr) {
+  const double s = std::max({1.0, P.scale(), y.lpNorm<Eigen::Infinity>()});
+  Vector station = pr.point - y;
+  ASSERT_EQ(pr.active.size(), pr.multipliers.size());
+  ASSERT_LE(static_cast<int>(pr.active.size()), P.dim());
+  for (std::size_t k = 0; k < pr.active.size(); ++k) {
+    const int i = pr.active[k];
+    const double lambda = pr.multipliers[k];
+    EXPECT_GE(lambda, 0.0);
+    station += lambda * P.A().row(i).transpose();
+    const double slack = P.b()[i] - P.A().row(i).dot(pr.point);
+    EXPECT_LE(std::abs(lambda * slack), 1e-12 * s * std::max(1.0, lambda)) << "complementarity " << i;
+  }
+  EXPECT_LE(station.lpNorm<Eigen::Infinity>(), 1e-12 * s) << "stationarity";
+  EXPECT_LE(P.max_violation(pr.point), tol_of(P, pr.point)) << "primal feasibility";
+}
+
+// Every property of one projection; `ref` compares with the brute force.
+void check_projection(const Polytope& P, const Vector& y, const Vector& y2, bool ref) {
+  const Vector x = P.project(y);
+  const double tol = tol_of(P, x);
+  ASSERT_EQ(x.size(), P.dim());
+  EXPECT_LE(P.max_violation(x), tol) << "in the set";
+  const Vector xx = P.project(x);
+  EXPECT_LE((xx - x).lpNorm<Eigen::Infinity>(), tol) << "idempotent";
+  const Vector x2 = P.project(y2);
+  EXPECT_LE((x - x2).norm(), (y - y2).norm() + tol) << "non-expansive";
+  const Polytope::Projection pr = P.project_with_multipliers(y);
+  expect_kkt(P, y, pr);
+  EXPECT_LE((pr.point - x).lpNorm<Eigen::Infinity>(), 1e-12 * std::max(1.0, P.scale()));
+  EXPECT_NEAR(P.distance(y), (x - y).norm(), 1e-12 * std::max(1.0, P.scale()));
+  if (P.dim() == 2) {
+    const Vector2 x2d = P.project_2d(Vector2(y[0], y[1]));
+    EXPECT_EQ(x2d[0], x[0]);
+    EXPECT_EQ(x2d[1], x[1]);
+  }
+  if (ref) {
+    const auto bf = test::brute_force_projection(P, y, 1e-10 * std::max(1.0, P.scale()));
+    ASSERT_TRUE(bf.has_value());
+    EXPECT_LE((*bf - x).norm(), 1e-9 * std::max(1.0, P.scale())) << "brute force " << bf->transpose();
+  }
+}
+
+struct Family {
+  const char* name;
+  std::function<Polytope(Rng&, const Vector2&)> make;
+};
+
+const std::vector<Family>& planar_families() {
+  static const std::vector<Family> f = {
+      {"hull", [](Rng& g, const Vector2& c) { return test::random_hull(g, c, 1.0); }},
+      {"halfplanes",
+       [](Rng& g, const Vector2& c) {
+         return test::random_halfspaces(g, c, 1.0, test::uniform_int(g, 1, 12));
+       }},
+      {"regular", [](Rng& g, const Vector2& c) { return test::random_regular(g, c, 1.0); }},
+  };
+  return f;
+}
+
+TEST(Projection, BoxIsComponentwiseClamp) {
+  Rng g(20240601);
+  for (int n : {2, 3, 5}) {
+    for (int c = 0; c < 4000; ++c) {
+      SCOPED_TRACE("seed 20240601, dim " + std::to_string(n) + ", case " + std::to_string(c));
+      Vector lo(n), hi(n), y(n);
+      for (int k = 0; k < n; ++k) {
+        lo[k] = uniform(g, -2, 2);
+        hi[k] = (c % 7 == 0 && k == 0) ? lo[k] : lo[k] + uniform(g, 0, 3);  // some degenerate
+        y[k] = uniform(g, -6, 6);
+      }
+      const Polytope B = Polytope::box(lo, hi);
+      const Vector x = B.project(y);
+      const Vector clamp = y.cwiseMax(lo).cwiseMin(hi);
+      EXPECT_LE((x - clamp).lpNorm<Eigen::Infinity>(), 4 * kEps * 8) << y.transpose();
+      expect_kkt(B, y, B.project_with_multipliers(y));
+    }
+  }
+}
+
+TEST(Projection, PlanarPropertiesAgainstBruteForce) {
+  constexpr std::uint64_t kSeed = 7;
+  Rng g(kSeed);
+  int cases = 0;
+  for (const Family& fam : planar_families()) {
+    for (const Vector2& center : {Vector2(0, 0), Vector2(1e4, -1e4)}) {
+      for (int c = 0; c < 4000; ++c, ++cases) {
+        SCOPED_TRACE(std::string("seed 7, family ") + fam.name + ", center " +
+                     std::to_string(center.x()) + ", case " + std::to_string(c));
+        const Polytope P = fam.make(g, center);
+        SCOPED_TRACE(P.to_string());
+        const Vector y = test::random_point(g, Vector(center), 3.0);
+        const Vector y2 = test::random_point(g, Vector(center), 3.0);
+        check_projection(P, y, y2, true);
+      }
+    }
+  }
+  EXPECT_EQ(cases, 24000);
+}
+
+TEST(Projection, ThreeDimensionalPropertiesAgainstBruteForce) {
+  Rng g(11);
+  for (const Vector& center : {Vector(Vector::Zero(3)), Vector(Vector::Constant(3, 1e4))}) {
+    for (int c = 0; c < 6000; ++c) {
+      SCOPED_TRACE("seed 11, center " + std::to_string(center[0]) + ", case " + std::to_string(c));
+      const Polytope P = test::random_halfspaces(g, center, 1.0, test::uniform_int(g, 1, 10));
+      const Vector y = test::random_point(g, center, 3.0);
+      const Vector y2 = test::random_point(g, center, 3.0);
+      check_projection(P, y, y2, true);
+    }
+  }
+}
+
+TEST(Projection, FiveDimensionalProperties) {
+  Rng g(13);
+  for (int c = 0; c < 6000; ++c) {
+    SCOPED_TRACE("seed 13, case " + std::to_string(c));
+    const Vector center = test::random_point(g, Vector::Zero(5), 10.0);
+    const Polytope P = test::random_halfspaces(g, center, 1.0, test::uniform_int(g, 1, 20));
+    const Vector y = test::random_point(g, center, 3.0);
+    const Vector y2 = test::random_point(g, center, 3.0);
+    check_projection(P, y, y2, c % 10 == 0);  // brute force on every tenth (C(20, ≤5) subsets)
+  }
+}
+
+TEST(Projection, LargePolygons) {
+  Rng g(17);
+  for (int c = 0; c < 200; ++c) {
+    SCOPED_TRACE("seed 17, case " + std::to_string(c));
+    const Vector2 center = c % 2 ? Vector2(1e4, 1e4) : Vector2(0, 0);
+    const Polytope P = Polytope::regular_polygon(256, uniform(g, 0.5, 2.0), center, uniform(g, 0, 1));
+    const Vector y = test::random_point(g, Vector(center), 4.0);
+    check_projection(P, y, test::random_point(g, Vector(center), 4.0), c % 20 == 0);
+  }
+}
+
+TEST(Projection, PointExactlyOnAVertexAndInside) {
+  const Polytope P = Polytope::regular_polygon(6, 1.0);
+  const Vector2 v(1.0, 0.0);  // vertex 0
+  EXPECT_LE((P.project(v) - v).norm(), 1e-15);
+  EXPECT_EQ(P.project_2d(Vector2(0.1, 0.2)), Vector2(0.1, 0.2));  // inside: y itself
+  // Points in the normal cone of the vertex project onto it.
+  for (double t : {0.01, 1.0, 100.0}) {
+    const Vector2 y = v + t * Vector2(1.0, 0.1);
+    EXPECT_LE((P.project_2d(y) - v).norm(), 1e-14 * (1 + t)) << t;
+  }
+}
+
+TEST(Projection, ManyFacetsThroughOneVertex) {
+  // The unit square's corner (1, 1) also lies on 6 more lines: a degenerate
+  // vertex with 8 facets through it.
+  std::vector<Eigen::Vector3d> r = {{1, 0, 1}, {-1, 0, 0}, {0, 1, 1}, {0, -1, 0}};
+  for (double s : {0.2, 0.5, 1.0, 2.0, 5.0, 3.0}) r.push_back({1.0, s, 1.0 + s});
+  const Polytope P = Polytope::from_halfplanes(r);
+  for (const Vector2& y : {Vector2(2, 2), Vector2(1.5, 3), Vector2(3, 1.2), Vector2(1 + 1e-12, 1)}) {
+    const Vector x = P.project(y);
+    EXPECT_LE(P.max_violation(x), tol_of(P, x));
+    expect_kkt(P, y, P.project_with_multipliers(y));
+    const auto bf = test::brute_force_projection(P, y, 1e-14);
+    ASSERT_TRUE(bf);
+    EXPECT_LE((*bf - x).norm(), 1e-12) << y.transpose();
+  }
+}
+
+TEST(Projection, ParallelFacetsStrip) {
+  const Polytope S = Polytope::from_halfplanes(
+      std::vector<Eigen::Vector3d>{{0, 1, 1}, {0, -1, 1}, {0, 2, 2}});  // duplicate facet too
+  EXPECT_EQ(S.project(Vector2(5, 3)), Vector(Vector2(5, 1)));
+  EXPECT_EQ(S.project(Vector2(-7, -3)), Vector(Vector2(-7, -1)));
+  EXPECT_EQ(S.project(Vector2(-7, 0.5)), Vector(Vector2(-7, 0.5)));
+  expect_kkt(S, Vector2(5, 3), S.project_with_multipliers(Vector2(5, 3)));
+  EXPECT_DOUBLE_EQ(S.distance(Vector2(0, -4)), 3.0);
+}
+
+TEST(Projection, ZeroWidthSets) {
+  // x <= 0 and -x <= 0: the y axis.
+  const Polytope L = Polytope::from_halfplanes(std::vector<Eigen::Vector3d>{{1, 0, 0}, {-1, 0, 0}});
+  EXPECT_EQ(L.project(Vector2(3, 2)), Vector(Vector2(0, 2)));
+  EXPECT_EQ(L.project(Vector2(-3, 2)), Vector(Vector2(0, 2)));
+  // A rotated segment (both sides of one line, rotated by 0.3) closed by two caps.
+  const double c = std::cos(0.3), s = std::sin(0.3);
+  const Polytope Seg = Polytope::from_halfplanes(std::vector<Eigen::Vector3d>{
+      {c, s, 0.4}, {-c, -s, -0.4}, {-s, c, 1}, {s, -c, 1}});
+  Rng g(23);
+  for (int k = 0; k < 2000; ++k) {
+    SCOPED_TRACE("seed 23, case " + std::to_string(k));
+    const Vector y = test::random_point(g, Vector::Zero(2), 3.0);
+    check_projection(Seg, y, test::random_point(g, Vector::Zero(2), 3.0), true);
+  }
+  // A single point in 3-D.
+  const Polytope Pt = Polytope::box(Vector::Constant(3, 2.0), Vector::Constant(3, 2.0));
+  EXPECT_EQ(Pt.project(Vector::Zero(3)), Vector::Constant(3, 2.0));
+}
+
+TEST(Projection, UnboundedSets) {
+  // Half-plane, wedge (cone with apex (1, 0)), and a 3-D cone.
+  const Polytope H = Polytope::from_halfplanes(std::vector<Eigen::Vector3d>{{1, 1, 1}});
+  EXPECT_LE((H.project(Vector2(2, 2)) - Vector2(0.5, 0.5)).norm(), 1e-15);
+  const Polytope W =
+      Polytope::from_halfplanes(std::vector<Eigen::Vector3d>{{1, 2, 1}, {1, -2, 1}});
+  EXPECT_LE((W.project(Vector2(5, 0)) - Vector2(1, 0)).norm(), 1e-15);
+  Rng g(29);
+  for (int k = 0; k < 2000; ++k) {
+    SCOPED_TRACE("seed 29, case " + std::to_string(k));
+    const Vector y = test::random_point(g, Vector::Zero(2), 5.0);
+    check_projection(W, y, test::random_point(g, Vector::Zero(2), 5.0), true);
+    check_projection(H, y, test::random_point(g, Vector::Zero(2), 5.0), true);
+  }
+  Polytope::Matrix A(3, 3);
+  A << 1, 1, -1, -1, 1, -1, 0, -1, -1;
+  const Polytope C = Polytope::from_halfspaces(A, Vector::Zero(3));
+  for (int k = 0; k < 2000; ++k) {
+    SCOPED_TRACE("seed 29, cone case " + std::to_string(k));
+    const Vector y = test::random_point(g, Vector::Zero(3), 5.0);
+    check_projection(C, y, test::random_point(g, Vector::Zero(3), 5.0), true);
+  }
+}
+
+TEST(Projection, EmptySetThrows) {
+  const Polytope E = Polytope::from_halfplanes(
+      std::vector<Eigen::Vector3d>{{1, 0, 0}, {-1, 0, -1}, {0, 1, 1}});
+  try {
+    E.project(Vector2(0, 0));
+    ADD_FAILURE() << "no throw";
+  } catch (const GeometryError& e) {
+    EXPECT_NE(std::string(e.what()).find("is empty"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(E.project_2d(Vector2(5, 5)), GeometryError);
+  EXPECT_THROW(E.distance(Vector2(5, 5)), GeometryError);
+  EXPECT_THROW(E.project_with_multipliers(Vector2(5, 5)), GeometryError);
+  const Polytope E3 = Polytope::box(Vector::Zero(3), Vector::Ones(3))
+                          .intersect(Polytope::box(Vector::Constant(3, 2), Vector::Constant(3, 3)));
+  EXPECT_THROW(E3.project(Vector::Zero(3)), GeometryError);
+}
+
+TEST(Projection, DimensionMismatchThrows) {
+  const Polytope P = Polytope::box(Vector::Zero(3), Vector::Ones(3));
+  try {
+    P.project(Vector::Zero(2));
+    ADD_FAILURE() << "no throw";
+  } catch (const GeometryError& e) {
+    EXPECT_NE(std::string(e.what()).find("point has dimension 2, the set has dimension 3"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_THROW(P.distance(Vector::Zero(4)), GeometryError);
+}
+
+TEST(Projection, WholeSpaceIsIdentity) {
+  const Polytope W(2);
+  EXPECT_EQ(W.project_2d(Vector2(3, -4)), Vector2(3, -4));
+  EXPECT_EQ(W.distance(Vector2(3, -4)), 0.0);
+  EXPECT_TRUE(W.project_with_multipliers(Vector2(1, 1)).active.empty());
+}
+
+}  // namespace
+}  // namespace viabot

@@ -1,2 +1,331 @@
+// Unit tests of every Polytope constructor and operation (projection,
+// LP-based queries: see the other test files) and of every error message.
 #include <gtest/gtest.h>
-TEST(Placeholder, Builds) {}
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "viabot/core/error.hpp"
+#include "viabot/geometry/polytope.hpp"
+
+namespace viabot {
+namespace {
+
+using M = Polytope::Matrix;
+
+M rows(std::initializer_list<std::initializer_list<double>> r) {
+  M A(static_cast<int>(r.size()), static_cast<int>(r.begin()->size()));
+  int i = 0;
+  for (const auto& row : r) {
+    int k = 0;
+    for (double v : row) A(i, k++) = v;
+    ++i;
+  }
+  return A;
+}
+Vector vec(std::initializer_list<double> v) {
+  Vector out(static_cast<int>(v.size()));
+  int i = 0;
+  for (double x : v) out[i++] = x;
+  return out;
+}
+
+// Expects a GeometryError whose message contains every one of `parts`.
+template <class F>
+void expect_error(F&& f, std::initializer_list<const char*> parts) {
+  try {
+    f();
+    ADD_FAILURE() << "no GeometryError thrown";
+  } catch (const GeometryError& e) {
+    for (const char* p : parts) EXPECT_NE(std::string(e.what()).find(p), std::string::npos)
+        << "message: " << e.what() << "\nmissing: " << p;
+  }
+}
+
+TEST(Polytope, DefaultIsWholePlane) {
+  const Polytope P;
+  EXPECT_EQ(P.dim(), 2);
+  EXPECT_EQ(P.num_facets(), 0);
+  EXPECT_TRUE(P.is_whole_space());
+  EXPECT_EQ(P.max_violation(Vector2(1e5, -3)), -std::numeric_limits<double>::infinity());
+  EXPECT_TRUE(P.contains(Vector2(7, 7), 0.0));
+  EXPECT_EQ(P.scale(), 1.0);
+  EXPECT_EQ(P.to_string(), "{whole R^2}");
+}
+
+TEST(Polytope, WholeSpaceOfAnyDimension) {
+  const Polytope P = Polytope::whole_space(5);
+  EXPECT_EQ(P.dim(), 5);
+  EXPECT_TRUE(P.is_whole_space());
+  EXPECT_EQ(P.project(Vector::Ones(5)), Vector::Ones(5));
+  expect_error([] { Polytope::whole_space(0); }, {"dimension 0", "dim >= 1"});
+  expect_error([] { Polytope(-1); }, {"dimension -1"});
+}
+
+TEST(Polytope, FromHalfspacesNormalizesRows) {
+  const Polytope P = Polytope::from_halfspaces(rows({{3, 4}, {0, -2}}), vec({10, 4}));
+  EXPECT_EQ(P.A()(0, 0), 0.6);
+  EXPECT_EQ(P.A()(0, 1), 0.8);
+  EXPECT_EQ(P.b()[0], 2.0);
+  EXPECT_EQ(P.A()(1, 1), -1.0);
+  EXPECT_EQ(P.b()[1], 2.0);
+  EXPECT_EQ(P.scale(), 2.0);
+  for (int i = 0; i < P.num_facets(); ++i) EXPECT_NEAR(P.A().row(i).norm(), 1.0, 1e-15);
+}
+
+TEST(Polytope, NegativeZeroIsStoredAsPositiveZero) {
+  const Polytope P = Polytope::from_halfspaces(rows({{-0.0, 1}}), vec({-0.0}));
+  EXPECT_FALSE(std::signbit(P.A()(0, 0)));
+  EXPECT_FALSE(std::signbit(P.b()[0]));
+  EXPECT_EQ(P, Polytope::from_halfspaces(rows({{0.0, 1}}), vec({0.0})));
+}
+
+TEST(Polytope, FromHalfspacesErrors) {
+  expect_error([] { Polytope::from_halfspaces(rows({{1, 0}, {0, 1}}), vec({1})); },
+               {"A has 2 rows", "b has 1 entries"});
+  expect_error([] { Polytope::from_halfspaces(M(0, 0), Vector(0)); }, {"dimension 0"});
+  expect_error([] { Polytope::from_halfspaces(rows({{1, 0}, {0, 0}}), vec({1, 1})); },
+               {"row 1 has a zero normal", "a = [0, 0], b = 1"});
+  expect_error([] { Polytope::from_halfspaces(rows({{1e-13, 0}}), vec({1})); },
+               {"row 0 has a zero normal"});
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  expect_error([&] { Polytope::from_halfspaces(rows({{1, 0}, {0, 1}, {nan, 1}}), vec({1, 1, 1})); },
+               {"row 2 has a non-finite entry", "nan"});
+  expect_error([&] { Polytope::from_halfspaces(rows({{1, 0}}), vec({inf})); },
+               {"row 0 has a non-finite entry", "b = inf"});
+  expect_error([] { Polytope::from_halfspaces(rows({{1, 0}, {0, 2}}), vec({1, 4e6})); },
+               {"row 1", "distance 2e+06", "kMaxCoordinate = 1e+06"});
+  // At the limit exactly is allowed.
+  EXPECT_NO_THROW(Polytope::from_halfspaces(rows({{1, 0}}), vec({kMaxCoordinate})));
+}
+
+TEST(Polytope, FromHalfplanes) {
+  const std::vector<Eigen::Vector3d> r = {{1, 0, 0.5}, {0, -2, 2}};
+  const Polytope P = Polytope::from_halfplanes(r);
+  EXPECT_EQ(P.num_facets(), 2);
+  EXPECT_EQ(P.b()[1], 1.0);
+  EXPECT_TRUE(P.contains(Vector2(0.5, -1), 0.0));
+  EXPECT_FALSE(P.contains(Vector2(0.5, -1.1), 1e-3));
+  const Polytope W = Polytope::from_halfplanes({});
+  EXPECT_TRUE(W.is_whole_space());
+  const std::vector<Eigen::Vector3d> bad = {{1, 0, 0}, {0, 0, 3}};
+  expect_error([&] { Polytope::from_halfplanes(bad); }, {"row 1 has a zero normal"});
+}
+
+TEST(Polytope, Box) {
+  const Polytope B = Polytope::box(vec({-1, 2}), vec({1, 3}));
+  EXPECT_EQ(B.num_facets(), 4);
+  EXPECT_EQ(B.to_string(), "{x + 0 y <= 1, -x + 0 y <= 1, 0 x + y <= 3, 0 x - y <= -2}");
+  EXPECT_TRUE(B.contains(Vector2(0, 2.5), 0.0));
+  EXPECT_DOUBLE_EQ(B.max_violation(Vector2(0, 2.5)), -0.5);
+  EXPECT_DOUBLE_EQ(B.max_violation(Vector2(3, 2.5)), 2.0);
+  const Polytope D = Polytope::box(vec({1, 1, 1}), vec({1, 1, 1}));  // a point
+  EXPECT_FALSE(D.is_empty());
+  EXPECT_TRUE(D.contains(vec({1, 1, 1}), 0.0));
+  expect_error([] { Polytope::box(vec({0, 2}), vec({1, 1})); },
+               {"lo[1] = 2 > hi[1] = 1", "lo <= hi"});
+  expect_error([] { Polytope::box(vec({0}), vec({1, 1})); }, {"lo has 1 entries", "hi has 2"});
+  expect_error([] { Polytope::box(Vector(0), Vector(0)); }, {"dimension 0"});
+  expect_error([] { Polytope::box(vec({0, -2e6}), vec({1, 1})); }, {"lo[1] = -2e+06", "1e+06"});
+  expect_error([] { Polytope::box(vec({0, 0}), vec({1, std::nan("")})); }, {"hi[1] = nan"});
+}
+
+TEST(Polytope, RegularPolygonFollowsTheVertexConvention) {
+  const int facets = 15;
+  const double r = 0.3, rot = 0.25;
+  const Vector2 c(1, -2);
+  const Polytope P = Polytope::regular_polygon(facets, r, c, rot);
+  ASSERT_EQ(P.num_facets(), facets);
+  for (int k = 0; k < facets; ++k) {
+    const double ak = 2 * std::numbers::pi * k / facets + rot;
+    const double ak1 = 2 * std::numbers::pi * (k + 1) / facets + rot;
+    const Vector2 vk = c + r * Vector2(std::cos(ak), std::sin(ak));
+    const Vector2 vk1 = c + r * Vector2(std::cos(ak1), std::sin(ak1));
+    // Facet k passes through vertex k and vertex k+1 ...
+    EXPECT_NEAR(P.A().row(k).dot(vk), P.b()[k], 1e-15) << k;
+    EXPECT_NEAR(P.A().row(k).dot(vk1), P.b()[k], 1e-15) << k;
+    // ... and every vertex is inside.
+    EXPECT_TRUE(P.contains(vk, 1e-15));
+  }
+  EXPECT_TRUE(P.contains(c, 0.0));
+  const std::vector<Vector2> v = P.vertices_2d();
+  EXPECT_EQ(v.size(), static_cast<std::size_t>(facets));
+}
+
+TEST(Polytope, RegularPolygonErrors) {
+  expect_error([] { Polytope::regular_polygon(2, 1.0); }, {"facets = 2", "at least 3"});
+  expect_error([] { Polytope::regular_polygon(-5, 1.0); }, {"facets = -5"});
+  expect_error([] { Polytope::regular_polygon(4, 0.0); }, {"radius = 0", "> 0"});
+  expect_error([] { Polytope::regular_polygon(4, -1.0); }, {"radius = -1"});
+  expect_error([] { Polytope::regular_polygon(4, std::nan("")); }, {"radius = nan"});
+  expect_error([] { Polytope::regular_polygon(4, 1.0, Vector2(2e6, 0)); },
+               {"center.x = 2e+06", "kMaxCoordinate"});
+  expect_error([] { Polytope::regular_polygon(4, 1.0, Vector2(0, 0), INFINITY); },
+               {"rotation = inf"});
+}
+
+TEST(Polytope, ConvexHullDropsInteriorAndDuplicatePoints) {
+  const std::vector<Vector2> pts = {{0, 0}, {2, 0}, {2, 1}, {0, 1}, {1, 0.5},
+                                    {2, 0}, {1, 0}, {0, 0.5}};
+  const Polytope P = Polytope::convex_hull(pts);
+  EXPECT_EQ(P.num_facets(), 4);
+  // Counter-clockwise from the lowest-x, lowest-y point: bottom, right, top, left.
+  EXPECT_EQ(P.to_string(), "{0 x - y <= 0, x + 0 y <= 2, 0 x + y <= 1, -x + 0 y <= 0}");
+  const std::vector<Vector2> v = P.vertices_2d();
+  ASSERT_EQ(v.size(), 4u);
+}
+
+TEST(Polytope, ConvexHullErrors) {
+  const std::vector<Vector2> two = {{0, 0}, {1, 1}};
+  expect_error([&] { Polytope::convex_hull(two); }, {"got 2 points", "collinear"});
+  const std::vector<Vector2> line = {{0, 0}, {1, 1}, {2, 2}, {3, 3}};
+  expect_error([&] { Polytope::convex_hull(line); }, {"collinear"});
+  const std::vector<Vector2> same = {{1, 1}, {1, 1}, {1, 1}};
+  expect_error([&] { Polytope::convex_hull(same); }, {"collinear"});
+  const std::vector<Vector2> nan = {{0, 0}, {1, 0}, {0, std::nan("")}};
+  expect_error([&] { Polytope::convex_hull(nan); }, {"point 2", "nan"});
+  const std::vector<Vector2> far = {{0, 0}, {1, 0}, {0, 3e6}};
+  expect_error([&] { Polytope::convex_hull(far); }, {"point 2", "3e+06", "kMaxCoordinate"});
+}
+
+TEST(Polytope, MaxViolationInHigherDimensions) {
+  const Polytope B = Polytope::box(vec({0, 0, 0}), vec({1, 2, 3}));
+  EXPECT_DOUBLE_EQ(B.max_violation(vec({0.5, 1, 1})), -0.5);
+  EXPECT_DOUBLE_EQ(B.max_violation(vec({0.5, 1, 4})), 1.0);
+  EXPECT_TRUE(B.contains(vec({1, 2, 3}), 0.0));
+  EXPECT_FALSE(B.contains(vec({1, 2, 3 + 1e-9}), 1e-10));
+  EXPECT_TRUE(B.contains(vec({1, 2, 3 + 1e-9}), 1e-8));
+}
+
+TEST(Polytope, ActiveFacetsAndTangentCone) {
+  const Polytope B = Polytope::box(vec({0, 0}), vec({1, 1}));
+  // Interior: whole space.
+  EXPECT_TRUE(B.tangent_cone(Vector2(0.5, 0.5), 1e-12).is_whole_space());
+  // On the right edge: only d_x <= 0.
+  EXPECT_EQ(B.active_facets(Vector2(1, 0.5), 1e-12), (std::vector<int>{0}));
+  const Polytope T = B.tangent_cone(Vector2(1, 0.5), 1e-12);
+  EXPECT_EQ(T.num_facets(), 1);
+  EXPECT_TRUE(T.contains(Vector2(-1, 5), 0.0));
+  EXPECT_FALSE(T.contains(Vector2(1e-3, 0), 0.0));
+  // At the corner (1, 0): the quadrant d_x <= 0, d_y >= 0.
+  EXPECT_EQ(B.active_facets(Vector2(1, 0), 1e-12), (std::vector<int>{0, 3}));
+  const Polytope C = B.tangent_cone(Vector2(1, 0), 1e-12);
+  EXPECT_EQ(C.b(), Vector::Zero(2));
+  EXPECT_TRUE(C.contains(Vector2(-1, 1), 0.0));
+  EXPECT_FALSE(C.contains(Vector2(-1, -1e-6), 0.0));
+  // The tolerance decides what counts as active.
+  EXPECT_TRUE(B.active_facets(Vector2(1 - 1e-9, 0.5), 1e-12).empty());
+  EXPECT_EQ(B.active_facets(Vector2(1 - 1e-9, 0.5), 1e-8).size(), 1u);
+  expect_error([&] { B.active_facets(vec({1, 2, 3}), 0.0); }, {"dimension 3"});
+}
+
+TEST(Polytope, IntersectIsCanonical) {
+  const Polytope P = Polytope::regular_polygon(5, 1.0, Vector2(0.1, 0.0), 0.3);
+  const Polytope Q = Polytope::box(vec({-0.5, -0.5}), vec({0.7, 0.6}));
+  const Polytope PQ = P.intersect(Q);
+  const Polytope QP = Q.intersect(P);
+  EXPECT_EQ(PQ, QP);
+  EXPECT_EQ(PQ.num_facets(), 9);
+  // Rows are in lexicographic order.
+  for (int i = 0; i + 1 < PQ.num_facets(); ++i) {
+    const bool less = PQ.A()(i, 0) < PQ.A()(i + 1, 0) ||
+                      (PQ.A()(i, 0) == PQ.A()(i + 1, 0) && PQ.A()(i, 1) <= PQ.A()(i + 1, 1));
+    EXPECT_TRUE(less) << i;
+  }
+  // Exact duplicates removed; associativity gives bit-identical results.
+  EXPECT_EQ(P.intersect(P).num_facets(), 5);
+  const Polytope R = Polytope::box(vec({-2, -0.1}), vec({2, 0.1}));
+  EXPECT_EQ(P.intersect(Q).intersect(R), P.intersect(Q.intersect(R)));
+  EXPECT_EQ(P.intersect(Polytope(2)), P.intersect(P));
+  // The whole space is the identity (up to the canonical order).
+  EXPECT_EQ(Polytope(2).intersect(Q).num_facets(), 4);
+  expect_error([&] { P.intersect(Polytope(3)); }, {"dimensions differ (2 and 3)"});
+}
+
+TEST(Polytope, EqualityIsBitwise) {
+  const Polytope a = Polytope::box(vec({0, 0}), vec({1, 1}));
+  EXPECT_EQ(a, Polytope::box(vec({0, 0}), vec({1, 1})));
+  EXPECT_FALSE(a == Polytope::box(vec({0, 0}), vec({1, std::nextafter(1.0, 2.0)})));
+  EXPECT_FALSE(a == Polytope::box(vec({0, 0, 0}), vec({1, 1, 1})));
+  EXPECT_FALSE(Polytope(2) == Polytope(3));
+}
+
+TEST(Polytope, ToStringNamesVariables) {
+  EXPECT_EQ(Polytope::from_halfspaces(rows({{-0.6, 0.8}}), vec({2.5})).to_string(),
+            "{-0.6 x + 0.8 y <= 2.5}");
+  EXPECT_EQ(Polytope::from_halfspaces(rows({{0, 0, -1}}), vec({1})).to_string(),
+            "{0 x + 0 y - z <= 1}");
+  EXPECT_EQ(Polytope::from_halfspaces(rows({{1, 0, 0, -1}}), vec({0})).to_string(),
+            "{0.707107 x1 + 0 x2 + 0 x3 - 0.707107 x4 <= 0}");
+  EXPECT_EQ(Polytope(4).to_string(), "{whole R^4}");
+}
+
+TEST(Polytope, VerticesOfBoxAreCounterClockwise) {
+  const Polytope B = Polytope::box(vec({0, 0}), vec({2, 1}));
+  const std::vector<Vector2> v = B.vertices_2d();
+  ASSERT_EQ(v.size(), 4u);
+  double area2 = 0.0;
+  for (std::size_t k = 0; k < v.size(); ++k) {
+    const Vector2& p = v[k];
+    const Vector2& q = v[(k + 1) % v.size()];
+    area2 += p.x() * q.y() - p.y() * q.x();
+  }
+  EXPECT_DOUBLE_EQ(area2, 4.0);  // positive: counter-clockwise
+}
+
+TEST(Polytope, VerticesOfDegenerateSets) {
+  // A segment (zero width): two vertices.
+  const Polytope S = Polytope::from_halfspaces(rows({{1, 0}, {-1, 0}, {0, 1}, {0, -1}}),
+                                               vec({0, 0, 1, 1}));
+  const std::vector<Vector2> vs = S.vertices_2d();
+  ASSERT_EQ(vs.size(), 2u);
+  EXPECT_EQ(vs[0], Vector2(0, -1));
+  EXPECT_EQ(vs[1], Vector2(0, 1));
+  // A point.
+  const Polytope Pt = Polytope::box(vec({3, 4}), vec({3, 4}));
+  const std::vector<Vector2> vp = Pt.vertices_2d();
+  ASSERT_EQ(vp.size(), 1u);
+  EXPECT_EQ(vp[0], Vector2(3, 4));
+  // Empty.
+  const Polytope E = Polytope::from_halfspaces(rows({{1, 0}, {-1, 0}, {0, 1}, {0, -1}}),
+                                               vec({0, -1, 1, 1}));
+  EXPECT_TRUE(E.vertices_2d().empty());
+  // Many facets through one vertex: the square plus two lines through (1, 1).
+  const Polytope V = Polytope::from_halfspaces(
+      rows({{1, 0}, {-1, 0}, {0, 1}, {0, -1}, {1, 1}, {2, 1}}), vec({1, 0, 1, 0, 2, 3}));
+  EXPECT_EQ(V.vertices_2d().size(), 4u);
+}
+
+TEST(Polytope, VerticesOfUnboundedSetsNeedAClip) {
+  const Polytope H = Polytope::from_halfspaces(rows({{0, 1}}), vec({0}));  // y <= 0
+  expect_error([&] { H.vertices_2d(); }, {"unbounded", "vertices_2d(clip)"});
+  expect_error([] { Polytope(2).vertices_2d(); }, {"unbounded"});
+  expect_error([] { Polytope(3).vertices_2d(); }, {"dimension 3"});
+  const Polytope clip = Polytope::box(vec({-1, -1}), vec({1, 1}));
+  const std::vector<Vector2> v = H.vertices_2d(clip);
+  ASSERT_EQ(v.size(), 4u);
+  for (const Vector2& p : v) EXPECT_LE(p.y(), 0.0);
+  EXPECT_EQ(Polytope(2).vertices_2d(clip).size(), 4u);
+  // A strip clipped.
+  const Polytope strip = Polytope::from_halfspaces(rows({{1, 0}, {-1, 0}}), vec({0.5, 0.5}));
+  expect_error([&] { strip.vertices_2d(); }, {"unbounded"});
+  EXPECT_EQ(strip.vertices_2d(clip).size(), 4u);
+  // Empty clip result.
+  const Polytope far = Polytope::box(vec({5, 5}), vec({6, 6}));
+  EXPECT_TRUE(far.vertices_2d(clip).empty());
+}
+
+TEST(Polytope, VerticesOf256Gon) {
+  const Polytope P = Polytope::regular_polygon(256, 2.0, Vector2(1e4, -1e4), 0.1);
+  const std::vector<Vector2> v = P.vertices_2d();
+  ASSERT_EQ(v.size(), 256u);
+  for (const Vector2& p : v) {
+    EXPECT_NEAR((p - Vector2(1e4, -1e4)).norm(), 2.0, 1e-9);
+    EXPECT_LE(P.max_violation(p), scaled_tolerance(P.scale()));
+  }
+}
+
+}  // namespace
+}  // namespace viabot

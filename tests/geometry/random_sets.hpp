@@ -12,6 +12,7 @@
 #include <random>
 #include <vector>
 
+#include "viabot/core/error.hpp"
 #include "viabot/geometry/polytope.hpp"
 
 namespace viabot::test {
