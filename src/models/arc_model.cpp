@@ -41,6 +41,12 @@ Vector2 nearest_on_segment(const Vector2& a, const Vector2& c, const Vector2& p)
   return a + t * e;
 }
 
+InputVector input_of(double v, double omega) {
+  InputVector u(2);
+  u << v, omega;
+  return u;
+}
+
 struct Candidate {
   double omega = 0.0;
   double v = 0.0;
@@ -230,23 +236,17 @@ Vector2 ArcModel::desired_velocity(const Vector2& rho, const Vector2& target_vel
 
 Vector2 ArcModel::project_input(double v, double omega) const {
   const Vector2 p(v, omega);
-  bool inside = true;
-  for (int i = 0; i < num_vertices_ && inside; ++i) {
-    const Vector2& a = vertices_[i];
-    const Vector2& c = vertices_[(i + 1) % num_vertices_];
-    const double cross = (c.x() - a.x()) * (p.y() - a.y()) - (c.y() - a.y()) * (p.x() - a.x());
-    inside = cross >= 0.0;
-  }
+  // Membership by U's own inequalities, so that projecting a projected point
+  // returns it unchanged; outside, the nearest point over the edges.
+  if (contains_input(input_of(v, omega))) return p;
   Vector2 best = p;
-  if (!inside) {
-    double best_d = kInf;
-    for (int i = 0; i < num_vertices_; ++i) {
-      const Vector2 x = nearest_on_segment(vertices_[i], vertices_[(i + 1) % num_vertices_], p);
-      const double d = (x - p).squaredNorm();
-      if (d < best_d) {
-        best_d = d;
-        best = x;
-      }
+  double best_d = kInf;
+  for (int i = 0; i < num_vertices_; ++i) {
+    const Vector2 x = nearest_on_segment(vertices_[i], vertices_[(i + 1) % num_vertices_], p);
+    const double d = (x - p).squaredNorm();
+    if (d < best_d) {
+      best_d = d;
+      best = x;
     }
   }
   // A point computed on a slanted edge may sit an ulp outside; snap it in.

@@ -1,0 +1,187 @@
+// Property harness run over every ArcModel (the unicycle and the car): the
+// projection onto F(q, U) and the sampled-data command of arc_model.hpp.
+#include "viabot/models/arc_model.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+#include <numbers>
+#include <vector>
+
+#include "models/model_test_util.hpp"
+#include "viabot/models/car_like.hpp"
+#include "viabot/models/unicycle.hpp"
+
+namespace viabot {
+namespace {
+
+using test::input;
+using test::pose;
+using test::Rng;
+
+std::unique_ptr<ArcModel> random_model(Rng& rng, bool car) {
+  if (car) return std::make_unique<CarLike>(rng.uniform(0.05, 2.0), rng.uniform(0.05, 1.0));
+  const double w_scale = rng.below(2) == 0 ? 0.5 : rng.uniform(0.1, 1.0);
+  return std::make_unique<Unicycle>(rng.uniform(0.05, 2.0), rng.uniform(0.2, 10.0), w_scale);
+}
+
+struct Case {
+  StateVector q;
+  StateVector p;
+  double dt;
+  std::vector<PathConstraint> constraints;
+};
+
+Case random_case(Rng& rng, const ArcModel& m) {
+  Case c;
+  const double theta = rng.angle();
+  c.q = pose(rng.uniform(-1, 1), rng.uniform(-1, 1), theta);
+  c.dt = std::exp(rng.uniform(std::log(1e-3), std::log(0.2)));
+  const double reach = m.v_max() * c.dt;
+  const int k = 1 + rng.below(4);
+  for (int i = 0; i < k; ++i) {
+    PathConstraint pc;
+    // Half of the normals near the heading, where constraints bind.
+    const double a = rng.below(2) == 0 ? theta + rng.uniform(-2.0, 2.0) : rng.angle();
+    pc.normal = Vector2(std::cos(a), std::sin(a));
+    switch (rng.below(5)) {
+      case 0: pc.allowed_growth = 0.0; break;
+      case 1: pc.allowed_growth = rng.uniform(0, 0.01) * reach; break;
+      case 2: pc.allowed_growth = rng.uniform(0, 0.3) * reach; break;
+      case 3: pc.allowed_growth = rng.uniform(0, 1.0) * reach; break;
+      default: pc.allowed_growth = rng.uniform(0.5, 1.5) * reach; break;
+    }
+    c.constraints.push_back(pc);
+  }
+  const Vector2 pv = rng.uniform(0, 1.5) * m.v_max() * rng.unit_vector();
+  c.p = pose(pv.x(), pv.y(), rng.uniform(-1.5, 1.5) * m.omega_bound());
+  if (rng.below(4) == 0) c.p[2] = rng.uniform(-1e-8, 1e-8);
+  return c;
+}
+
+std::string describe(const Case& c) {
+  std::ostringstream os;
+  os.precision(17);
+  os << "q=(" << c.q.transpose() << ") p=(" << c.p.transpose() << ") dt=" << c.dt;
+  for (const PathConstraint& pc : c.constraints) os << " [n=(" << pc.normal.transpose() << ") g=" << pc.allowed_growth << "]";
+  return os.str();
+}
+
+double cost_of(const StateVector& q, const StateVector& p, double v, double w) {
+  const double dx = v * std::cos(q[2]) - p[0], dy = v * std::sin(q[2]) - p[1], dw = w - p[2];
+  return dx * dx + dy * dy + dw * dw;
+}
+
+bool admissible(const ArcModel& m, const Case& c, double v, double w) {
+  for (const PathConstraint& pc : c.constraints)
+    if (m.path_support(c.q, input(v, w), c.dt, pc.normal) > pc.allowed_growth) return false;
+  return true;
+}
+
+class ArcModelProperties : public testing::TestWithParam<bool> {};
+
+TEST_P(ArcModelProperties, ProjectionIsNearestPointOfU) {
+  Rng rng(GetParam() ? 21 : 22);
+  for (int i = 0; i < 2000; ++i) {
+    SCOPED_TRACE(i);
+    const auto m = random_model(rng, GetParam());
+    const double v = rng.uniform(-1, 2) * m->v_max(), w = rng.uniform(-2, 2) * m->omega_bound();
+    const Vector2 x = m->project_input(v, w);
+    ASSERT_TRUE(m->contains_input(input(x.x(), x.y())));
+    ASSERT_TRUE(m->input_set().contains(Vector2(x.x(), x.y()), 1e-12));
+    const double d = (x - Vector2(v, w)).squaredNorm();
+    // No point of a dense sample of U is nearer.
+    for (int k = 0; k < 200; ++k) {
+      const double vs = rng.uniform(0, 1) * m->v_max();
+      const double ws = rng.uniform(-1, 1) * std::min(m->omega_bound(), m->turn_radius() > 0 ? vs / m->turn_radius() : m->omega_bound());
+      ASSERT_GE((Vector2(vs, ws) - Vector2(v, w)).squaredNorm(), d - 1e-12);
+    }
+    // Idempotent.
+    const Vector2 y = m->project_input(x.x(), x.y());
+    ASSERT_EQ(x, y);
+  }
+}
+
+TEST_P(ArcModelProperties, NearestAdmissibleInput) {
+  // (a) admissible, analytically and on a sub-grid of advance() positions;
+  // (b) the projection when that is admissible; (d) bit-identical on repeat;
+  // and the command lies in U. 20,000 cases per model.
+  Rng rng(GetParam() ? 31 : 32);
+  long evaluations = 0, searched = 0, fast = 0;
+  int max_evaluations = 0;
+  for (int i = 0; i < 20000; ++i) {
+    const auto m = random_model(rng, GetParam());
+    const Case c = random_case(rng, *m);
+    SCOPED_TRACE(testing::Message() << "case " << i << " " << describe(c));
+    AdmissibleSearchStats stats;
+    const AdmissibleInput r = m->nearest_admissible_input(c.q, c.p, c.dt, c.constraints, &stats);
+    const double v = r.u[0], w = r.u[1];
+    ASSERT_TRUE(m->contains_input(r.u)) << v << " " << w;
+    ASSERT_TRUE(admissible(*m, c, v, w)) << v << " " << w;
+    for (int k = 1; k <= 200; ++k) {
+      const StateVector x = m->advance(c.q, r.u, c.dt * k / 200);
+      for (const PathConstraint& pc : c.constraints) {
+        ASSERT_LE(pc.normal.dot(Vector2(x[0] - c.q[0], x[1] - c.q[1])), pc.allowed_growth + 1e-12);
+      }
+    }
+    const InputVector proj = m->project_velocity(c.q, c.p);
+    if (admissible(*m, c, proj[0], proj[1])) {
+      ASSERT_TRUE(r.is_projection);
+      ASSERT_EQ(r.u, proj);
+    }
+    if (r.is_projection) ASSERT_EQ(r.u, proj);
+    ASSERT_NEAR(r.cost, cost_of(c.q, c.p, v, w), 1e-12 * (1.0 + r.cost));
+    const AdmissibleInput again = m->nearest_admissible_input(c.q, c.p, c.dt, c.constraints);
+    ASSERT_EQ(again.u, r.u);
+    ASSERT_EQ(again.cost, r.cost);
+    if (stats.fast_path) {
+      ++fast;
+    } else {
+      ++searched;
+      evaluations += stats.evaluations;
+      max_evaluations = std::max(max_evaluations, stats.evaluations);
+    }
+  }
+  RecordProperty("searched", static_cast<int>(searched));
+  RecordProperty("mean_evaluations", static_cast<int>(evaluations / std::max(1L, searched)));
+  RecordProperty("max_evaluations", max_evaluations);
+  std::printf("[ stats    ] fast %ld, searched %ld, mean evaluations %.1f, max %d\n", fast, searched,
+              static_cast<double>(evaluations) / static_cast<double>(std::max(1L, searched)), max_evaluations);
+  EXPECT_GT(searched, 2000);  // the harness does exercise the search
+}
+
+TEST_P(ArcModelProperties, NearestAdmissibleInputIsOptimalAgainstBruteForce) {
+  // (c) a dense grid over U (400 turn rates × 200 speeds, plus v = 0): its
+  // best admissible cost may not beat ours by more than kSlack.
+  constexpr double kSlack = 1e-9;
+  Rng rng(GetParam() ? 41 : 42);
+  double worst = 0.0;
+  for (int i = 0; i < 300; ++i) {
+    const auto m = random_model(rng, GetParam());
+    const Case c = random_case(rng, *m);
+    SCOPED_TRACE(testing::Message() << "case " << i << " " << describe(c));
+    const AdmissibleInput r = m->nearest_admissible_input(c.q, c.p, c.dt, c.constraints);
+    double brute = cost_of(c.q, c.p, 0.0, 0.0);
+    const double W = m->omega_bound();
+    for (int a = 0; a <= 400; ++a) {
+      const double w = -W + 2.0 * W * a / 400;
+      const double lo = m->turn_radius() * std::abs(w);
+      for (int b = 0; b <= 200; ++b) {
+        const double v = lo + (m->v_max() - lo) * b / 200;
+        if (!m->contains_input(input(v, w))) continue;
+        const double cost = cost_of(c.q, c.p, v, w);
+        if (cost < brute && admissible(*m, c, v, w)) brute = cost;
+      }
+    }
+    worst = std::max(worst, r.cost - brute);
+    ASSERT_LE(r.cost, brute + kSlack * (1.0 + brute));
+  }
+  std::printf("[ stats    ] largest (ours - brute force) %.3g\n", worst);
+}
+
+INSTANTIATE_TEST_SUITE_P(Models, ArcModelProperties, testing::Values(false, true),
+                         [](const testing::TestParamInfo<bool>& param_info) { return param_info.param ? "Car" : "Unicycle"; });
+
+}  // namespace
+}  // namespace viabot

@@ -1,0 +1,110 @@
+// Closed forms of the held-input arc (arc_motion.hpp) and its support.
+#include "viabot/models/arc_motion.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "models/model_test_util.hpp"
+
+namespace viabot {
+namespace {
+
+using test::Rng;
+
+// n·(pos(s) − pos(0)) by the chord form at s, unit speed.
+double normal_offset(double theta, double omega, double s, const Vector2& n) {
+  return n.dot(arc::displacement(theta, 1.0, arc::make_step(omega, s)));
+}
+
+TEST(ArcMotion, SincSeriesMatchesDefinition) {
+  for (double a : {1e-9, 1e-6, 1e-5, 9e-5, 1e-4, 2e-4, 0.1, 1.0, 3.0}) {
+    EXPECT_NEAR(arc::sinc(a), std::sin(a) / a, 2e-16) << a;
+    EXPECT_EQ(arc::sinc(-a), arc::sinc(a));
+  }
+  EXPECT_EQ(arc::sinc(0.0), 1.0);
+}
+
+TEST(ArcMotion, ChordMatchesTextbookArc) {
+  Rng rng(11);
+  for (int i = 0; i < 2000; ++i) {
+    SCOPED_TRACE(i);
+    const double theta = rng.angle(), w = rng.uniform(-5, 5), dt = rng.uniform(0.01, 2.0);
+    const Vector2 d = arc::displacement(theta, 1.0, arc::make_step(w, dt));
+    // The textbook form cancels: its own error is ~ε/|ω|.
+    const double tol = 1e-15 * (1.0 + 1.0 / std::abs(w)) * 8.0;
+    EXPECT_NEAR(d.x(), (std::sin(theta + w * dt) - std::sin(theta)) / w, tol);
+    EXPECT_NEAR(d.y(), (std::cos(theta) - std::cos(theta + w * dt)) / w, tol);
+  }
+}
+
+TEST(ArcMotion, SupportAgreesWithSubGridMaximum) {
+  // 20,000 random arcs, each against the maximum over 10^4 sub-grid points;
+  // the closed form must be at least the sampled maximum and exceed it by no
+  // more than the sampling gap (the path moves ≤ dt/10^4 between points).
+  Rng rng(12);
+  constexpr int kCases = 20000;
+  constexpr int kGrid = 10000;
+  for (int i = 0; i < kCases; ++i) {
+    SCOPED_TRACE(testing::Message() << "case " << i);
+    const double theta = rng.angle();
+    const double dt = rng.uniform(1e-3, 1.0);
+    const double w = (rng.below(4) == 0) ? rng.uniform(-1e-6, 1e-6) : rng.uniform(-12.0, 12.0);
+    const Vector2 n = rng.unit_vector();
+    const arc::ArcStep st = arc::make_step(w, dt);
+    const arc::FacetFrame f = arc::make_frame(std::cos(theta), std::sin(theta), n);
+    const double m = arc::unit_arc_support(st, f);
+    double sampled = 0.0;
+    for (int k = 1; k <= kGrid; ++k) {
+      const arc::ArcStep sk = arc::make_step(w, dt * k / kGrid);
+      sampled = std::max(sampled, sk.chord * (f.cos_psi * sk.cos_half - f.sin_psi * sk.sin_half));
+    }
+    if (i % 1000 == 0) {  // the frame form equals the pose form of displacement()
+      ASSERT_NEAR(normal_offset(theta, w, dt, n), st.chord * (f.cos_psi * st.cos_half - f.sin_psi * st.sin_half),
+                  1e-15);
+    }
+    ASSERT_GE(m, sampled - 1e-15) << "theta " << theta << " w " << w << " dt " << dt;
+    // Near a maximum the offset is flat: the gap is second order in the step.
+    const double step = dt / kGrid;
+    ASSERT_LE(m, sampled + step * step * std::abs(w) + 1e-15) << "theta " << theta << " w " << w;
+    ASSERT_LE(m, dt);
+  }
+}
+
+TEST(ArcMotion, SupportClosedFormsStraightAndFullCircle) {
+  const Vector2 n(1.0, 0.0);
+  // Straight, heading at 60° to the normal: dt·cos 60°.
+  EXPECT_NEAR(arc::unit_arc_support(arc::make_step(0.0, 2.0), arc::make_frame(0.5, std::sqrt(3.0) / 2, n)), 1.0,
+              1e-15);
+  // Heading inward, straight: 0.
+  EXPECT_EQ(arc::unit_arc_support(arc::make_step(0.0, 2.0), arc::make_frame(-1.0, 0.0, n)), 0.0);
+  // A full circle of radius 1/ω from heading along −y: the circle spans 2/ω along x... from the
+  // start (its leftmost point... ) the farthest point along +x is the diameter 2/ω.
+  const double w = 2.0;
+  EXPECT_NEAR(arc::unit_arc_support(arc::make_step(w, 2.0 * std::numbers::pi / w), arc::make_frame(0.0, -1.0, n)),
+              2.0 / w, 1e-15);
+  // Quarter turn from heading along +x (ψ = 0) with ω > 0: max at the tangent point, 1/ω.
+  EXPECT_NEAR(arc::unit_arc_support(arc::make_step(w, 2.0), arc::make_frame(1.0, 0.0, n)), 1.0 / w, 1e-15);
+}
+
+TEST(ArcMotion, SupportTinyTurnRateMatchesStraightLimit) {
+  // ω = 1e-8: relative accuracy 1e-15 against the straight segment plus the
+  // first-order bend (exact to O(ω²dt³)).
+  Rng rng(13);
+  for (int i = 0; i < 1000; ++i) {
+    SCOPED_TRACE(i);
+    const double theta = rng.angle(), dt = rng.uniform(1e-3, 0.2);
+    const Vector2 n = rng.unit_vector();
+    const double w = 1e-8;
+    const arc::FacetFrame f = arc::make_frame(std::cos(theta), std::sin(theta), n);
+    const double m = arc::unit_arc_support(arc::make_step(w, dt), f);
+    // g(dt) = dt cos ψ − (ω dt²/2) sin ψ + O(ω²dt³); interior max ≤ ω dt²/2 in size.
+    const double straight = dt * f.cos_psi - 0.5 * w * dt * dt * f.sin_psi;
+    if (straight > 1e-9 * dt) EXPECT_NEAR(m, straight, 1e-15 * dt);
+    else EXPECT_LE(m, 1e-8 * dt * dt + 1e-15 * dt);
+  }
+}
+
+}  // namespace
+}  // namespace viabot

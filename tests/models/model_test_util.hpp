@@ -1,0 +1,42 @@
+#pragma once
+// Seeded random draws for the model tests: raw mt19937_64 output converted to
+// double here (not std::uniform_real_distribution, whose results differ
+// between standard libraries).
+#include <cstdint>
+#include <numbers>
+#include <random>
+
+#include "viabot/core/numeric.hpp"
+
+namespace viabot::test {
+
+class Rng {
+ public:
+  explicit Rng(std::uint64_t seed) : engine_(seed) {}
+  /// Uniform in [0, 1).
+  double unit() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }
+  double uniform(double lo, double hi) { return lo + (hi - lo) * unit(); }
+  double angle() { return uniform(-std::numbers::pi, std::numbers::pi); }
+  int below(int n) { return static_cast<int>(engine_() % static_cast<std::uint64_t>(n)); }
+  Vector2 unit_vector() {
+    const double a = angle();
+    return {std::cos(a), std::sin(a)};
+  }
+
+ private:
+  std::mt19937_64 engine_;
+};
+
+inline StateVector pose(double x, double y, double theta) {
+  StateVector q(3);
+  q << x, y, theta;
+  return q;
+}
+
+inline InputVector input(double v, double w) {
+  InputVector u(2);
+  u << v, w;
+  return u;
+}
+
+}  // namespace viabot::test
