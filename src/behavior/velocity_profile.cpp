@@ -33,6 +33,7 @@ bool parameters_less(const VelocityProfile::Term& x, const VelocityProfile::Term
       return false;
     }
     case K::kGoTo:
+    case K::kTrack:
       return std::tie(x.goal.x(), x.goal.y(), x.speed, x.heading_gain, x.slow_radius) <
              std::tie(y.goal.x(), y.goal.y(), y.speed, y.heading_gain, y.slow_radius);
     case K::kCallable:
@@ -112,6 +113,24 @@ VelocityProfile VelocityProfile::go_to(const Vector2& goal, double speed, double
   return p;
 }
 
+VelocityProfile VelocityProfile::track(const Vector2& velocity, double turn_rate, double heading_gain) {
+  require_finite(velocity.x(), "track velocity x");
+  require_finite(velocity.y(), "track velocity y");
+  require_finite(turn_rate, "track turn rate");
+  require_finite(heading_gain, "track gain");
+  if (!(heading_gain >= 0)) {
+    throw BehaviorError("velocity profile: track gain must be >= 0 1/s (got " + format_value(heading_gain) + ")");
+  }
+  VelocityProfile p;
+  Term t;
+  t.kind = Kind::kTrack;
+  t.goal = velocity;
+  t.speed = turn_rate;
+  t.heading_gain = heading_gain;
+  p.terms_.push_back(std::move(t));
+  return p;
+}
+
 VelocityProfile VelocityProfile::callable(std::string name, Function f) {
   if (name.empty()) throw BehaviorError("velocity profile: a callable profile needs a non-empty name");
   if (!f) throw BehaviorError("velocity profile: callable '" + name + "' is empty");
@@ -181,6 +200,16 @@ StateVector VelocityProfile::evaluate(double t, const StateVector& q) const {
         p[2] += term.weight * term.heading_gain * wrap_angle(bearing - theta);
         break;
       }
+      case Kind::kTrack: {
+        p[0] += term.weight * term.goal.x();
+        p[1] += term.weight * term.goal.y();
+        double turn = term.speed;
+        if (term.goal.x() != 0.0 || term.goal.y() != 0.0) {
+          turn += term.heading_gain * wrap_angle(std::atan2(term.goal.y(), term.goal.x()) - theta);
+        }
+        p[2] += term.weight * turn;
+        break;
+      }
       case Kind::kCallable: {
         const StateVector v = term.function(t, q);
         for (int i = 0; i < n && i < v.size(); ++i) p[i] += term.weight * v[i];
@@ -208,6 +237,9 @@ std::string VelocityProfile::to_string() const {
       case Kind::kTurnLeft: out << "turn_left"; break;
       case Kind::kGoTo:
         out << "goto(" << t.goal.x() << ", " << t.goal.y() << " @ " << t.speed << ")";
+        break;
+ case Kind::kTrack:
+        out << "track(" << t.goal.x() << ", " << t.goal.y() << ", " << t.speed << ")";
         break;
       case Kind::kCallable: out << "callable(" << t.name << ")"; break;
     }

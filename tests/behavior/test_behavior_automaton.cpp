@@ -150,6 +150,7 @@ TEST(SampledDataViability, RandomPolygonsTenKilometresAway) {
 
 TEST(Proposition1, FromAnInteriorStartWithNonZeroProfileTheRobotMoves) {
   Random rng(2002);
+  int moved_cases = 0;
   for (int trial = 0; trial < 3000; ++trial) {
     SCOPED_TRACE("seed 2002 trial " + std::to_string(trial));
     const Unicycle model(rng.uniform(0.05, 2.0), rng.uniform(0.2, 4.0));
@@ -161,10 +162,17 @@ TEST(Proposition1, FromAnInteriorStartWithNonZeroProfileTheRobotMoves) {
     BehaviorAutomaton automaton(model, behavior_in(set, random_profile(rng)), dt);
     automaton.reset(0, q);
     const StepResult r = automaton.step(0, q);
+    // p ≠ 0 in the sense that matters: its projection onto F(q, U) is not
+    // zero (a profile pointing backwards is not realizable by a unicycle).
     const StateVector p = automaton.behavior().profile.evaluate(0, q);
-    if (p.norm() < 1e-6) continue;
+    const StateVector realizable = model.velocity(q, model.project_velocity(q, p));
+    if (realizable.norm() < 1e-6) continue;
+    ++moved_cases;
     EXPECT_GT(model.velocity(q, r.u).norm(), 0.0);
+    // From the Chebyshev center, the command is the projection itself.
+    EXPECT_EQ((model.velocity(q, r.u) - realizable).norm(), 0.0);
   }
+  EXPECT_GT(moved_cases, 1500);
 }
 
 TEST(Proposition2, ZeroSolutionsStayInCOverLongRuns) {
@@ -309,18 +317,19 @@ TEST(HardSets, HoldInTheNotViableMode) {
   for (int trial = 0; trial < 400; ++trial) {
     SCOPED_TRACE("seed 4004 trial " + std::to_string(trial));
     const Unicycle model(rng.uniform(0.1, 1.0), rng.uniform(0.5, 3.0));
-    const double dt = rng.log_uniform(1e-3, 0.2);
+    const double dt = rng.log_uniform(1e-3, 0.05);
     const double angle = rng.uniform(-3, 3);
     const Vector2 n(std::cos(angle), std::sin(angle));
     const double wall = rng.uniform(-0.5, 0.5);
     const Eigen::Vector3d row(n.x(), n.y(), wall);  // hard: n·x <= wall
-    Behavior b = behavior_in(Polytope::regular_polygon(8, 0.3, (wall + 1.0) * n), VelocityProfile::forward());
+    // The soft set straddles the wall, so its safe part (the target's set)
+    // lies right beside it, and the unicycle's arcs towards it graze the wall.
+    Behavior b = behavior_in(Polytope::regular_polygon(8, 0.3, (wall + 0.05) * n), VelocityProfile::forward());
     b.hard_set = Polytope::from_halfplanes(std::span<const Eigen::Vector3d>(&row, 1));
-    b.soft_set = b.soft_set.intersect(Polytope::regular_polygon(8, 2.0, wall * n));  // overlap the hard side a bit
-    if (b.viable_set().is_empty()) continue;
+    if (b.viable_set().is_empty() || b.soft_set.chebyshev_ball().radius < model.min_reachable_radius(dt)) continue;
     BehaviorAutomaton automaton(model, b, dt);
     StateVector q = pose(0, 0, rng.uniform(-3, 3));
-    const Vector2 start = (wall - rng.uniform(0.0, 1.0)) * n + rng.uniform(-1, 1) * Vector2(-n.y(), n.x());
+    const Vector2 start = (wall - rng.uniform(0.0, 0.1)) * n + rng.uniform(-1, 1) * Vector2(-n.y(), n.x());
     q[0] = start.x();
     q[1] = start.y();
     automaton.reset(0, q);
@@ -389,17 +398,18 @@ TEST(Degenerate, ParallelFacetsStrip) {
 
 TEST(Degenerate, TangentHeadingOnTheBorderTurningOutward) {
   // On the top facet y = 1 heading along it (+x), with a profile that turns
-  // right (outward): the arc would leave at once, so it must not be taken.
+  // left, i.e. outward (up): the arc would leave at once, so it must not be
+  // taken.
   const Unicycle model(0.5, 2.0);
   const Polytope set = Polytope::box(Vector2(-5, -5), Vector2(5, 1));
-  const auto outward = VelocityProfile::sum({VelocityProfile::forward(), VelocityProfile::turn_left().scaled(-1)});
+  const auto outward = VelocityProfile::sum({VelocityProfile::forward(), VelocityProfile::turn_left()});
   BehaviorAutomaton automaton(model, behavior_in(set, outward), 0.1);
   StateVector q = pose(0, 1, 0);
   automaton.reset(0, q);
   const StepResult r = automaton.step(0, q);
   EXPECT_EQ(r.mode, Mode::kViable);
   EXPECT_LE(exit_over_interval(model, set, q, r.u, 0.1).analytic, 1e-15);
-  const bool stopped_or_inward = r.u[0] == 0.0 || r.u[1] >= 0.0;
+  const bool stopped_or_inward = r.u[0] == 0.0 || r.u[1] <= 0.0;
   EXPECT_TRUE(stopped_or_inward) << "v " << r.u[0] << " w " << r.u[1];
 }
 

@@ -14,6 +14,10 @@
 //   goto      (s·ê, k·wrap(β − θ))               DESIGN point 11: ê the unit
 //             vector to the goal, β its bearing, s = speed·min(1, d/slow_radius)
 //             (slower near arrival), k the heading gain; 0 at the goal,
+//   track     (w, ω_ff + k·wrap(atan2(w) − θ))    a moving point's velocity w
+//             with the heading steered along it (DESIGN points 8 and 11): a
+//             formation slot or an intruder estimate; ω_ff is the point's
+//             own turn rate, and the steering term is 0 when w = 0,
 //   callable  f(t, q), a user function with a unique name.
 //
 // Sums flatten (a sum of sums is one sum) and keep their terms in a canonical
@@ -39,15 +43,15 @@ class VelocityProfile {
   /// A user profile: (t [s], q) ↦ p, an n-vector with n = q.size().
   using Function = std::function<StateVector(double t, const StateVector& q)>;
 
-  enum class Kind { kConstant = 0, kForward = 1, kTurnLeft = 2, kGoTo = 3, kCallable = 4 };
+  enum class Kind { kConstant = 0, kForward = 1, kTurnLeft = 2, kGoTo = 3, kTrack = 4, kCallable = 5 };
 
   struct Term {
     Kind kind = Kind::kConstant;
     double weight = 1.0;
     StateVector constant;        // kConstant
-    Vector2 goal = Vector2::Zero();  // kGoTo
-    double speed = 0.0;          // kGoTo [m/s]
-    double heading_gain = 1.0;   // kGoTo [1/s]
+    Vector2 goal = Vector2::Zero();  // kGoTo; kTrack: the velocity w [m/s]
+    double speed = 0.0;          // kGoTo [m/s]; kTrack: ω_ff [rad/s]
+    double heading_gain = 1.0;   // kGoTo, kTrack [1/s]
     double slow_radius = 0.0;    // kGoTo [m]
     std::string name;            // kCallable
     Function function;           // kCallable
@@ -67,6 +71,9 @@ class VelocityProfile {
   /// slow_radius ≥ 0 (0: no slowing). DESIGN point 11.
   static VelocityProfile go_to(const Vector2& goal, double speed, double heading_gain = 1.0,
                                double slow_radius = 0.0);
+  /// Follow a point moving at `velocity` [m/s] and turning at `turn_rate`
+  /// [rad/s], steering the heading along the velocity with gain k ≥ 0.
+  static VelocityProfile track(const Vector2& velocity, double turn_rate, double heading_gain = 1.0);
   /// A user function. `name` must be non-empty; it orders the term in sums,
   /// and two callables with the same name in one sum are refused.
   static VelocityProfile callable(std::string name, Function f);
