@@ -1,2 +1,346 @@
+// The LP-based Polytope queries (Chebyshev ball, emptiness, redundancy,
+// containment of polytopes, boundedness), checked against independent
+// brute-force vertex enumeration in the plane and closed forms elsewhere.
 #include <gtest/gtest.h>
-TEST(Placeholder, Builds) {}
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "random_sets.hpp"
+#include "viabot/core/error.hpp"
+#include "viabot/geometry/polytope.hpp"
+
+namespace viabot {
+namespace {
+
+using test::Rng;
+using test::uniform;
+
+constexpr double kBruteTol = 1e-9;
+
+// All feasible pairwise intersections of the facet lines.
+std::vector<Vector2> brute_vertices(const Polytope& P) {
+  std::vector<Vector2> out;
+  for (int i = 0; i < P.num_facets(); ++i) {
+    for (int j = i + 1; j < P.num_facets(); ++j) {
+      Eigen::Matrix2d M;
+      M << P.A()(i, 0), P.A()(i, 1), P.A()(j, 0), P.A()(j, 1);
+      if (std::abs(M.determinant()) < 1e-12) continue;
+      const Vector2 v = M.partialPivLu().solve(Vector2(P.b()[i], P.b()[j]));
+      if (P.max_violation(v) <= kBruteTol * std::max(1.0, P.scale())) out.push_back(v);
+    }
+  }
+  return out;
+}
+
+// max r over vertices of {(x, r) : aᵢ·x + r ≤ bᵢ} from all triples of rows.
+double brute_chebyshev_radius(const Polytope& P) {
+  double best = -std::numeric_limits<double>::infinity();
+  const int m = P.num_facets();
+  for (int i = 0; i < m; ++i)
+    for (int j = i + 1; j < m; ++j)
+      for (int k = j + 1; k < m; ++k) {
+        Eigen::Matrix3d M;
+        Eigen::Vector3d rhs;
+        int r = 0;
+        for (int t : {i, j, k}) {
+          M.row(r) << P.A()(t, 0), P.A()(t, 1), 1.0;
+          rhs[r++] = P.b()[t];
+        }
+        Eigen::FullPivLU<Eigen::Matrix3d> lu(M);
+        if (lu.rank() < 3) continue;
+        const Eigen::Vector3d s = lu.solve(rhs);
+        bool ok = true;
+        for (int t = 0; t < m && ok; ++t)
+          ok = P.A().row(t).dot(s.head<2>()) + s[2] <= P.b()[t] + kBruteTol * std::max(1.0, P.scale());
+        if (ok) best = std::max(best, s[2]);
+      }
+  return best;
+}
+
+// Two random bounded polygons, the second shifted: the intersection is empty
+// in about a third of the cases.
+Polytope random_pair_intersection(Rng& g, const Vector2& c) {
+  auto one = [&](const Vector2& at) {
+    return test::uniform_int(g, 0, 1) ? test::random_hull(g, at, 1.0) : test::random_regular(g, at, 1.0);
+  };
+  const Vector2 shift(uniform(g, -2.5, 2.5), uniform(g, -2.5, 2.5));
+  return one(c).intersect(one(c + shift));
+}
+
+bool same_vertex_sets(const std::vector<Vector2>& a, const std::vector<Vector2>& b, double tol) {
+  if (a.size() != b.size()) return false;
+  for (const Vector2& p : a) {
+    bool found = false;
+    for (const Vector2& q : b) found = found || (p - q).norm() <= tol;
+    if (!found) return false;
+  }
+  return true;
+}
+
+TEST(Queries, EmptinessAndChebyshevAgainstVertexEnumeration) {
+  Rng g(101);
+  int empty = 0, nonempty = 0;
+  for (const Vector2& c : {Vector2(0, 0), Vector2(-1e4, 1e4)}) {
+    for (int k = 0; k < 2500; ++k) {
+      SCOPED_TRACE("seed 101, center " + std::to_string(c.x()) + ", case " + std::to_string(k));
+      const Polytope P = random_pair_intersection(g, c);
+      SCOPED_TRACE(P.to_string());
+      const std::vector<Vector2> v = brute_vertices(P);
+      EXPECT_EQ(P.is_empty(), v.empty());
+      (v.empty() ? empty : nonempty)++;
+      const Polytope::Ball ball = P.chebyshev_ball();
+      const double s = std::max(1.0, P.scale());
+      EXPECT_NEAR(ball.radius, brute_chebyshev_radius(P), 1e-9 * s);
+      // The ball is inside: aᵢ·c + r ≤ bᵢ.
+      for (int i = 0; i < P.num_facets(); ++i)
+        EXPECT_LE(P.A().row(i).dot(ball.center) + ball.radius, P.b()[i] + 1e-12 * s);
+      // Vertices agree with vertices_2d.
+      if (!v.empty()) {
+        std::vector<Vector2> unique;
+        for (const Vector2& p : v) {
+          bool dup = false;
+          for (const Vector2& q : unique) dup = dup || (p - q).norm() <= 1e-9 * s;
+          if (!dup) unique.push_back(p);
+        }
+        EXPECT_TRUE(same_vertex_sets(P.vertices_2d(), unique, 1e-9 * s));
+      } else {
+        EXPECT_TRUE(P.vertices_2d().empty());
+      }
+    }
+  }
+  EXPECT_GT(empty, 500);
+  EXPECT_GT(nonempty, 500);
+}
+
+TEST(Queries, RedundancyRemovalKeepsTheVertexSet) {
+  Rng g(103);
+  for (int k = 0; k < 2000; ++k) {
+    SCOPED_TRACE("seed 103, case " + std::to_string(k));
+    const Vector2 c = k % 2 ? Vector2(1e4, 1e4) : Vector2(0, 0);
+    const Polytope base = k % 3 ? test::random_hull(g, c, 1.0) : test::random_regular(g, c, 1.0);
+    // Add redundant rows: shifted-out copies, exact duplicates, rows through a vertex.
+    std::vector<Eigen::Vector3d> rows;
+    for (int i = 0; i < base.num_facets(); ++i)
+      rows.push_back({base.A()(i, 0), base.A()(i, 1), base.b()[i]});
+    const int extra = test::uniform_int(g, 1, 6);
+    const std::vector<Vector2> verts = base.vertices_2d();
+    for (int e = 0; e < extra; ++e) {
+      const int i = test::uniform_int(g, 0, base.num_facets() - 1);
+      switch (test::uniform_int(g, 0, 2)) {
+        case 0: rows.push_back({base.A()(i, 0), base.A()(i, 1), base.b()[i] + uniform(g, 0.01, 1)}); break;
+        case 1: rows.push_back(rows[i]); break;
+        default: {  // a line through the vertex of facets i, i+1, its normal between theirs
+          const int j = (i + 1) % base.num_facets();
+          Eigen::Matrix2d M;
+          M << base.A()(i, 0), base.A()(i, 1), base.A()(j, 0), base.A()(j, 1);
+          const Vector2 v = M.partialPivLu().solve(Vector2(base.b()[i], base.b()[j]));
+          const Vector2 a = (M.row(0) + M.row(1)).transpose().normalized();
+          rows.push_back({a.x(), a.y(), a.dot(v) + (test::uniform_int(g, 0, 1) ? 1e-3 : 0.0)});
+        }
+      }
+    }
+    // Shuffle deterministically.
+    for (std::size_t i = rows.size(); i > 1; --i) std::swap(rows[i - 1], rows[g() % i]);
+    const Polytope P = Polytope::from_halfplanes(rows);
+    const Polytope R = P.without_redundant();
+    SCOPED_TRACE(P.to_string() + " -> " + R.to_string());
+    EXPECT_EQ(R.num_facets(), static_cast<int>(verts.size()));
+    EXPECT_TRUE(same_vertex_sets(R.vertices_2d(), P.vertices_2d(), 1e-9 * P.scale()));
+    // Every kept row carries an edge of positive length.
+    const std::vector<Vector2> bv = brute_vertices(R);
+    for (int i = 0; i < R.num_facets(); ++i) {
+      double lo = INFINITY, hi = -INFINITY;
+      for (const Vector2& v : bv) {
+        if (std::abs(R.A().row(i).dot(v) - R.b()[i]) > 1e-9 * R.scale()) continue;
+        const double t = R.A()(i, 1) * v.x() - R.A()(i, 0) * v.y();
+        lo = std::min(lo, t);
+        hi = std::max(hi, t);
+      }
+      EXPECT_GT(hi - lo, 1e-6) << "row " << i;
+    }
+  }
+}
+
+TEST(Queries, RedundancyKeepsOriginalOrderAndHandlesDegenerateSets) {
+  // Square with a duplicate and an outer row: rows 0, 2, 3, 4 stay in order.
+  const Polytope P = Polytope::from_halfplanes(std::vector<Eigen::Vector3d>{
+      {1, 0, 1}, {1, 0, 5}, {-1, 0, 0}, {0, 1, 1}, {0, -1, 0}, {2, 0, 2}});
+  const Polytope R = P.without_redundant();
+  ASSERT_EQ(R.num_facets(), 4);
+  EXPECT_EQ(R.to_string(), "{-x + 0 y <= 0, 0 x + y <= 1, 0 x - y <= 0, x + 0 y <= 1}");
+  // Zero width: both sides of the segment are kept.
+  const Polytope S = Polytope::from_halfplanes(std::vector<Eigen::Vector3d>{
+      {1, 0, 0}, {-1, 0, 0}, {0, 1, 1}, {0, -1, 1}, {0, 1, 3}});
+  EXPECT_EQ(S.without_redundant().num_facets(), 4);
+  // Unbounded: a half-plane with a parallel outer copy.
+  const Polytope H =
+      Polytope::from_halfplanes(std::vector<Eigen::Vector3d>{{0, 1, 0}, {0, 1, 1}});
+  EXPECT_EQ(H.without_redundant().num_facets(), 1);
+  // Empty sets are returned unchanged; the whole space too.
+  const Polytope E = Polytope::from_halfplanes(std::vector<Eigen::Vector3d>{{1, 0, 0}, {-1, 0, -1}, {0, 1, 9}});
+  EXPECT_EQ(E.without_redundant(), E);
+  EXPECT_TRUE(Polytope(3).without_redundant().is_whole_space());
+  // 256-gon: nothing is redundant; with its copy intersected, still 256.
+  const Polytope G = Polytope::regular_polygon(256, 1.0, Vector2(3, 4), 0.2);
+  EXPECT_EQ(G.without_redundant().num_facets(), 256);
+  EXPECT_EQ(G.intersect(Polytope::regular_polygon(256, 2.0, Vector2(3, 4), 0.2)).without_redundant().num_facets(), 256);
+}
+
+TEST(Queries, PolytopeContainmentAgainstVertices) {
+  Rng g(107);
+  int inside = 0, outside = 0;
+  for (int k = 0; k < 3000; ++k) {
+    SCOPED_TRACE("seed 107, case " + std::to_string(k));
+    const Vector2 c = k % 2 ? Vector2(0, 0) : Vector2(1e4, -1e4);
+    const Polytope P = test::random_hull(g, c, 1.0);
+    const Polytope Q = test::random_hull(g, c + Vector2(uniform(g, -0.5, 0.5), uniform(g, -0.5, 0.5)),
+                                         uniform(g, 0.05, 0.8));
+    const double tol = scaled_tolerance(P.scale());
+    double worst = -INFINITY;
+    for (const Vector2& v : Q.vertices_2d()) worst = std::max(worst, P.max_violation(v));
+    if (std::abs(worst) < 1e-9) continue;  // ambiguous at the tolerance
+    const bool expected = worst <= 0.0;
+    EXPECT_EQ(P.contains(Q, tol), expected) << worst;
+    (expected ? inside : outside)++;
+  }
+  EXPECT_GT(inside, 300);
+  EXPECT_GT(outside, 300);
+}
+
+TEST(Queries, PolytopeContainmentSpecialCases) {
+  const Polytope B = Polytope::box(Vector::Zero(3), Vector::Ones(3));
+  const Polytope small = Polytope::box(Vector::Constant(3, 0.25), Vector::Constant(3, 0.5));
+  EXPECT_TRUE(B.contains(small, 0.0));
+  EXPECT_FALSE(small.contains(B, 0.0));
+  EXPECT_TRUE(B.contains(B, 0.0));
+  EXPECT_TRUE(Polytope(3).contains(B, 0.0));
+  EXPECT_FALSE(B.contains(Polytope(3), 0.0));
+  // Unbounded `other`: a half-space is not in a box, but is in a bigger half-space.
+  Polytope::Matrix A(1, 3);
+  A << 0, 0, 1;
+  const Polytope H = Polytope::from_halfspaces(A, Vector::Constant(1, 0.0));
+  const Polytope H2 = Polytope::from_halfspaces(A, Vector::Constant(1, 1.0));
+  EXPECT_FALSE(B.contains(H, 0.0));
+  EXPECT_TRUE(H2.contains(H, 0.0));
+  EXPECT_FALSE(H.contains(H2, 0.0));
+  // Empty `other` is contained in everything.
+  const Polytope E = B.intersect(Polytope::box(Vector::Constant(3, 2), Vector::Constant(3, 3)));
+  EXPECT_TRUE(small.contains(E, 0.0));
+  // The tolerance matters.
+  const Polytope Bp = Polytope::box(Vector::Zero(3), Vector::Constant(3, 1.0 + 1e-10));
+  EXPECT_FALSE(B.contains(Bp, 1e-12));
+  EXPECT_TRUE(B.contains(Bp, 1e-9));
+  try {
+    B.contains(Polytope(2), 0.0);
+    ADD_FAILURE();
+  } catch (const GeometryError& e) {
+    EXPECT_NE(std::string(e.what()).find("dimensions differ (3 and 2)"), std::string::npos);
+  }
+}
+
+// Normals positively span the plane iff no angular gap between consecutive
+// normal directions reaches π.
+double max_normal_gap(const Polytope& P) {
+  std::vector<double> ang;
+  for (int i = 0; i < P.num_facets(); ++i) ang.push_back(std::atan2(P.A()(i, 1), P.A()(i, 0)));
+  std::sort(ang.begin(), ang.end());
+  double gap = ang.front() + 2 * std::numbers::pi - ang.back();
+  for (std::size_t i = 1; i < ang.size(); ++i) gap = std::max(gap, ang[i] - ang[i - 1]);
+  return gap;
+}
+
+TEST(Queries, BoundednessAgainstNormalGaps) {
+  Rng g(109);
+  int bounded = 0, unbounded = 0;
+  for (int k = 0; k < 4000; ++k) {
+    SCOPED_TRACE("seed 109, case " + std::to_string(k));
+    const Vector c = k % 2 ? Vector(Vector2(0, 0)) : Vector(Vector2(1e4, 3e3));
+    const Polytope P = test::random_halfspaces(g, c, 1.0, test::uniform_int(g, 1, 7));
+    const double gap = max_normal_gap(P);
+    if (std::abs(gap - std::numbers::pi) < 1e-9) continue;
+    const bool expected = gap < std::numbers::pi;
+    EXPECT_EQ(P.is_bounded(), expected) << P.to_string();
+    (expected ? bounded : unbounded)++;
+    // Unbounded sets have an infinite Chebyshev radius only if they contain
+    // arbitrarily large balls; bounded ones never do.
+    if (expected) {
+      EXPECT_TRUE(std::isfinite(P.chebyshev_ball().radius));
+      EXPECT_NO_THROW(P.vertices_2d());
+    } else {
+      EXPECT_THROW(P.vertices_2d(), GeometryError);
+    }
+  }
+  EXPECT_GT(bounded, 800);
+  EXPECT_GT(unbounded, 800);
+}
+
+TEST(Queries, ClosedFormsInHigherDimensions) {
+  Vector lo(5), hi(5);
+  lo << 0, 1, 2, 3, 4;
+  hi << 2, 2, 5, 9, 4.5;
+  const Polytope B = Polytope::box(lo, hi);
+  const Polytope::Ball ball = B.chebyshev_ball();
+  EXPECT_NEAR(ball.radius, 0.25, 1e-14);  // half the narrowest side
+  EXPECT_NEAR(ball.center[4], 4.25, 1e-14);
+  EXPECT_TRUE(B.is_bounded());
+  EXPECT_FALSE(B.is_empty());
+  // A degenerate box: radius 0, not empty.
+  lo[2] = hi[2] = 3;
+  const Polytope D = Polytope::box(lo, hi);
+  EXPECT_NEAR(D.chebyshev_ball().radius, 0.0, 1e-14);
+  EXPECT_FALSE(D.is_empty());
+  // The standard simplex in 3-D: inradius 1/(3 + √3).
+  Polytope::Matrix A(4, 3);
+  A << -1, 0, 0, 0, -1, 0, 0, 0, -1, 1, 1, 1;
+  Vector sb(4);
+  sb << 0, 0, 0, 1;
+  const Polytope S = Polytope::from_halfspaces(A, sb);
+  EXPECT_NEAR(S.chebyshev_ball().radius, 1.0 / (3.0 + std::sqrt(3.0)), 1e-14);
+  EXPECT_TRUE(S.is_bounded());
+  // Unbounded: a 3-D cone, a slab, the whole space.
+  Polytope::Matrix C(3, 3);
+  C << 1, 1, -1, -1, 1, -1, 0, -1, -1;
+  const Polytope cone = Polytope::from_halfspaces(C, Vector::Zero(3));
+  EXPECT_FALSE(cone.is_bounded());
+  EXPECT_EQ(cone.chebyshev_ball().radius, INFINITY);
+  EXPECT_TRUE(cone.contains(cone.chebyshev_ball().center, 0.0));
+  EXPECT_GE(-cone.max_violation(cone.chebyshev_ball().center), 1.0 - 1e-12);  // 1 m clearance
+  Polytope::Matrix Sl(2, 3);
+  Sl << 0, 0, 1, 0, 0, -1;
+  const Polytope slab = Polytope::from_halfspaces(Sl, Vector::Constant(2, 0.5));
+  EXPECT_NEAR(slab.chebyshev_ball().radius, 0.5, 1e-15);
+  EXPECT_FALSE(slab.is_bounded());
+  EXPECT_EQ(Polytope(4).chebyshev_ball().radius, INFINITY);
+  EXPECT_FALSE(Polytope(4).is_bounded());
+  EXPECT_FALSE(Polytope(4).is_empty());
+}
+
+TEST(Queries, EmptySetsHaveNegativeRadius) {
+  // x ≤ 0 and x ≥ 1: the b's must grow by 0.5 each.
+  const Polytope E = Polytope::from_halfplanes(
+      std::vector<Eigen::Vector3d>{{1, 0, 0}, {-1, 0, -1}, {0, 1, 1}, {0, -1, 1}});
+  EXPECT_TRUE(E.is_empty());
+  EXPECT_NEAR(E.chebyshev_ball().radius, -0.5, 1e-15);
+  // A gap at rounding level is not empty; a real one is.
+  const Polytope Z = Polytope::from_halfplanes(
+      std::vector<Eigen::Vector3d>{{1, 0, 0}, {-1, 0, 1e-16}, {0, 1, 1}, {0, -1, 1}});
+  EXPECT_FALSE(Z.is_empty());
+  const Polytope G = Polytope::from_halfplanes(
+      std::vector<Eigen::Vector3d>{{1, 0, 0}, {-1, 0, -1e-9}, {0, 1, 1}, {0, -1, 1}});
+  EXPECT_TRUE(G.is_empty());
+  // Empty intersection of two disjoint squares far from the origin.
+  const Polytope A = Polytope::box(Vector2(1e4, 1e4), Vector2(1e4 + 1, 1e4 + 1));
+  const Polytope B = Polytope::box(Vector2(1e4 + 1.5, 1e4), Vector2(1e4 + 2, 1e4 + 1));
+  EXPECT_TRUE(A.intersect(B).is_empty());
+  EXPECT_NEAR(A.intersect(B).chebyshev_ball().radius, -0.25, 1e-10);
+  // Touching squares share an edge: zero width, not empty.
+  const Polytope C = Polytope::box(Vector2(1e4 + 1, 1e4), Vector2(1e4 + 2, 1e4 + 1));
+  EXPECT_FALSE(A.intersect(C).is_empty());
+  EXPECT_EQ(A.intersect(C).vertices_2d().size(), 2u);
+}
+
+}  // namespace
+}  // namespace viabot
