@@ -2,3 +2,5 @@ viabot_add_test(geometry_polytope_test SOURCES polytope_test.cpp LAYERS geometry
 viabot_add_test(geometry_projection_test SOURCES polytope_projection_test.cpp LAYERS geometry)
 viabot_add_test(geometry_queries_test SOURCES polytope_queries_test.cpp LAYERS geometry)
 viabot_add_test(geometry_linear_program_test SOURCES linear_program_test.cpp LAYERS geometry)
+viabot_add_test(geometry_allocation_test SOURCES polytope_allocation_test.cpp LAYERS geometry)
+target_link_libraries(geometry_allocation_test PRIVATE viabot_counting_allocator)

@@ -1,0 +1,35 @@
+// The per-step members of Polytope allocate nothing (polytope.hpp): facet
+// access, max_violation, contains(point), and the planar projection.
+#include <gtest/gtest.h>
+
+#include "support/counting_allocator.hpp"
+#include "viabot/geometry/polytope.hpp"
+
+namespace viabot {
+namespace {
+
+TEST(PolytopeAllocation, PerStepMembersAllocateNothing) {
+  ASSERT_TRUE(testing::counting_allocator_linked());
+  const Polytope P = Polytope::regular_polygon(15, 0.3, Vector2(1, 2), 0.1);
+  const Polytope S = Polytope::box(Vector2(0, 0), Vector2(1, 0));  // zero width
+  const Polytope B3 = Polytope::box(Vector::Zero(3), Vector::Ones(3));
+  const Eigen::Vector3d y3(2, -1, 0.5);
+  double sink = 0.0;
+  testing::AllocationCounter counter;
+  for (int k = 0; k < 100; ++k) {
+    const Vector2 y(1 + 0.01 * k, 2 - 0.02 * k);
+    sink += P.max_violation(y);
+    sink += P.contains(y, 1e-12) ? 1.0 : 0.0;
+    sink += P.project_2d(y).sum();
+    sink += P.project_2d(Vector2(5, 5 + k)).sum();  // far outside, at a vertex
+    sink += S.project_2d(y).sum();
+    sink += P.A()(k % 15, 0) + P.b()[k % 15];
+    sink += B3.max_violation(y3);
+    sink += B3.contains(y3, 0.0) ? 1.0 : 0.0;
+  }
+  EXPECT_EQ(counter.allocations(), 0u);
+  EXPECT_TRUE(std::isfinite(sink));
+}
+
+}  // namespace
+}  // namespace viabot
