@@ -16,6 +16,7 @@ endfunction()
 add_subdirectory(geometry)
 add_subdirectory(models)
 add_subdirectory(behavior)
+add_subdirectory(io)
 
 get_property(layers GLOBAL PROPERTY VIABOT_LAYERS)
 set(objects)

@@ -1,0 +1,2 @@
+# expect: the scenario is empty
+~

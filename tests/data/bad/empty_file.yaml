@@ -1,0 +1,1 @@
+# expect: the scenario is empty

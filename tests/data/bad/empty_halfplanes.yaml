@@ -1,0 +1,13 @@
+# expect: sets\.strip\.halfplanes is empty: no point satisfies all of its constraints
+dt: 0.01
+duration: 10
+sets:
+  strip: {halfplanes: [[1, 0, 0], [-1, 0, -1]]}
+  arena: {polygon: {facets: 15, radius: 0.3}}
+behaviors:
+  forward: {set: arena, profile: forward}
+robots:
+  - name: r1
+    model: {type: unicycle, v_max: 0.1, w_max: 1.0}
+    start: [0, 0, 0]
+    behavior: forward

@@ -1,0 +1,5 @@
+# expect: the scenario is empty
+# nothing here
+
+   
+# still nothing

@@ -1,0 +1,13 @@
+# expect: behaviors\.tour\.patrol\.speed must be > 0 m/s \(got -1\)
+dt: 0.01
+duration: 10
+sets:
+  arena: {polygon: {facets: 15, radius: 0.3}}
+behaviors:
+  forward: {set: arena, profile: forward}
+  tour: {patrol: {waypoints: [[0, 0], [1, 0]], width: 0.2, speed: -1}}
+robots:
+  - name: r1
+    model: {type: unicycle, v_max: 0.1, w_max: 1.0}
+    start: [0, 0, 0]
+    behavior: forward

@@ -1,0 +1,12 @@
+# expect: sets\.arena has no shape
+dt: 0.01
+duration: 10
+sets:
+  arena: {hard: true}
+behaviors:
+  forward: {set: arena, profile: forward}
+robots:
+  - name: r1
+    model: {type: unicycle, v_max: 0.1, w_max: 1.0}
+    start: [0, 0, 0]
+    behavior: forward

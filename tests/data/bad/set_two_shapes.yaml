@@ -1,0 +1,12 @@
+# expect: sets\.arena has both 'polygon' and 'box'; a set has exactly one of
+dt: 0.01
+duration: 10
+sets:
+  arena: {polygon: {facets: 15, radius: 0.3}, box: {min: [0, 0], max: [1, 1]}}
+behaviors:
+  forward: {set: arena, profile: forward}
+robots:
+  - name: r1
+    model: {type: unicycle, v_max: 0.1, w_max: 1.0}
+    start: [0, 0, 0]
+    behavior: forward

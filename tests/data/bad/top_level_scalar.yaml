@@ -1,0 +1,2 @@
+# expect: the top level must be a mapping
+hello world

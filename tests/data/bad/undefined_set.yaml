@@ -1,0 +1,13 @@
+# expect: behaviors\.forward\.set: set 'arenaa' is not defined; defined: arena \(did you mean 'arena'\?\)
+# line: 8
+dt: 0.01
+duration: 10
+sets:
+  arena: {polygon: {facets: 15, radius: 0.3}}
+behaviors:
+  forward: {set: arenaa, profile: forward}
+robots:
+  - name: r1
+    model: {type: unicycle, v_max: 0.1, w_max: 1.0}
+    start: [0, 0, 0]
+    behavior: forward

@@ -1,0 +1,12 @@
+# expect: unknown key 'robot' in the top level; allowed keys: .*\(did you mean 'robots'\?\)
+dt: 0.01
+duration: 10
+sets:
+  arena: {polygon: {facets: 15, radius: 0.3}}
+behaviors:
+  forward: {set: arena, profile: forward}
+robot:
+  - name: r1
+    model: {type: unicycle, v_max: 0.1, w_max: 1.0}
+    start: [0, 0, 0]
+    behavior: forward
