@@ -25,7 +25,11 @@
 //   - target inside that circle: no arc of U reaches it; drive straight,
 //     v = v_max, ω = 0, until it is outside.
 // A static target is reached (pursuit arcs end on it); a target moving at
-// ‖c‖ < v_max is caught from behind along the pursuit arcs.
+// ‖c‖ < v_max is usually caught from behind along the pursuit arcs, but not
+// always: the car can close in with a small lateral offset, find the target
+// inside its turning circle, overtake it and loop at r_min, and repeat (in
+// the tests 3 of 200 random runs with ‖c‖ ≤ 0.8 v_max cycle like this; a
+// lateral-offset-aware law is future work).
 //
 // min_reachable_radius(dt) = 2·v_max·dt + scaled_tolerance(1) as for the
 // unicycle: the pursuit ends on the target itself, the last held step
