@@ -43,7 +43,8 @@ template <int N>
 bool solve_projection(const Polytope::Matrix& A, const Vector& b, const double* y, double scale,
                       DualState<N>& s) {
   using Vec = typename DualState<N>::Vec;
-  const int n = static_cast<int>(A.cols());
+  // A compile-time constant for fixed N, so that the loops below unroll.
+  const int n = N == Eigen::Dynamic ? static_cast<int>(A.cols()) : N;
   const int m = static_cast<int>(A.rows());
   const double* a = A.data();
   auto row = [&](int i) { return a + static_cast<std::ptrdiff_t>(i) * n; };

@@ -50,7 +50,7 @@ class Polytope {
   /// The whole space Rⁿ.
   static Polytope whole_space(int dim);
   /// The axis-aligned box [lo, hi]; lo ≤ hi componentwise (lo == hi allowed:
-  /// a degenerate box).
+  /// a degenerate box). Rows (e_k, hi_k), (−e_k, −lo_k) for k = 0, 1, ….
   static Polytope box(const Vector& lo, const Vector& hi);
   /// The regular polygon inscribed in the circle of `radius` about `center`:
   /// vertex k at center + radius·(cos a_k, sin a_k), a_k = 2πk/facets +
@@ -81,6 +81,28 @@ class Polytope {
 
   /// Exact Euclidean projection π(y, P) = argmin_{x ∈ P} ‖x − y‖.
   /// Throws GeometryError if P is empty.
+  ///
+  /// Algorithm: the dual active-set method of Goldfarb and Idnani (1983) with
+  /// Hessian I, started at the unconstrained minimum x = y with no active
+  /// facet. Each round adds the most violated facet p (lowest index on ties):
+  /// the primal step z = n_p with the active normals' components removed
+  /// (an orthonormal basis of them, Gram–Schmidt twice) moves x toward the
+  /// facet while keeping the active ones tight; if an active multiplier would
+  /// turn negative first, that facet leaves (partial step) and the round goes
+  /// on; if n_p depends on the active normals and no multiplier can give way,
+  /// the set is empty. The dual objective grows every round, so the method is
+  /// finite; the active normals stay linearly independent (≤ dim() of them),
+  /// which is how degenerate vertices (many facets through one point),
+  /// parallel and duplicate facets and zero-width sets are handled. After each
+  /// added facet x is snapped onto the active facets' affine set, and the
+  /// multipliers are recomputed from y − x at the end, so the KKT residual is
+  /// at rounding level. Facets violated by less than a quarter of the
+  /// tolerance below are never added (no cycling on rounding noise).
+  ///
+  /// Result: max_violation(π(y)) ≤ scaled_tolerance(max(scale(), ‖π(y)‖∞))
+  /// (aᵢ·x carries rounding ε‖x‖ even when the bᵢ are small: an unbounded
+  /// set far from the origin). Inside P (max_violation(y) ≤ 0) it returns y.
+  /// dim() == 2 goes through project_2d(), which allocates nothing.
   Vector project(const Eigen::Ref<const Vector>& y) const;
   /// Euclidean distance from y to P (0 inside).
   double distance(const Eigen::Ref<const Vector>& y) const;
@@ -115,14 +137,17 @@ class Polytope {
 
   /// Exact emptiness test: true iff no x satisfies A x ≤ b + tol, with tol a
   /// rounding-level tolerance (scaled_tolerance(scale())). A set of zero
-  /// width (a segment, a point) is not empty.
+  /// width (a segment, a point) is not empty. Decided by the Chebyshev LP:
+  /// empty iff chebyshev_ball().radius < −tol.
   bool is_empty() const;
 
   /// The largest ball { x : ‖x − c‖ ≤ r } ⊂ P (Chebyshev center), found by a
   /// linear program. radius < 0 when P is empty (−radius is then the least
   /// amount by which all b must grow to make P non-empty), 0 for sets with
   /// empty interior, +∞ if P contains arbitrarily large balls (a half-plane,
-  /// the whole space); center is then some point of P.
+  /// the whole space); center is then a point of P at distance ≥ 1 m from
+  /// every facet (the whole space: the origin). Solved by the LP
+  /// max r s.t. aᵢ·c + r ≤ bᵢ (linear_program.hpp).
   struct Ball {
     Vector center;
     double radius = 0.0;
@@ -130,12 +155,17 @@ class Polytope {
   Ball chebyshev_ball() const;
 
   /// The same set with redundant rows (rows that do not touch the set, and
-  /// duplicates) removed, remaining rows in their original order.
+  /// duplicates) removed, remaining rows in their original order. Row i goes
+  /// when max aᵢ·x over the rows still kept (without i) is ≤ bᵢ + tol, so a
+  /// row that touches P only at a vertex goes too. An empty set is returned
+  /// unchanged.
   Polytope without_redundant() const;
 
-  /// For dim() == 2 and a bounded, non-empty set: its vertices in
-  /// counter-clockwise order, without repeats. Throws GeometryError for an
-  /// unbounded set; use the clipped form.
+  /// For dim() == 2 and a bounded set: its vertices in counter-clockwise
+  /// order, without repeats (within 16·scaled_tolerance(scale())), each the
+  /// intersection of two facet lines. A segment gives 2 vertices, a point 1,
+  /// an empty set none. Throws GeometryError for an unbounded set or
+  /// dim() != 2; use the clipped form.
   std::vector<Vector2> vertices_2d() const;
   /// The vertices of P ∩ clip, counter-clockwise; empty if that is empty.
   std::vector<Vector2> vertices_2d(const Polytope& clip) const;
