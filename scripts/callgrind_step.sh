@@ -4,7 +4,9 @@
 #
 # Usage: scripts/callgrind_step.sh [FILTER] [N]
 #   FILTER  a --benchmark_filter regex (default: all benchmarks)
-#   N       iterations of the measured run (default 2000)
+#   N       iterations of the measured run (default 2048; benchmarks that cycle
+#           through K inputs give exact per-iteration counts when 3N/4 is a
+#           multiple of K: the geometry benchmarks cycle through 64)
 # Environment: VIABOT_BUILD_DIR (default build/), where viabot_bench is built
 #   (the script builds it there in Release if it is missing).
 #
@@ -19,7 +21,7 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${VIABOT_BUILD_DIR:-$root/build}"
 filter="${1:-.}"
-n="${2:-2000}"
+n="${2:-2048}"
 if ! [[ "$n" =~ ^[0-9]+$ ]] || ((n < 8)); then
   echo "callgrind_step.sh: N='$n' must be an integer >= 8" >&2
   exit 2
@@ -56,6 +58,11 @@ total_ir() {
     echo "callgrind_step.sh: the run of $name failed" >&2
     exit 1
   }
+  if ! grep -q "/iterations:$iterations " "$work/run.log"; then
+    echo "callgrind_step.sh: $name did not run a fixed $iterations iterations;" \
+         "register it with VIABOT_BENCHMARK (bench/bench_support.hpp)" >&2
+    exit 1
+  fi
   # The totals line of the profile is "summary: <Ir>" (or "totals:").
   awk '/^(summary|totals):/ {print $2; exit}' "$out"
 }

@@ -53,7 +53,7 @@ run_ctest() {
   step "ctest $dir (-j$test_jobs)"
   ctest --test-dir "$dir" --output-on-failure -j "$test_jobs" >"$dir/ctest.log" 2>&1 || status=$?
   grep -v -E '^ *[0-9]+/[0-9]+ Test +#[0-9]+: .* Passed ' "$dir/ctest.log" \
-    | grep -v -E '^(Test project|Start +[0-9]+:|      Start)' || true
+    | grep -v -E '^(Test project| *Start +[0-9]+:)' || true
   return "$status"
 }
 
@@ -63,6 +63,9 @@ release_tests() {
   run_ctest "$build"
 }
 
+# Each stage is a function that returns non-zero on failure; later stages
+# (the sanitizer build, bounded fuzz runs) are added here, each behind its own
+# switch once it exists.
 main() {
   bootstrap
   release_tests
