@@ -53,7 +53,7 @@ run_ctest() {
   step "ctest $dir (-j$test_jobs)"
   ctest --test-dir "$dir" --output-on-failure -j "$test_jobs" >"$dir/ctest.log" 2>&1 || status=$?
   grep -v -E '^ *[0-9]+/[0-9]+ Test +#[0-9]+: .* Passed ' "$dir/ctest.log" \
-    | grep -v -E '^(Test project| *Start +[0-9]+:)' || true
+    | grep -v -E '^(Test project|Internal ctest changing| *Start +[0-9]+:)' || true
   return "$status"
 }
 
