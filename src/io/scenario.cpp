@@ -90,6 +90,12 @@ std::string describe(const YamlNode& n) {
   return "'" + truncate_utf8(n.scalar, 40) + "'";
 }
 
+// describe(), with the length of a list (for "[x, y]"-shaped values).
+std::string describe_shape(const YamlNode& n) {
+  if (n.kind == NodeKind::kSequence) return "a list of " + std::to_string(n.items.size()) + " values";
+  return describe(n);
+}
+
 std::string join(const std::vector<std::string>& items, const char* sep = ", ") {
   std::string out;
   for (std::size_t i = 0; i < items.size(); ++i) {
@@ -364,9 +370,7 @@ class Loader {
 
   Vector2 point(const YamlNode& n, const std::string& path) const {
     if (n.kind != NodeKind::kSequence || n.items.size() != 2) {
-      fail(n, path + " must be a point [x, y] in metres (got " +
-                  (n.kind == NodeKind::kSequence ? "a list of " + std::to_string(n.items.size()) + " values"
-                                                  : describe(n)) + ")");
+      fail(n, path + " must be a point [x, y] in metres (got " + describe_shape(n) + ")");
     }
     const Range r = Range::symmetric(kMaxCoordinate, "m");
     return Vector2(number(*n.items[0], index_path(path, 0), r), number(*n.items[1], index_path(path, 1), r));
@@ -568,9 +572,7 @@ SetSpec Loader::parse_set(const YamlNode& n, const std::string& path, bool allow
       const YamlNode& row = *v.items[i];
       const std::string rpath = index_path(vpath, i);
       if (row.kind != NodeKind::kSequence || row.items.size() != 3) {
-        fail(row, rpath + " must be a row [a1, a2, b] meaning a1*x + a2*y <= b (got " +
-                      (row.kind == NodeKind::kSequence ? "a list of " + std::to_string(row.items.size()) + " values"
-                                                        : describe(row)) + ")");
+        fail(row, rpath + " must be a row [a1, a2, b] meaning a1*x + a2*y <= b (got " + describe_shape(row) + ")");
       }
       const Range r = Range::symmetric(kMaxCoordinate, "");
       Eigen::Vector3d e(number(*row.items[0], index_path(rpath, 0), r), number(*row.items[1], index_path(rpath, 1), r),
@@ -636,7 +638,7 @@ ProfileSpec Loader::parse_profile(const YamlNode& n, const std::string& path) co
   const std::string vpath = m.path(kind);
   if (kind == "constant") {
     if (v.kind != NodeKind::kSequence || v.items.size() != 3) {
-      fail(v, vpath + " must be [xdot, ydot, thetadot] in m/s, m/s, rad/s (got " + describe(v) + ")");
+      fail(v, vpath + " must be [xdot, ydot, thetadot] in m/s, m/s, rad/s (got " + describe_shape(v) + ")");
     }
     p.kind = ProfileSpec::Kind::kConstant;
     p.constant = Eigen::Vector3d(number(*v.items[0], index_path(vpath, 0), Range::symmetric(kMaxSpeed, "m/s")),
@@ -669,7 +671,7 @@ ProfileSpec Loader::parse_profile(const YamlNode& n, const std::string& path) co
 
 TimeWindow Loader::parse_window(const YamlNode& n, const std::string& path) const {
   if (n.kind != NodeKind::kSequence || n.items.size() != 2) {
-    fail(n, path + " must be a time window [t0, t1] in seconds (got " + describe(n) + ")");
+    fail(n, path + " must be a time window [t0, t1] in seconds (got " + describe_shape(n) + ")");
   }
   TimeWindow w;
   w.t0 = number(*n.items[0], index_path(path, 0), Range::non_negative(kMaxTime, "s"));
@@ -974,7 +976,7 @@ RobotSpec Loader::parse_robot(const YamlNode& n, const std::string& path) {
   r.model = parse_model(m.require("model"), m.path("model"));
   const YamlNode& s = m.require("start");
   if (s.kind != NodeKind::kSequence || s.items.size() != 3) {
-    fail(s, m.path("start") + " must be a pose [x, y, theta] in m, m, rad (got " + describe(s) + ")");
+    fail(s, m.path("start") + " must be a pose [x, y, theta] in m, m, rad (got " + describe_shape(s) + ")");
   }
   r.start = Eigen::Vector3d(number(*s.items[0], index_path(m.path("start"), 0), Range::symmetric(kMaxCoordinate, "m")),
                             number(*s.items[1], index_path(m.path("start"), 1), Range::symmetric(kMaxCoordinate, "m")),

@@ -119,6 +119,15 @@ class TreeBuilder final : public YAML::EventHandler {
 
   void OnNull(const YAML::Mark& mark, YAML::anchor_t anchor) override {
     auto node = make(YamlNode::Kind::kNull, mark);
+    // yaml-cpp marks an omitted value ("dt:") at the next token, often on the
+    // next line; the place the user must look at is right after the key.
+    if (!stack_.empty() && stack_.back().pending_key) {
+      const YamlNode& key = *stack_.back().pending_key;
+      if (node->line != key.line) {
+        node->line = key.line;
+        node->column = key.column + static_cast<int>(key.scalar.size()) + 1;
+      }
+    }
     finish(std::move(node), anchor);
   }
 

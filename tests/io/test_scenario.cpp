@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <cstdint>
 #include <fstream>
 #include <random>
@@ -262,6 +263,62 @@ TEST(ScenarioOptions, ExternalFilesAndBaseDirectory) {
   LoadOptions no_files = base;
   no_files.allow_external_files = false;
   EXPECT_THROW((void)parse_scenario(text, "mem.yaml", no_files), ScenarioError);
+}
+
+// Every number in every numeric key of all_keys.yaml, replaced in turn by
+// .nan, .inf and -.inf, is refused at its own line with "finite".
+TEST(ScenarioNonFinite, EveryNumericKeyRefusesNanAndInf) {
+  const std::string text = read(kGood + "/all_keys.yaml");
+  const auto delimiter = [](char c) { return c == ' ' || c == ',' || c == '[' || c == ']' || c == '{' || c == '}' || c == '\n'; };
+  struct Token {
+    std::size_t begin, end;
+    int line;
+  };
+  std::vector<Token> numbers;
+  int line = 1;
+  bool comment = false;
+  for (std::size_t i = 0; i < text.size();) {
+    if (text[i] == '\n') {
+      ++line;
+      comment = false;
+      ++i;
+      continue;
+    }
+    if (text[i] == '#') comment = true;
+    const bool starts = !comment && (i == 0 || delimiter(text[i - 1])) &&
+                        (std::isdigit(static_cast<unsigned char>(text[i])) || text[i] == '-' || text[i] == '.');
+    if (!starts) {
+      ++i;
+      continue;
+    }
+    std::size_t j = i;
+    while (j < text.size() && !delimiter(text[j])) ++j;
+    const std::string word = text.substr(i, j - i);
+    if (word.find_first_of("0123456789") != std::string::npos &&
+        word.find_first_not_of("0123456789.eE+-") == std::string::npos) {
+      numbers.push_back({i, j, line});
+    }
+    i = j;
+  }
+  ASSERT_GT(numbers.size(), 80u);
+  LoadOptions options;
+  options.base_directory = kGood;
+  int checked = 0;
+  for (const Token& t : numbers) {
+    for (const char* bad : {".nan", ".inf", "-.inf"}) {
+      const std::string mutated = text.substr(0, t.begin) + bad + text.substr(t.end);
+      SCOPED_TRACE("line " + std::to_string(t.line) + " '" + text.substr(t.begin, t.end - t.begin) + "' -> " + bad);
+      try {
+        (void)parse_scenario(mutated, "all_keys.yaml", options);
+        ADD_FAILURE() << "accepted";
+      } catch (const ScenarioError& e) {
+        EXPECT_NE(e.message().find("finite"), std::string::npos) << e.what();
+        EXPECT_EQ(e.line(), t.line) << e.what();
+        ++checked;
+      }
+    }
+  }
+  std::printf("[ non-finite ] %d substitutions in %zu numbers refused\n", checked, numbers.size());
 }
 
 // Random corruptions of good files (a byte changed, dropped or duplicated;
