@@ -25,11 +25,6 @@ CarLike::CarLike(const Parameters& params)
 CarLike::CarLike(double v_max, double r_min) : CarLike(Parameters{v_max, r_min}) {}
 
 InputVector CarLike::stabilizing_input(const StateVector& q, const Vector2& target,
-                                       const Vector2& target_velocity, StabilizerMemory& memory) const {
-  return stabilizing_input(q, target, target_velocity, 0.0, memory);
-}
-
-InputVector CarLike::stabilizing_input(const StateVector& q, const Vector2& target,
                                        const Vector2& target_velocity, double dt,
                                        StabilizerMemory& /*memory*/) const {
   const Vector2 rho = target - position(q);

@@ -38,11 +38,6 @@ Unicycle::Unicycle(const Parameters& params)
 Unicycle::Unicycle(double v_max, double w_max, double w_scale) : Unicycle(with_bounds(v_max, w_max, w_scale)) {}
 
 InputVector Unicycle::stabilizing_input(const StateVector& q, const Vector2& target,
-                                        const Vector2& target_velocity, StabilizerMemory& memory) const {
-  return stabilizing_input(q, target, target_velocity, 0.0, memory);
-}
-
-InputVector Unicycle::stabilizing_input(const StateVector& q, const Vector2& target,
                                         const Vector2& target_velocity, double dt,
                                         StabilizerMemory& memory) const {
   const Vector2 d = desired_velocity(target - position(q), target_velocity, dt);

@@ -130,7 +130,9 @@ TEST_P(ArcModelProperties, NearestAdmissibleInput) {
       ASSERT_TRUE(r.is_projection);
       ASSERT_EQ(r.u, proj);
     }
-    if (r.is_projection) ASSERT_EQ(r.u, proj);
+    if (r.is_projection) {
+      ASSERT_EQ(r.u, proj);
+    }
     ASSERT_NEAR(r.cost, cost_of(c.q, c.p, v, w), 1e-12 * (1.0 + r.cost));
     const AdmissibleInput again = m->nearest_admissible_input(c.q, c.p, c.dt, c.constraints);
     ASSERT_EQ(again.u, r.u);

@@ -89,6 +89,13 @@ class ArcModel : public RobotModel {
                                            std::span<const PathConstraint> constraints,
                                            AdmissibleSearchStats* stats) const;
   double max_speed() const override { return v_max_; }
+  /// The stabilizer without a known period: the sampled form with dt = 0
+  /// (no overshoot limits).
+  using RobotModel::stabilizing_input;
+  InputVector stabilizing_input(const StateVector& q, const Vector2& target, const Vector2& target_velocity,
+                                StabilizerMemory& memory) const override {
+    return stabilizing_input(q, target, target_velocity, 0.0, memory);
+  }
 
   double v_max() const { return v_max_; }
   /// W, the bound on |ω|.

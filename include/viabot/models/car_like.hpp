@@ -53,10 +53,7 @@ class CarLike final : public ArcModel {
 
   std::string_view type_name() const override { return "car"; }
 
-  using RobotModel::stabilizing_input;
-  InputVector stabilizing_input(const StateVector& q, const Vector2& target,
-                                const Vector2& target_velocity,
-                                StabilizerMemory& memory) const override;
+  using ArcModel::stabilizing_input;
   InputVector stabilizing_input(const StateVector& q, const Vector2& target,
                                 const Vector2& target_velocity, double dt,
                                 StabilizerMemory& memory) const override;

@@ -49,10 +49,7 @@ class Unicycle final : public ArcModel {
 
   std::string_view type_name() const override { return "unicycle"; }
 
-  using RobotModel::stabilizing_input;
-  InputVector stabilizing_input(const StateVector& q, const Vector2& target,
-                                const Vector2& target_velocity,
-                                StabilizerMemory& memory) const override;
+  using ArcModel::stabilizing_input;
   InputVector stabilizing_input(const StateVector& q, const Vector2& target,
                                 const Vector2& target_velocity, double dt,
                                 StabilizerMemory& memory) const override;
