@@ -14,9 +14,30 @@ set(VIABOT_IO_SCENARIO_SOURCES
 
 # Outputs and plots.
 set(VIABOT_IO_OUTPUT_SOURCES
+  atomic_file.cpp
+  output_format.cpp
+  output_reader.cpp
+  output_writer.cpp
+  plot.cpp
+  plot_output_directory.cpp
 )
 
 viabot_add_layer(io SOURCES ${VIABOT_IO_SCENARIO_SOURCES} ${VIABOT_IO_OUTPUT_SOURCES} DEPENDS geometry)
 target_link_libraries(viabot_io PRIVATE yaml-cpp)
 set_property(GLOBAL APPEND PROPERTY VIABOT_PUBLIC_DEPENDENCIES "yaml-cpp")
 set_property(GLOBAL APPEND PROPERTY VIABOT_PKGCONFIG_REQUIRES "yaml-cpp")
+
+# Outputs and plots: nlohmann_json appears in the public headers (summaries
+# are JSON); Cairo only inside plot.cpp. Both are found GLOBAL so that
+# viabot::viabot and the tests can see the imported targets (see
+# cmake/viabot_install.cmake), and only if nobody found them before.
+if(NOT TARGET nlohmann_json::nlohmann_json)
+  find_package(nlohmann_json 3 REQUIRED GLOBAL)
+endif()
+if(NOT TARGET PkgConfig::CAIRO)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET GLOBAL cairo)
+endif()
+target_link_libraries(viabot_io PUBLIC nlohmann_json::nlohmann_json PRIVATE PkgConfig::CAIRO)
+set_property(GLOBAL APPEND PROPERTY VIABOT_PUBLIC_DEPENDENCIES "nlohmann_json 3" "PKGCONFIG CAIRO cairo")
+set_property(GLOBAL APPEND PROPERTY VIABOT_PKGCONFIG_REQUIRES "nlohmann_json")

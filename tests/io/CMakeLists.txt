@@ -4,3 +4,12 @@
 viabot_add_test(test_scenario SOURCES test_scenario.cpp test_scenario_corpus.cpp LAYERS geometry io)
 target_compile_definitions(test_scenario PRIVATE
   VIABOT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../data")
+
+# Outputs and plots.
+viabot_add_test(test_output_writer SOURCES test_output_writer.cpp test_output_reader.cpp LAYERS geometry io)
+target_compile_definitions(test_output_writer PRIVATE
+  VIABOT_TEST_OUTPUT_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../data/outputs")
+viabot_add_test(test_plot SOURCES test_plot.cpp LAYERS geometry io)
+target_link_libraries(test_plot PRIVATE PkgConfig::CAIRO)
+target_compile_definitions(test_plot PRIVATE
+  VIABOT_TEST_OUTPUT_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../data/outputs")

@@ -1,0 +1,195 @@
+#pragma once
+// A run's output folder, written so that it is never mistaken for something
+// it is not (issue 4 §5; the file formats are DESIGN.md's "Interfaces others
+// rely on").
+//
+// Guarantees of OutputDirectory:
+//  1. It writes only into a folder that is new, empty, or marked by an
+//     earlier viabot run (the marker is the file `.viabot-run`). A non-empty
+//     folder without the marker is refused with OutputError (exit status 2)
+//     unless `force` is set; then the folder is marked and written into.
+//  2. On a rerun into its own folder, the old summary.json is deleted before
+//     anything else is written, so a half-rewritten folder never looks
+//     complete. In a marked folder the other files a run writes
+//     (trajectory.csv, events.csv, sets.json, scene.json, plot.png, plot.svg)
+//     are deleted next, so no stale file of an older run survives; in any
+//     folder, temporaries left by a killed run are deleted.
+//  3. Every file is written to a temporary name in the same folder
+//     (`.NAME.viabot-tmp-PID`, created with O_EXCL|O_NOFOLLOW) and renamed
+//     onto NAME only once it is complete and closed. A killed run leaves at
+//     most a hidden temporary, never a partial NAME. A writer destroyed
+//     before close() (an exception unwound it) deletes its temporary.
+//  4. File names are single path components: "", ".", "..", anything with a
+//     '/' or a NUL, and names starting with ".viabot" are refused
+//     (OutputError), so nothing is written outside the folder. rename()
+//     replaces a symbolic link planted at NAME instead of writing through it.
+//  5. Every write, flush, close and rename is checked. A folder that cannot
+//     be created or written, or a full disk, throws IoFailure (exit status 1)
+//     naming the path and the system's reason; the temporary is removed.
+//  6. write_summary() writes summary.json with "completed": true. Call it
+//     last, after every other writer is closed (checked: writing the summary
+//     while a file is still open is a bug and aborts).
+//
+// File formats (UTF-8, '\n' line ends; CSV numbers printed as %.17g, JSON
+// numbers in the shortest form that reads back to the same double, so both
+// round-trip bit for bit; NaN and ±Inf are refused with NonFiniteValueError
+// naming the file, the field and the row; locale-independent):
+//
+//   trajectory.csv   header `t,robot,x,y,theta,v,w,mode,behavior`, one row per
+//                    robot per sample (TrajectoryRow), mode `viable` or
+//                    `not_viable`.
+//   events.csv       header `t,robot,kind,detail` (EventRow).
+//   Text fields are RFC 4180: a field holding a comma, a double quote, a CR or
+//   a LF is enclosed in double quotes, with each double quote doubled.
+//
+//   sets.json        {"format": "viabot-sets", "version": 1,
+//                     "sets": [ {"robot": str, "behavior": str,
+//                                "role": "soft"|"hard", "t": number,
+//                                "vertices": [[x, y], ...],   // CCW
+//                                "unbounded": bool,
+//                                "clip": [x_min, y_min, x_max, y_max]}, ... ],
+//                     "scene": SCENE}
+//                    one set per line, in the order written (SetSnapshot).
+//   scene.json       SCENE alone (optional; when present, `viabot plot` uses it
+//                    instead of the "scene" of sets.json, so a scene can be
+//                    redrawn with a different overlay without a rerun).
+//   SCENE          = {"point_obstacles":   [{"center": [x, y], "safety_distance": d}],
+//                     "polygon_obstacles": [{"vertices": [[x, y], ...], "safety_distance": d}],
+//                     "routes":            [{"robot": str, "waypoints": [[x, y], ...],
+//                                            "closed": bool, "corridor_width": w}],
+//                     "intruders":         [{"name": str, "path": [[t, x, y], ...],
+//                                            "estimates": [[t, x, y, radius], ...]}],
+//                     "formation_links":   [{"leader": str, "follower": str}]}
+//                    every key optional when read (missing means empty).
+//   summary.json     free-form object built by the simulator, plus
+//                    "completed": true; indented by 2.
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <nlohmann/json_fwd.hpp>
+#include <span>
+#include <string>
+#include <string_view>
+
+#include "viabot/io/output_error.hpp"
+#include "viabot/io/records.hpp"
+
+namespace viabot {
+
+class AtomicFile;  // src/io/atomic_file.hpp
+
+/// The exact header lines (without the newline).
+inline constexpr std::string_view kTrajectoryHeader = "t,robot,x,y,theta,v,w,mode,behavior";
+inline constexpr std::string_view kEventsHeader = "t,robot,kind,detail";
+
+/// Streams trajectory.csv. Not copyable; movable.
+class TrajectoryWriter {
+ public:
+  TrajectoryWriter(TrajectoryWriter&&) noexcept;
+  TrajectoryWriter& operator=(TrajectoryWriter&&) noexcept;
+  ~TrajectoryWriter();  ///< deletes the temporary if close() was not reached
+
+  /// Appends one row. Throws NonFiniteValueError (and writes nothing) if a
+  /// number is NaN or infinite, IoFailure if the write fails.
+  void write(const TrajectoryRow& row);
+  /// Completes the file: flush, close, rename onto trajectory.csv.
+  void close();
+  std::uint64_t rows_written() const { return rows_; }
+
+ private:
+  friend class OutputDirectory;
+  explicit TrajectoryWriter(std::unique_ptr<AtomicFile> file);
+  std::unique_ptr<AtomicFile> file_;
+  std::string line_;  // reused, so that a row costs no allocation once warm
+  std::uint64_t rows_ = 0;
+};
+
+/// Streams events.csv. Same rules as TrajectoryWriter.
+class EventWriter {
+ public:
+  EventWriter(EventWriter&&) noexcept;
+  EventWriter& operator=(EventWriter&&) noexcept;
+  ~EventWriter();
+
+  void write(const EventRow& row);
+  void close();
+  std::uint64_t rows_written() const { return rows_; }
+
+ private:
+  friend class OutputDirectory;
+  explicit EventWriter(std::unique_ptr<AtomicFile> file);
+  std::unique_ptr<AtomicFile> file_;
+  std::string line_;
+  std::uint64_t rows_ = 0;
+};
+
+/// Streams sets.json: snapshots one by one as the run makes them, the scene
+/// at the end (close()).
+class SetsWriter {
+ public:
+  SetsWriter(SetsWriter&&) noexcept;
+  SetsWriter& operator=(SetsWriter&&) noexcept;
+  ~SetsWriter();
+
+  /// Throws NonFiniteValueError for a non-finite time or vertex.
+  void write(const SetSnapshot& snapshot);
+  /// Writes the scene, completes and renames the file.
+  void close(const SceneOverlay& scene);
+  std::uint64_t sets_written() const { return count_; }
+
+ private:
+  friend class OutputDirectory;
+  explicit SetsWriter(std::unique_ptr<AtomicFile> file);
+  std::unique_ptr<AtomicFile> file_;
+  std::uint64_t count_ = 0;
+};
+
+class OutputDirectory {
+ public:
+  static constexpr std::string_view kMarkerName = ".viabot-run";
+
+  /// For a run: creates `dir` (and its parents) if needed and applies rules
+  /// 1–2 above. Throws OutputError if `dir` is a non-directory or a foreign
+  /// non-empty folder (without force), IoFailure if it cannot be created or
+  /// cleaned.
+  static OutputDirectory create(const std::filesystem::path& dir, bool force = false);
+  /// For adding files to a finished run (`viabot plot DIR`): `dir` must exist
+  /// and carry the marker (or force); nothing is deleted.
+  static OutputDirectory reopen(const std::filesystem::path& dir, bool force = false);
+
+  OutputDirectory(OutputDirectory&&) noexcept;
+  OutputDirectory& operator=(OutputDirectory&&) noexcept;
+  ~OutputDirectory();
+
+  const std::filesystem::path& path() const;
+
+  TrajectoryWriter open_trajectory();  ///< trajectory.csv, header written
+  EventWriter open_events();           ///< events.csv, header written
+  SetsWriter open_sets();              ///< sets.json
+
+  /// sets.json in one call.
+  void write_sets(std::span<const SetSnapshot> sets, const SceneOverlay& scene);
+  /// scene.json (optional overlay file; see the formats above).
+  void write_scene(const SceneOverlay& scene);
+  /// summary.json = `summary` (an object) + "completed": true. Last.
+  /// Throws OutputError if `summary` is not an object or already has a
+  /// "completed" key, NonFiniteValueError if it holds a non-finite number.
+  void write_summary(const nlohmann::json& summary);
+  /// Any other file (a plot), written atomically with `bytes` as contents.
+  /// `name` must be a single component (rule 4).
+  void write_file(std::string_view name, std::string_view bytes);
+
+  /// Number of writers opened and not yet closed or destroyed.
+  int open_files() const;
+
+ private:
+  struct State;
+  explicit OutputDirectory(std::shared_ptr<State> state);
+  std::unique_ptr<AtomicFile> open_file(std::string_view name);
+  std::shared_ptr<State> state_;
+};
+
+/// Checks rule 4 for `name`; throws OutputError naming it otherwise.
+void check_output_file_name(std::string_view name);
+
+}  // namespace viabot

@@ -1,0 +1,136 @@
+#include "viabot/io/output_reader.hpp"
+
+#include <system_error>
+
+#include "output_format.hpp"
+#include "viabot/io/output_writer.hpp"
+
+namespace viabot {
+namespace fs = std::filesystem;
+using output_format::CsvRecord;
+using output_format::parse_double;
+
+namespace {
+
+std::vector<CsvRecord> read_csv(const fs::path& file, std::string_view header, std::size_t fields) {
+  const std::string name = file.string();
+  const std::string text = output_format::read_file(name);
+  auto records = output_format::parse_csv(text, name);
+  if (records.empty()) throw OutputError(name + ":1: the file is empty; expected the header '" + std::string(header) + "'");
+  std::string got;
+  for (std::size_t i = 0; i < records[0].fields.size(); ++i) got += (i ? "," : "") + records[0].fields[i];
+  if (got != header)
+    throw OutputError(name + ":1: the header is '" + got + "', expected '" + std::string(header) + "'");
+  for (std::size_t r = 1; r < records.size(); ++r)
+    if (records[r].fields.size() != fields)
+      throw OutputError(name + ":" + std::to_string(records[r].line) + ": " +
+                        std::to_string(records[r].fields.size()) + " fields, expected " + std::to_string(fields) +
+                        " (" + std::string(header) + ")");
+  return records;
+}
+
+nlohmann::json parse_json(const std::string& text, const std::string& name) {
+  try {
+    return nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    // e.byte is 1-based; turn it into line:column for the message.
+    int line = 1, column = 1;
+    for (std::size_t i = 0; i + 1 < e.byte && i < text.size(); ++i) {
+      if (text[i] == '\n') {
+        ++line;
+        column = 1;
+      } else {
+        ++column;
+      }
+    }
+    std::string what = e.what();
+    if (auto p = what.find("syntax error"); p != std::string::npos) what = what.substr(p);
+    throw OutputError(name + ":" + std::to_string(line) + ":" + std::to_string(column) + ": malformed JSON: " + what);
+  }
+}
+
+}  // namespace
+
+std::vector<TrajectoryRow> read_trajectory_csv(const fs::path& file) {
+  const std::string name = file.string();
+  const auto records = read_csv(file, kTrajectoryHeader, 9);
+  std::vector<TrajectoryRow> rows;
+  rows.reserve(records.size() - 1);
+  for (std::size_t r = 1; r < records.size(); ++r) {
+    const auto& f = records[r].fields;
+    const int line = records[r].line;
+    TrajectoryRow row;
+    row.t = parse_double(f[0], name, line, "t");
+    row.robot = f[1];
+    row.x = parse_double(f[2], name, line, "x");
+    row.y = parse_double(f[3], name, line, "y");
+    row.theta = parse_double(f[4], name, line, "theta");
+    row.v = parse_double(f[5], name, line, "v");
+    row.w = parse_double(f[6], name, line, "w");
+    if (f[7] == "viable") {
+      row.mode = TrajectoryRow::Mode::kViable;
+    } else if (f[7] == "not_viable") {
+      row.mode = TrajectoryRow::Mode::kNotViable;
+    } else {
+      throw OutputError(name + ":" + std::to_string(line) + ": field 'mode' is '" + f[7] +
+                        "', expected 'viable' or 'not_viable'");
+    }
+    row.behavior = f[8];
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+std::vector<EventRow> read_events_csv(const fs::path& file) {
+  const std::string name = file.string();
+  const auto records = read_csv(file, kEventsHeader, 4);
+  std::vector<EventRow> rows;
+  rows.reserve(records.size() - 1);
+  for (std::size_t r = 1; r < records.size(); ++r) {
+    const auto& f = records[r].fields;
+    rows.push_back({parse_double(f[0], name, records[r].line, "t"), f[1], f[2], f[3]});
+  }
+  return rows;
+}
+
+nlohmann::json read_json_file(const fs::path& file) {
+  const std::string name = file.string();
+  return parse_json(output_format::read_file(name), name);
+}
+
+SetsFile read_sets_json(const fs::path& file) {
+  const std::string name = file.string();
+  const nlohmann::json j = read_json_file(file);
+  if (!j.is_object() || j.value("format", std::string()) != "viabot-sets")
+    throw OutputError(name + ": not a viabot sets file (expected an object with \"format\": \"viabot-sets\")");
+  if (!j.contains("version") || j["version"] != 1)
+    throw OutputError(name + ": unsupported version " + (j.contains("version") ? j["version"].dump() : "(none)") +
+                      ", this viabot reads version 1");
+  SetsFile out;
+  if (!j.contains("sets") || !j["sets"].is_array()) throw OutputError(name + ": 'sets' must be an array");
+  const auto& sets = j["sets"];
+  out.sets.reserve(sets.size());
+  for (std::size_t i = 0; i < sets.size(); ++i)
+    out.sets.push_back(output_format::set_from_json(sets[i], name + ": set " + std::to_string(i)));
+  if (j.contains("scene")) out.scene = output_format::scene_from_json(j["scene"], name + ": scene");
+  return out;
+}
+
+SceneOverlay read_scene_json(const fs::path& file) {
+  return output_format::scene_from_json(read_json_file(file), file.string());
+}
+
+RunOutput read_output_directory(const fs::path& dir) {
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) throw OutputError("output directory '" + dir.string() + "' does not exist");
+  RunOutput out;
+  out.trajectory = read_trajectory_csv(dir / "trajectory.csv");
+  if (fs::exists(dir / "events.csv", ec)) out.events = read_events_csv(dir / "events.csv");
+  SetsFile sets = read_sets_json(dir / "sets.json");
+  out.sets = std::move(sets.sets);
+  out.scene = fs::exists(dir / "scene.json", ec) ? read_scene_json(dir / "scene.json") : std::move(sets.scene);
+  if (fs::exists(dir / "summary.json", ec)) out.summary = read_json_file(dir / "summary.json");
+  return out;
+}
+
+}  // namespace viabot

@@ -1,0 +1,430 @@
+#include "viabot/io/output_writer.hpp"
+
+#include <gtest/gtest.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <bit>
+#include <csignal>
+#include <cstring>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <random>
+
+#include "test_output_support.hpp"
+#include "viabot/io/output_reader.hpp"
+
+namespace viabot {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::ScratchDir;
+
+class OutputWriter : public ScratchDir {};
+
+// A finite double with random bits (any exponent, sign, subnormals), from
+// the raw engine output.
+double random_double(std::mt19937_64& rng) {
+  for (;;) {
+    const double d = std::bit_cast<double>(rng());
+    if (std::isfinite(d)) return d;
+  }
+}
+
+bool same_bits(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
+
+TrajectoryRow sample_row(double t, std::string robot) {
+  return {t, std::move(robot), 0.5, -0.25, 1.0, 0.1, -0.5, TrajectoryRow::Mode::kViable, "elliptic"};
+}
+
+TEST_F(OutputWriter, HeadersAreExactlyTheDesignedOnes) {
+  auto dir = OutputDirectory::create(root_ / "run");
+  auto traj = dir.open_trajectory();
+  traj.close();
+  auto ev = dir.open_events();
+  ev.close();
+  EXPECT_EQ(slurp(root_ / "run" / "trajectory.csv"), "t,robot,x,y,theta,v,w,mode,behavior\n");
+  EXPECT_EQ(slurp(root_ / "run" / "events.csv"), "t,robot,kind,detail\n");
+}
+
+TEST_F(OutputWriter, RowsUse17SignificantDigits) {
+  auto dir = OutputDirectory::create(root_ / "run");
+  auto traj = dir.open_trajectory();
+  traj.write({0.1, "r1", 1.0 / 3.0, -0.0, 1e-300, 2.5e8, 0.0, TrajectoryRow::Mode::kNotViable, "go, home"});
+  traj.close();
+  EXPECT_EQ(slurp(root_ / "run" / "trajectory.csv"),
+            "t,robot,x,y,theta,v,w,mode,behavior\n"
+            "0.10000000000000001,r1,0.33333333333333331,-0,1e-300,250000000,0,not_viable,"
+            "\"go, home\"\n");
+}
+
+TEST_F(OutputWriter, TrajectoryRoundTripsBitForBit) {
+  constexpr std::uint64_t kSeed = 20240611;
+  std::mt19937_64 rng(kSeed);
+  std::vector<TrajectoryRow> rows;
+  for (int i = 0; i < 2000; ++i) {
+    TrajectoryRow r;
+    r.t = random_double(rng);
+    r.robot = i % 3 == 0 ? "leader" : "f\"1,\n";
+    r.x = random_double(rng);
+    r.y = random_double(rng);
+    r.theta = random_double(rng);
+    r.v = random_double(rng);
+    r.w = random_double(rng);
+    r.mode = (rng() & 1) ? TrajectoryRow::Mode::kViable : TrajectoryRow::Mode::kNotViable;
+    r.behavior = i % 2 ? "" : "careful";
+    rows.push_back(r);
+  }
+  {
+    auto dir = OutputDirectory::create(root_ / "run");
+    auto w = dir.open_trajectory();
+    for (const auto& r : rows) w.write(r);
+    EXPECT_EQ(w.rows_written(), rows.size());
+    w.close();
+  }
+  const auto back = read_trajectory_csv(root_ / "run" / "trajectory.csv");
+  ASSERT_EQ(back.size(), rows.size());
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    SCOPED_TRACE("seed " + std::to_string(kSeed) + ", row " + std::to_string(i));
+    EXPECT_TRUE(same_bits(back[i].t, rows[i].t));
+    EXPECT_TRUE(same_bits(back[i].x, rows[i].x));
+    EXPECT_TRUE(same_bits(back[i].y, rows[i].y));
+    EXPECT_TRUE(same_bits(back[i].theta, rows[i].theta));
+    EXPECT_TRUE(same_bits(back[i].v, rows[i].v));
+    EXPECT_TRUE(same_bits(back[i].w, rows[i].w));
+    EXPECT_EQ(back[i].robot, rows[i].robot);
+    EXPECT_EQ(back[i].mode, rows[i].mode);
+    EXPECT_EQ(back[i].behavior, rows[i].behavior);
+  }
+}
+
+TEST_F(OutputWriter, EventsQuoteDetailPerRfc4180AndRoundTrip) {
+  const std::vector<EventRow> events = {
+      {0.25, "r1", "mode_switch", "not_viable -> viable"},
+      {1.5, "r1", "stuck", "at rest, p = (0.1, 0)"},
+      {2.0, "r2", "note", "said \"hello\"\nthen left"},
+      {3.0, "r2", "empty", ""},
+  };
+  {
+    auto dir = OutputDirectory::create(root_ / "run");
+    auto w = dir.open_events();
+    for (const auto& e : events) w.write(e);
+    w.close();
+  }
+  EXPECT_EQ(slurp(root_ / "run" / "events.csv"),
+            "t,robot,kind,detail\n"
+            "0.25,r1,mode_switch,not_viable -> viable\n"
+            "1.5,r1,stuck,\"at rest, p = (0.1, 0)\"\n"
+            "2,r2,note,\"said \"\"hello\"\"\nthen left\"\n"
+            "3,r2,empty,\n");
+  EXPECT_EQ(read_events_csv(root_ / "run" / "events.csv"), events);
+}
+
+SceneOverlay sample_scene() {
+  SceneOverlay s;
+  s.point_obstacles = {{Vector2(0, 0), 0.05}};
+  s.polygon_obstacles = {{{Vector2(1, 1), Vector2(2, 1), Vector2(2, 1.5)}, 0.1}};
+  s.routes = {{"patroller", {Vector2(0, 0), Vector2(1, 0), Vector2(1, 1)}, true, 0.2}};
+  s.intruders = {{"thief", {{0.0, Vector2(3, 3)}, {1.0, Vector2(2.9, 3.1)}}, {{0.5, Vector2(2.95, 3.0), 0.1}}}};
+  s.formation_links = {{"leader", "f1"}};
+  return s;
+}
+
+TEST_F(OutputWriter, SetsAndSceneRoundTrip) {
+  constexpr std::uint64_t kSeed = 7;
+  std::mt19937_64 rng(kSeed);
+  std::vector<SetSnapshot> sets;
+  for (int i = 0; i < 50; ++i) {
+    SetSnapshot s;
+    s.robot = std::to_string(i % 3);
+    s.robot.insert(0, 1, 'r');
+    s.behavior = "b\"";
+    s.behavior += std::to_string(i);
+    s.role = i % 2 ? SetRole::kHard : SetRole::kSoft;
+    s.t = random_double(rng);
+    for (int k = 0; k < i % 7; ++k) s.vertices.emplace_back(random_double(rng), random_double(rng));
+    s.unbounded = i % 5 == 0;
+    if (s.unbounded) s.clip = {-random_double(rng), -1, 1, 2};
+    sets.push_back(s);
+  }
+  const SceneOverlay scene = sample_scene();
+  {
+    auto dir = OutputDirectory::create(root_ / "run");
+    dir.write_sets(sets, scene);
+    dir.write_scene(scene);
+  }
+  const SetsFile back = read_sets_json(root_ / "run" / "sets.json");
+  ASSERT_EQ(back.sets.size(), sets.size());
+  for (std::size_t i = 0; i < sets.size(); ++i) {
+    SCOPED_TRACE("seed " + std::to_string(kSeed) + ", set " + std::to_string(i));
+    EXPECT_TRUE(same_bits(back.sets[i].t, sets[i].t));
+    EXPECT_EQ(back.sets[i], sets[i]);  // Eigen == compares exactly
+  }
+  EXPECT_EQ(back.scene, scene);
+  EXPECT_EQ(read_scene_json(root_ / "run" / "scene.json"), scene);
+}
+
+TEST_F(OutputWriter, SummaryIsWrittenWithCompletedTrue) {
+  auto dir = OutputDirectory::create(root_ / "run");
+  dir.write_summary({{"robots", 2}, {"violations", 0}, {"min_clearance", 0.0512}});
+  const auto j = read_json_file(root_ / "run" / "summary.json");
+  EXPECT_EQ(j["completed"], true);
+  EXPECT_EQ(j["robots"], 2);
+  EXPECT_EQ(j["min_clearance"].get<double>(), 0.0512);
+}
+
+TEST_F(OutputWriter, SummaryRefusesReservedKeyNonObjectAndNonFinite) {
+  auto dir = OutputDirectory::create(root_ / "run");
+  EXPECT_THROW(
+      {
+        try {
+          dir.write_summary({{"completed", false}});
+        } catch (const OutputError& e) {
+          EXPECT_CONTAINS(e.what(), "'completed' is reserved");
+          throw;
+        }
+      },
+      OutputError);
+  EXPECT_THROW(dir.write_summary(nlohmann::json::array()), OutputError);
+  EXPECT_THROW(
+      {
+        try {
+          dir.write_summary({{"clearance", {{"obstacle", std::numeric_limits<double>::quiet_NaN()}}}});
+        } catch (const NonFiniteValueError& e) {
+          EXPECT_CONTAINS(e.what(), "summary.json.clearance.obstacle");
+          throw;
+        }
+      },
+      NonFiniteValueError);
+  EXPECT_FALSE(fs::exists(root_ / "run" / "summary.json"));
+}
+
+TEST_F(OutputWriter, SummaryWhileAFileIsOpenIsABug) {
+  EXPECT_DEATH(
+      {
+        auto dir = OutputDirectory::create(root_ / "run");
+        auto traj = dir.open_trajectory();
+        dir.write_summary(nlohmann::json::object());
+      },
+      "after every other output file is closed");
+}
+
+TEST_F(OutputWriter, NanOrInfIsRefusedNamingFieldRobotAndRow) {
+  auto dir = OutputDirectory::create(root_ / "run");
+  auto traj = dir.open_trajectory();
+  traj.write(sample_row(0.0, "r1"));
+  TrajectoryRow bad = sample_row(0.01, "r2");
+  bad.theta = std::numeric_limits<double>::quiet_NaN();
+  try {
+    traj.write(bad);
+    FAIL() << "NaN accepted";
+  } catch (const NonFiniteValueError& e) {
+    EXPECT_STREQ(e.what(),
+                 "trajectory.csv: row 2 (robot 'r2', t = 0.01): field 'theta' is NaN; output files hold finite "
+                 "numbers only");
+  }
+  bad.theta = 0;
+  bad.v = std::numeric_limits<double>::infinity();
+  EXPECT_THROW(traj.write(bad), NonFiniteValueError);
+  EXPECT_EQ(traj.rows_written(), 1u);
+
+  auto ev = dir.open_events();
+  EXPECT_THROW(ev.write({-std::numeric_limits<double>::infinity(), "r", "k", ""}), NonFiniteValueError);
+
+  auto sets = dir.open_sets();
+  SetSnapshot s;
+  s.vertices = {Vector2(0, std::numeric_limits<double>::quiet_NaN())};
+  EXPECT_THROW(sets.write(s), NonFiniteValueError);
+  SceneOverlay scene;
+  scene.point_obstacles = {{Vector2(0, 0), std::numeric_limits<double>::infinity()}};
+  EXPECT_THROW(sets.close(scene), NonFiniteValueError);
+}
+
+TEST_F(OutputWriter, NoFileAppearsBeforeCloseAndNoTemporaryIsLeft) {
+  const fs::path run = root_ / "run";
+  auto dir = OutputDirectory::create(run);
+  {
+    auto traj = dir.open_trajectory();
+    traj.write(sample_row(0, "r"));
+    EXPECT_FALSE(fs::exists(run / "trajectory.csv"));  // only the hidden temporary exists
+    EXPECT_EQ(dir.open_files(), 1);
+    traj.close();
+    EXPECT_TRUE(fs::exists(run / "trajectory.csv"));
+  }
+  {
+    auto ev = dir.open_events();
+    ev.write({0, "r", "k", "d"});
+  }  // destroyed without close(): abandoned
+  EXPECT_FALSE(fs::exists(run / "events.csv"));
+  EXPECT_EQ(dir.open_files(), 0);
+  dir.write_sets({}, {});
+  dir.write_summary(nlohmann::json::object());
+  EXPECT_EQ(listing(run), (std::vector<std::string>{".viabot-run", "sets.json", "summary.json", "trajectory.csv"}));
+}
+
+TEST_F(OutputWriter, RefusesAForeignNonEmptyDirectoryUnlessForced) {
+  const fs::path mine = root_ / "thesis";
+  fs::create_directories(mine);
+  spit(mine / "chapter1.tex", "precious");
+  try {
+    OutputDirectory::create(mine);
+    FAIL() << "foreign directory accepted";
+  } catch (const OutputError& e) {
+    EXPECT_CONTAINS(e.what(), "'" + mine.string() + "' is not empty and was not made by viabot");
+    EXPECT_CONTAINS(e.what(), "--force");
+  }
+  static_assert(std::is_base_of_v<InputError, OutputError>, "exit status 2");
+  EXPECT_EQ(listing(mine), std::vector<std::string>{"chapter1.tex"});
+
+  spit(mine / "plot.png", "my own picture");
+  auto dir = OutputDirectory::create(mine, /*force=*/true);
+  EXPECT_TRUE(fs::exists(mine / ".viabot-run"));
+  EXPECT_EQ(slurp(mine / "chapter1.tex"), "precious");
+  EXPECT_EQ(slurp(mine / "plot.png"), "my own picture");  // not a file of ours: kept
+}
+
+TEST_F(OutputWriter, AcceptsNewAndEmptyDirectories) {
+  EXPECT_NO_THROW(OutputDirectory::create(root_ / "a" / "b" / "c"));
+  fs::create_directories(root_ / "empty");
+  EXPECT_NO_THROW(OutputDirectory::create(root_ / "empty"));
+  EXPECT_TRUE(fs::exists(root_ / "empty" / ".viabot-run"));
+}
+
+TEST_F(OutputWriter, RefusesAPathThatIsAFile) {
+  spit(root_ / "file", "x");
+  try {
+    OutputDirectory::create(root_ / "file");
+    FAIL();
+  } catch (const OutputError& e) {
+    EXPECT_CONTAINS(e.what(), "exists and is not a directory");
+  }
+}
+
+TEST_F(OutputWriter, RerunDeletesOldSummaryFirstThenStaleFiles) {
+  const fs::path run = root_ / "run";
+  {
+    auto dir = OutputDirectory::create(run);
+    dir.write_file("plot.png", "old picture");
+    dir.write_sets({}, {});
+    dir.write_summary({{"old", true}});
+  }
+  spit(run / ".trajectory.csv.viabot-tmp-99999", "left by a killed run");
+  spit(run / "notes.txt", "the user's");
+  auto dir = OutputDirectory::create(run);
+  // Right after opening, before anything is written, the folder no longer
+  // looks complete, and nothing of the old run is left to mix with the new.
+  EXPECT_EQ(listing(run), (std::vector<std::string>{".viabot-run", "notes.txt"}));
+}
+
+TEST_F(OutputWriter, RerunFailingAfterDeletingSummaryNeverLooksComplete) {
+  // If the cleanup fails midway (here: an old output name is a non-empty
+  // directory that cannot be removed as a file), summary.json is already gone.
+  const fs::path run = root_ / "run";
+  {
+    auto dir = OutputDirectory::create(run);
+    dir.write_summary(nlohmann::json::object());
+  }
+  fs::create_directories(run / "events.csv" / "sub");
+  EXPECT_THROW(OutputDirectory::create(run), IoFailure);
+  EXPECT_FALSE(fs::exists(run / "summary.json"));
+}
+
+TEST_F(OutputWriter, RefusesFileNamesThatLeaveTheDirectory) {
+  auto dir = OutputDirectory::create(root_ / "run");
+  for (const char* name : {"../escape.txt", "sub/file", "/etc/passwd", "", ".", "..", ".viabot-run",
+                           ".viabot-anything"}) {
+    SCOPED_TRACE(name);
+    try {
+      dir.write_file(name, "x");
+      FAIL() << "accepted";
+    } catch (const OutputError& e) {
+      EXPECT_CONTAINS(e.what(), "output file name '" + std::string(name) + "' is not allowed");
+    }
+  }
+  EXPECT_THROW(dir.write_file(std::string_view("a\0b", 3), "x"), OutputError);
+  EXPECT_FALSE(fs::exists(root_ / "escape.txt"));
+  EXPECT_NO_THROW(dir.write_file("plot.png", "x"));
+}
+
+TEST_F(OutputWriter, ASymlinkAtAnOutputNameIsReplacedNotWrittenThrough) {
+  const fs::path run = root_ / "run";
+  fs::create_directories(run);
+  spit(root_ / "victim.txt", "keep me");
+  auto dir = OutputDirectory::create(run);
+  fs::create_symlink(root_ / "victim.txt", run / "plot.svg");
+  dir.write_file("plot.svg", "<svg/>");
+  EXPECT_EQ(slurp(root_ / "victim.txt"), "keep me");
+  EXPECT_FALSE(fs::is_symlink(run / "plot.svg"));
+  EXPECT_EQ(slurp(run / "plot.svg"), "<svg/>");
+}
+
+TEST_F(OutputWriter, UncreatableDirectoryIsAnIoFailure) {
+  // Tests run as root, which ignores permission bits, so an unwritable place
+  // is simulated with a path under a regular file and one under /proc. (The
+  // unprivileged-user test of a read-only folder is the CLI's, issue 4.)
+  spit(root_ / "plain", "x");
+  try {
+    OutputDirectory::create(root_ / "plain" / "out");
+    FAIL();
+  } catch (const IoFailure& e) {
+    EXPECT_CONTAINS(e.what(), "cannot create output directory '" + (root_ / "plain" / "out").string());
+    EXPECT_CONTAINS(e.what(), "Not a directory");
+  }
+  static_assert(!std::is_base_of_v<InputError, IoFailure>, "exit status 1");
+  EXPECT_THROW(OutputDirectory::create("/proc/viabot-out"), IoFailure);
+}
+
+TEST_F(OutputWriter, FullDiskIsAClearIoFailureAndLeavesNoFile) {
+  // A full disk is simulated by a file-size limit in a child process (so the
+  // limit does not touch the test runner): writes then fail with EFBIG.
+  const fs::path run = root_ / "run";
+  const pid_t pid = ::fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    std::signal(SIGXFSZ, SIG_IGN);
+    rlimit lim{64 * 1024, 64 * 1024};
+    ::setrlimit(RLIMIT_FSIZE, &lim);
+    int code = 10;
+    try {
+      auto dir = OutputDirectory::create(run);
+      auto traj = dir.open_trajectory();
+      for (int i = 0; i < 100000; ++i) traj.write(sample_row(i * 0.01, "robot"));
+      traj.close();
+      code = 11;  // the limit did not bite
+    } catch (const IoFailure& e) {
+      const std::string what = e.what();
+      code = what.find("cannot write output file '" + (run / "trajectory.csv").string()) != std::string::npos &&
+                     what.find("File too large") != std::string::npos &&
+                     what.find("the disk or the file-size limit is full") != std::string::npos
+                 ? 0
+                 : 12;
+    } catch (...) {
+      code = 13;
+    }
+    std::_Exit(code);
+  }
+  int status = 0;
+  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 0);
+  EXPECT_EQ(listing(run), std::vector<std::string>{".viabot-run"});  // no partial file, no temporary
+}
+
+TEST_F(OutputWriter, ReopenAddsFilesWithoutDeletingAndNeedsTheMarker) {
+  const fs::path run = root_ / "run";
+  {
+    auto dir = OutputDirectory::create(run);
+    dir.write_summary(nlohmann::json::object());
+  }
+  auto dir = OutputDirectory::reopen(run);
+  dir.write_file("plot.svg", "<svg/>");
+  EXPECT_TRUE(fs::exists(run / "summary.json"));
+  fs::create_directories(root_ / "other");
+  EXPECT_THROW(OutputDirectory::reopen(root_ / "other"), OutputError);
+  EXPECT_NO_THROW(OutputDirectory::reopen(root_ / "other", true));
+  EXPECT_THROW(OutputDirectory::reopen(root_ / "missing"), OutputError);
+}
+
+}  // namespace
+}  // namespace viabot
