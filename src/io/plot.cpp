@@ -95,13 +95,20 @@ bool position_at(const RobotPath& p, double t, Vector2& out) {
   return true;
 }
 
-// 1, 2 or 5 × 10^k, the smallest giving at most `target` intervals over span.
+// 1, 2 or 5 × 10^k, the one giving a number of intervals over `span` closest
+// to `target` (ties to the larger step).
 double nice_step(double span, int target) {
   const double raw = span / target;
   const double mag = std::pow(10.0, std::floor(std::log10(raw)));
-  for (double m : {1.0, 2.0, 5.0, 10.0})
-    if (m * mag >= raw * (1 - 1e-9)) return m * mag;
-  return 10.0 * mag;
+  double best = mag, best_err = std::numeric_limits<double>::infinity();
+  for (double m : {0.5, 1.0, 2.0, 5.0, 10.0}) {
+    const double err = std::abs(span / (m * mag) - target);
+    if (err <= best_err) {
+      best = m * mag;
+      best_err = err;
+    }
+  }
+  return best;
 }
 
 std::string tick_label(double v, double step) {
@@ -335,14 +342,13 @@ class Figure {
                             cairo_stroke(cr);
                           }});
     if (hard)
-      entries_.push_back({"hard set", [this](cairo_t* cr, double x, double y) {
-                            std::vector<Vector2> v;  // device coordinates, drawn directly
+      entries_.push_back({"hard set", [](cairo_t* cr, double x, double y) {
                             cairo_set_line_width(cr, 1.0);
                             set(cr, kHard);
                             cairo_move_to(cr, x + 1, y + 2);
                             cairo_line_to(cr, x + 21, y + 2);
                             cairo_stroke(cr);
-                            hatch_segment(cr, x + 1, y + 2, x + 21, y + 2, true);
+                            hatch_segment(cr, x + 1, y + 2, x + 21, y + 2);
                           }});
     if (moving)
       entries_.push_back({"earlier snapshots", [](cairo_t* cr, double x, double y) {
@@ -451,6 +457,7 @@ class Figure {
     for (std::size_t i = 0; i < entries_.size(); ++i) {
       const double cy = y + 6 + kRowH * (static_cast<double>(i) + 0.5);
       cairo_save(cr);
+      cairo_new_path(cr);  // a glyph's arc must not join the previous point
       entries_[i].glyph(cr, x + 8, cy);
       cairo_restore(cr);
       set(cr, kText);
@@ -475,7 +482,7 @@ class Figure {
     cairo_stroke(cr);
   }
 
-  double tick_step() const { return nice_step(std::max(vw_, vh_), 7); }
+  double tick_step() const { return nice_step(std::max(vw_, vh_), 6); }
 
   void draw_axes(cairo_t* cr) {
     set(cr, kText);
@@ -619,15 +626,14 @@ class Figure {
     return groups;
   }
 
-  // Short strokes on the outer side of a device-space segment a→b (the
-  // polygon is counter-clockwise in world coordinates, so clockwise on the
-  // page: the outside of a→b is to its left on the page).
-  void hatch_segment(cairo_t* cr, double x0, double y0, double x1, double y1, bool outward_down) const {
+  // Short slanted strokes on the right of the device-space segment a→b. The
+  // y axis points down on the page, so a polygon that is counter-clockwise in
+  // the world has its outside on the right of each edge there.
+  static void hatch_segment(cairo_t* cr, double x0, double y0, double x1, double y1) {
     const double len = std::hypot(x1 - x0, y1 - y0);
     if (len < 1e-9) return;
     const double ux = (x1 - x0) / len, uy = (y1 - y0) / len;
-    double nx = uy, ny = -ux;  // left of a→b on the page (y down)
-    if (outward_down) nx = -nx, ny = -ny;
+    const double nx = -uy, ny = ux;
     const double spacing = 4.0, h = 4.0;
     cairo_set_line_width(cr, 0.7);
     for (double d = spacing / 2; d < len; d += spacing) {
@@ -667,7 +673,7 @@ class Figure {
         const Vector2& a = v[i];
         const Vector2& b = v[(i + 1) % n];
         if (s.unbounded && on_clip_box(a, b, s.clip)) continue;
-        hatch_segment(cr, X(a.x()), Y(a.y()), X(b.x()), Y(b.y()), false);
+        hatch_segment(cr, X(a.x()), Y(a.y()), X(b.x()), Y(b.y()));
       }
   }
 

@@ -70,7 +70,7 @@ PlotInput synthetic_input() {
     }
   }
   // An unbounded hard half-plane x <= 0.75, clipped to a drawing box.
-  const Box2 clip{-3, -3, 0.75, 3};
+  const Box2 clip{-3, -3, 3, 3};
   in.sets.push_back({"leader", "avoid_wall", SetRole::kHard, 0.0,
                      {Vector2(-3, -3), Vector2(0.75, -3), Vector2(0.75, 3), Vector2(-3, 3)}, true, clip});
   in.overlay.point_obstacles = {{Vector2(-0.05, -0.15), 0.05}};
