@@ -330,7 +330,7 @@ class Figure {
     bool soft = false, hard = false, moving = false;
     for (const auto& [key, idx] : set_groups()) {
       (in_.sets[idx.front()].role == SetRole::kSoft ? soft : hard) = true;
-      if (idx.size() > 1) moving = true;
+      if (idx.size() > 1 && !in_.sets[idx.back()].unbounded) moving = true;
     }
     if (soft)
       entries_.push_back({"viable set (soft)", [](cairo_t* cr, double x, double y) {
@@ -681,7 +681,10 @@ class Figure {
     const auto groups = set_groups();
     // Faint snapshots first, over all groups, then the strong last ones.
     for (const auto& [key, idx] : groups) {
-      if (idx.size() < 2) continue;
+      // Earlier snapshots of an unbounded set (obstacle avoidance refreshed
+      // each supervisor period) would be long lines across the whole figure:
+      // only its current one is drawn.
+      if (idx.size() < 2 || in_.sets[idx.back()].unbounded) continue;
       const std::size_t faint = idx.size() - 1;
       const std::size_t shown = std::min<std::size_t>(faint, static_cast<std::size_t>(opt_.max_snapshots));
       for (std::size_t k = 0; k < shown; ++k) {

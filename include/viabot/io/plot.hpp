@@ -13,8 +13,9 @@
 //    outline. Hard sets: dark grey outline with hatch marks on the forbidden
 //    side. A set with several snapshots (a moving set) is drawn as faint
 //    outlines of at most `max_snapshots` snapshots spread over the run, the
-//    last one drawn strong. Of an unbounded set only its real facets are
-//    drawn, never the edges of its drawing box (see records.hpp);
+//    last one drawn strong. Of an unbounded set only the last snapshot is
+//    drawn (earlier ones would be lines across the whole figure), and only
+//    its real facets, never the edges of its drawing box (see records.hpp);
 //  - the intruder's true path dashed red, its estimates as red crosses with
 //    their uncertainty circles;
 //  - formation links: thin grey segments leader–follower at sampled instants
