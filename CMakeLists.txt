@@ -19,6 +19,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 # behavior, ...). The layers exist so that each can be built and tested on
 # its own; users only ever see viabot::viabot.
 add_subdirectory(src)
+add_subdirectory(apps)
 
 if(PROJECT_IS_TOP_LEVEL)
   option(VIABOT_BUILD_TESTS "Build the tests" ON)

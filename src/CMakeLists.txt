@@ -16,7 +16,9 @@ endfunction()
 add_subdirectory(geometry)
 add_subdirectory(models)
 add_subdirectory(behavior)
+add_subdirectory(sim)
 add_subdirectory(io)
+add_subdirectory(app)
 
 get_property(layers GLOBAL PROPERTY VIABOT_LAYERS)
 set(objects)
@@ -30,3 +32,17 @@ target_include_directories(viabot PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(viabot PUBLIC viabot_flags Eigen3::Eigen)
+
+# The union carries the layers' own third-party dependencies (yaml-cpp,
+# Cairo, nlohmann_json, ...), so that linking viabot::viabot is enough.
+set(third_party)
+foreach(layer IN LISTS layers)
+  get_target_property(libs ${layer} LINK_LIBRARIES)
+  foreach(lib IN LISTS libs)
+    if(lib AND NOT lib MATCHES "^viabot_" AND NOT lib STREQUAL "Eigen3::Eigen")
+      list(APPEND third_party ${lib})
+    endif()
+  endforeach()
+endforeach()
+list(REMOVE_DUPLICATES third_party)
+target_link_libraries(viabot PUBLIC ${third_party})

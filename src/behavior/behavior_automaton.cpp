@@ -171,15 +171,18 @@ double BehaviorAutomaton::locate_crossing(const std::vector<Row>& rows) const {
 
 int BehaviorAutomaton::gather_constraints(const Vector2& x, bool include_soft) {
   // Only facets within reach in one period can be touched by the held motion.
-  const double reach = model_->max_speed() * dt_ + tolerance_at(x);
+  const double tol = tolerance_at(x);
+  const double reach = model_->max_speed() * dt_ + tol;
   int count = 0;
   auto add = [&](const std::vector<Row>& rows) {
     for (const Row& r : rows) {
       const double slack = r.b - (r.a0 * x.x() + r.a1 * x.y());
       if (slack > reach) continue;
-      // A facet already crossed by rounding may not grow further, but the
-      // robot is not frozen: motion along or into the facet stays allowed.
-      constraints_[count++] = {Vector2(r.a0, r.a1), std::max(slack, 0.0)};
+      // The held motion may end at most `tol` (rounding level) past the
+      // facet, and never farther out than it already is: a facet crossed by
+      // rounding may not grow further, yet motion along it stays allowed, so
+      // the robot is neither frozen on the border nor lets it creep.
+      constraints_[count++] = {Vector2(r.a0, r.a1), std::max(slack + tol, 0.0)};
     }
   };
   if (include_soft) add(soft_rows_);
@@ -244,7 +247,7 @@ StepResult BehaviorAutomaton::step(double t, const StateVector& q) {
     }
   } else {
     if (!target_valid_) compute_target(x);
-    const InputVector u_stab = model_->stabilizing_input(q, target_, set_velocity_, stabilizer_memory_);
+    const InputVector u_stab = model_->stabilizing_input(q, target_, set_velocity_, dt_, stabilizer_memory_);
     const int n = gather_constraints(x, /*include_soft=*/false);
     out.u = n == 0 ? u_stab
                    : model_->nearest_admissible_input(q, model_->velocity(q, u_stab), dt_,

@@ -1,0 +1,34 @@
+#pragma once
+// `viabot run`: a scenario run end to end into an output folder, with the
+// formats and the safety rules of output_writer.hpp. Written in this order:
+// trajectory.csv, events.csv and sets.json (streamed during the run),
+// plot.png and plot.svg (with `plot`), and last summary.json, which says the
+// run completed. A run that fails or is stopped leaves no summary.json.
+#include <filesystem>
+#include <functional>
+#include <nlohmann/json.hpp>
+
+#include "viabot/app/scenario_builder.hpp"
+
+namespace viabot {
+
+struct RunRequest {
+  std::filesystem::path out;
+  bool force = false;  // write into a foreign non-empty folder
+  bool plot = false;   // also plot.png and plot.svg
+  /// Called with the fraction done (0…1), for a progress bar; may be empty.
+  std::function<void(double)> progress;
+};
+
+struct RunResult {
+  RunStats stats;
+  nlohmann::json summary;
+};
+
+RunResult run_scenario(const io::ScenarioSpec& spec, const RunRequest& request);
+
+/// summary.json's content (without "completed"): the scenario, the run's
+/// size, and every counter of RunStats per robot and per intruder.
+nlohmann::json summary_json(const io::ScenarioSpec& spec, const Simulation& sim, const RunStats& stats);
+
+}  // namespace viabot

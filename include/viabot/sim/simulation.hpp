@@ -1,0 +1,169 @@
+#pragma once
+// The simulator: Fig. 1's architecture — supervisor → behavior automaton →
+// robot — for many robots, with sampled-data semantics.
+//
+// Time runs on the grid t_k = k·dt, k = 0 … N, N = duration/dt. At each t_k:
+//   1. if t_k is a supervisor instant (every supervisor_period, a multiple
+//      of dt), the supervisor recomputes every robot's sets and profile from
+//      the snapshot of all robots at t_k (the state, and the velocity each
+//      held over the previous interval) and hands them to the automata; a
+//      set that changed is a jump at t_k;
+//   2. each robot's automaton computes the input to hold over [t_k, t_k+1];
+//   3. each robot moves by its model's exact held-input motion.
+// Robots are stepped independently within a sample (each reads only its own
+// state and the snapshot), so the result does not depend on their order.
+//
+// The run keeps the counters a careful test bench keeps (RunStats), checked
+// independently of the controller, on the samples and at kSubSamples
+// instants inside every interval:
+//   - viability violations: intervals that begin in z0 and during which the
+//     position leaves C_s ∩ C_h by more than viability_tolerance beyond
+//     max(bᵢ, aᵢ·x(t_k)) for some facet (the automaton's own promise);
+//   - hard-set violations, in either mode, the same way for C_h;
+//   - the minimum clearance to each obstacle (distance − safety distance,
+//     exact along arcs for point obstacles) and to each other robot;
+//   - input-bound violations (u ∉ U);
+//   - the time of the first entry into the soft set (the located crossing
+//     time), and every entry and exit as events.
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "viabot/behavior/behavior_automaton.hpp"
+#include "viabot/sim/supervisor_task.hpp"
+#include "viabot/sim/world.hpp"
+
+namespace viabot {
+
+/// The paper's remedy for the trivial trajectory (Sec. 4): when a robot is
+/// stuck (StepStatus::kStuck), the supervisor gives it for `duration` seconds
+/// the soft set C′ = the regular octagon of circumradius `radius` about its
+/// position. Then q ∈ int C′ and C ∩ C′ ∋ q ≠ ∅, so viable trajectories other
+/// than the trivial one exist. After `duration` the task's set returns. The
+/// hard sets stay in force throughout. Each application is a "remedy" event.
+struct RemedyOptions {
+  bool enabled = false;
+  double radius = 0.0;    // [m] > 0; 0 means max(10·r_min, v_max·stuck_time)
+  double duration = 0.0;  // [s] > 0; 0 means the automaton's stuck_time
+};
+
+struct SimulationOptions {
+  double dt = 0.01;                // [s] > 0
+  double duration = 10.0;          // [s] > 0, a multiple of dt
+  double supervisor_period = 0.0;  // [s], a multiple of dt; 0 means dt
+  std::uint64_t seed = 1;
+  AutomatonOptions automaton;
+  RemedyOptions remedy;
+  double viability_tolerance = 1e-9;  // [m] for the violation counters
+  /// Throws InputError naming the bad option.
+  void validate() const;
+  std::int64_t steps() const;             // N
+  std::int64_t supervisor_every() const;  // supervisor_period / dt
+};
+
+struct RobotSetup {
+  std::string name;
+  std::shared_ptr<const RobotModel> model;
+  StateVector start;
+  /// The fixed part of the behavior: sets, profile and window written in
+  /// the scenario; its name is the robot's behavior name.
+  Behavior behavior;
+  /// The supervisor's tasks, composed with the fixed part at every
+  /// supervisor instant.
+  std::vector<std::unique_ptr<SupervisorTask>> tasks;
+};
+
+/// Receives what a run produces, in time order. Every method has an empty
+/// default.
+class RunObserver {
+ public:
+  virtual ~RunObserver() = default;
+  virtual void on_sample(double /*t*/, int /*robot*/, const StateVector& /*q*/, const InputVector& /*u*/,
+                         Mode /*mode*/, const std::string& /*behavior*/) {}
+  virtual void on_event(double /*t*/, int /*robot*/, std::string_view /*kind*/, const std::string& /*detail*/) {}
+  /// A robot's soft or hard set ("soft" | "hard") changed at t.
+  virtual void on_set(double /*t*/, int /*robot*/, const std::string& /*behavior*/, std::string_view /*role*/,
+                      const Polytope& /*set*/) {}
+  /// Called once per sample with the fraction done; return false to stop.
+  virtual bool on_progress(double /*fraction*/) { return true; }
+};
+
+struct ObstacleClearance {
+  std::string obstacle;  // "point 0 (x, y)" or "polygon 1"
+  double min_clearance = std::numeric_limits<double>::infinity();  // [m], distance − safety
+  double min_distance = std::numeric_limits<double>::infinity();   // [m]
+};
+
+struct RobotStats {
+  std::string name;
+  std::optional<double> time_to_enter;  // first entry into the soft set [s]; 0 if it started inside
+  int entries = 0;
+  int exits = 0;
+  std::int64_t viability_violations = 0;
+  double max_viability_exit = 0.0;  // [m]
+  std::int64_t hard_violations = 0;
+  double max_hard_exit = 0.0;       // [m]
+  std::int64_t input_violations = 0;
+  int stuck_events = 0;
+  int remedies = 0;
+  std::int64_t samples = 0;
+  std::int64_t samples_viable = 0;
+  std::vector<ObstacleClearance> clearances;
+  double min_robot_distance = std::numeric_limits<double>::infinity();  // to any other robot [m]
+  double path_length = 0.0;  // [m]
+};
+
+struct IntruderStats {
+  std::string name;
+  std::vector<std::string> interceptors;
+  /// First time every interceptor was in its set (z0) at once.
+  std::optional<double> time_reached;
+  /// Time the true intruder spent inside the interceptors' convex hull,
+  /// and its fraction of the time after time_reached.
+  double time_surrounded = 0.0;
+  double fraction_surrounded_after_reached = 0.0;
+};
+
+struct RunStats {
+  bool completed = false;
+  double simulated_time = 0.0;
+  std::int64_t steps = 0;
+  std::vector<RobotStats> robots;
+  std::vector<IntruderStats> intruders;
+  double min_robot_separation = std::numeric_limits<double>::infinity();  // [m]
+};
+
+class Simulation {
+ public:
+  /// Validates the options (InputError).
+  Simulation(World world, SimulationOptions options);
+  ~Simulation();
+  Simulation(Simulation&&) noexcept;
+  Simulation& operator=(Simulation&&) noexcept;
+
+  /// Adds a robot; its index is the number of robots added before it.
+  /// Throws InputError / BehaviorError for an invalid setup (the message
+  /// names the robot).
+  int add_robot(RobotSetup setup);
+  int robot_count() const;
+  /// -1 if there is no such robot.
+  int robot_index(const std::string& name) const;
+  const std::string& robot_name(int i) const;
+  const RobotModel& robot_model(int i) const;
+  const World& world() const;
+  const SimulationOptions& options() const;
+
+  /// Runs from t = 0 to the duration (or until the observer stops it;
+  /// RunStats::completed tells which). Call once.
+  RunStats run(RunObserver& observer);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace viabot

@@ -1,0 +1,164 @@
+#include "viabot/app/run_scenario.hpp"
+
+#include <cmath>
+
+#include "viabot/io/output_writer.hpp"
+#include "viabot/io/plot.hpp"
+
+namespace viabot {
+namespace {
+
+TrajectoryRow::Mode to_row_mode(Mode m) {
+  return m == Mode::kViable ? TrajectoryRow::Mode::kViable : TrajectoryRow::Mode::kNotViable;
+}
+
+// Streams what the run produces into the output folder's writers.
+class FolderObserver final : public RunObserver {
+ public:
+  FolderObserver(const Simulation& sim, TrajectoryWriter& trajectory, EventWriter& events, SetsWriter& sets,
+                 const Box2& clip, std::function<void(double)> progress)
+      : sim_(sim), trajectory_(trajectory), events_(events), sets_(sets), clip_(clip), progress_(std::move(progress)) {
+    row_.robot.reserve(32);
+  }
+
+  void on_sample(double t, int robot, const StateVector& q, const InputVector& u, Mode mode,
+                 const std::string& behavior) override {
+    row_.t = t;
+    row_.robot = sim_.robot_name(robot);
+    row_.x = q[0];
+    row_.y = q[1];
+    row_.theta = q[2];
+    row_.v = u.size() > 0 ? u[0] : 0.0;
+    row_.w = u.size() > 1 ? u[1] : 0.0;
+    row_.mode = to_row_mode(mode);
+    row_.behavior = behavior;
+    trajectory_.write(row_);
+  }
+
+  void on_event(double t, int robot, std::string_view kind, const std::string& detail) override {
+    events_.write({t, sim_.robot_name(robot), std::string(kind), detail});
+  }
+
+  void on_set(double t, int robot, const std::string& behavior, std::string_view role, const Polytope& set) override {
+    SetSnapshot s;
+    s.robot = sim_.robot_name(robot);
+    s.behavior = behavior;
+    s.role = role == "hard" ? SetRole::kHard : SetRole::kSoft;
+    s.t = t;
+    if (set.is_bounded()) {
+      s.vertices = set.vertices_2d();
+    } else {
+      s.unbounded = true;
+      s.clip = clip_;
+      s.vertices = set.vertices_2d(Polytope::box(Vector2(clip_.x_min, clip_.y_min), Vector2(clip_.x_max, clip_.y_max)));
+    }
+    sets_.write(s);
+  }
+
+  bool on_progress(double fraction) override {
+    if (progress_) progress_(fraction);
+    return true;
+  }
+
+ private:
+  const Simulation& sim_;
+  TrajectoryWriter& trajectory_;
+  EventWriter& events_;
+  SetsWriter& sets_;
+  Box2 clip_;
+  std::function<void(double)> progress_;
+  TrajectoryRow row_;
+};
+
+nlohmann::json optional_number(const std::optional<double>& v) {
+  return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
+}
+
+// JSON has no infinity: a distance never measured (no other robot, no
+// obstacle in range) is written as null.
+nlohmann::json finite_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+
+}  // namespace
+
+nlohmann::json summary_json(const io::ScenarioSpec& spec, const Simulation& sim, const RunStats& stats) {
+  nlohmann::json j;
+  j["scenario"] = spec.file;
+  if (!spec.description.empty()) j["title"] = spec.description;
+  j["dt"] = spec.dt;
+  j["duration"] = spec.duration;
+  j["seed"] = spec.seed;
+  j["supervisor_period"] = sim.options().supervisor_period == 0.0 ? spec.dt : sim.options().supervisor_period;
+  j["steps"] = stats.steps;
+  j["simulated_time"] = stats.simulated_time;
+  j["run_completed"] = stats.completed;
+  j["min_robot_separation"] = finite_or_null(stats.min_robot_separation);
+  std::int64_t violations = 0, hard = 0, inputs = 0;
+  nlohmann::json robots = nlohmann::json::array();
+  for (const auto& r : stats.robots) {
+    nlohmann::json jr;
+    jr["name"] = r.name;
+    jr["time_to_enter"] = optional_number(r.time_to_enter);
+    jr["entries"] = r.entries;
+    jr["exits"] = r.exits;
+    jr["viability_violations"] = r.viability_violations;
+    jr["max_viability_exit"] = r.max_viability_exit;
+    jr["hard_violations"] = r.hard_violations;
+    jr["max_hard_exit"] = r.max_hard_exit;
+    jr["input_violations"] = r.input_violations;
+    jr["stuck_events"] = r.stuck_events;
+    jr["remedies"] = r.remedies;
+    jr["samples"] = r.samples;
+    jr["fraction_viable"] = r.samples > 0 ? static_cast<double>(r.samples_viable) / static_cast<double>(r.samples) : 0.0;
+    jr["path_length"] = r.path_length;
+    jr["min_robot_distance"] = finite_or_null(r.min_robot_distance);
+    nlohmann::json clear = nlohmann::json::array();
+    for (const auto& c : r.clearances) {
+      clear.push_back({{"obstacle", c.obstacle},
+                       {"min_clearance", finite_or_null(c.min_clearance)},
+                       {"min_distance", finite_or_null(c.min_distance)}});
+    }
+    jr["obstacle_clearances"] = clear;
+    violations += r.viability_violations;
+    hard += r.hard_violations;
+    inputs += r.input_violations;
+    robots.push_back(std::move(jr));
+  }
+  j["robots"] = std::move(robots);
+  j["viability_violations"] = violations;
+  j["hard_violations"] = hard;
+  j["input_violations"] = inputs;
+  nlohmann::json intruders = nlohmann::json::array();
+  for (const auto& i : stats.intruders) {
+    intruders.push_back({{"name", i.name},
+                         {"interceptors", i.interceptors},
+                         {"time_reached", optional_number(i.time_reached)},
+                         {"time_surrounded", i.time_surrounded},
+                         {"fraction_surrounded_after_reached", i.fraction_surrounded_after_reached}});
+  }
+  j["intruders"] = std::move(intruders);
+  return j;
+}
+
+RunResult run_scenario(const io::ScenarioSpec& spec, const RunRequest& request) {
+  BuiltScenario built = build_scenario(spec);
+  OutputDirectory dir = OutputDirectory::create(request.out, request.force);
+  TrajectoryWriter trajectory = dir.open_trajectory();
+  EventWriter events = dir.open_events();
+  SetsWriter sets = dir.open_sets();
+  FolderObserver observer(built.simulation, trajectory, events, sets, built.drawing_box, request.progress);
+  for (const auto& w : built.warnings) events.write({0.0, "", "warning", w});
+  RunResult result;
+  result.stats = built.simulation.run(observer);
+  trajectory.close();
+  events.close();
+  sets.close(built.scene);
+  if (request.plot) {
+    // The plot is drawn from the files just written, as `viabot plot` would.
+    plot_output_directory(dir.path(), {}, /*force=*/true);
+  }
+  result.summary = summary_json(spec, built.simulation, result.stats);
+  dir.write_summary(result.summary);
+  return result;
+}
+
+}  // namespace viabot
