@@ -1,0 +1,30 @@
+#include <iostream>
+
+#include "commands.hpp"
+
+namespace viabot::cli {
+
+void LimitOptions::add_to(CLI::App& app) {
+  app.add_option("--max-samples", max_samples,
+                 "Largest robots x samples a run may have (default 5e7); raise it for bigger runs")
+      ->group("Limits");
+  app.add_option("--max-robots", max_robots, "Largest number of robots (default 10000)")->group("Limits");
+  app.add_option("--max-facets", max_facets, "Largest number of facets of one set (default 4096)")->group("Limits");
+  app.add_option("--max-output-bytes", max_output_bytes, "Largest estimated output size (default 1e10 bytes)")
+      ->group("Limits");
+}
+
+io::LoadOptions LimitOptions::load_options() const {
+  io::LoadOptions o;
+  o.max_samples = max_samples;
+  o.max_robots = max_robots;
+  o.max_facets = max_facets;
+  o.max_output_bytes = max_output_bytes;
+  return o;
+}
+
+void print_warnings(const io::ScenarioSpec& spec) {
+  for (const auto& w : spec.warnings) std::cerr << "viabot: " << w.to_string() << "\n";
+}
+
+}  // namespace viabot::cli

@@ -1,0 +1,33 @@
+#pragma once
+// The viabot program's subcommands. Each lives in its own file and registers
+// itself on the CLI11 app; main() runs the one the user chose and maps
+// exceptions to the exit status (0 ok, 2 invalid input, 1 other failure).
+#include <CLI/CLI.hpp>
+#include <cstdint>
+#include <functional>
+#include <optional>
+
+#include "viabot/io/scenario.hpp"
+
+namespace viabot::cli {
+
+struct Command {
+  CLI::App* app = nullptr;
+  std::function<int()> execute;
+};
+
+/// --max-samples and friends, shared by the commands that load scenarios.
+struct LimitOptions {
+  std::optional<std::int64_t> max_samples, max_robots, max_facets, max_output_bytes;
+  void add_to(CLI::App& app);
+  io::LoadOptions load_options() const;
+};
+
+/// Prints the loader's warnings on stderr.
+void print_warnings(const io::ScenarioSpec& spec);
+
+Command add_run_command(CLI::App& app);
+Command add_validate_command(CLI::App& app);
+Command add_plot_command(CLI::App& app);
+
+}  // namespace viabot::cli
