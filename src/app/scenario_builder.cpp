@@ -61,7 +61,9 @@ struct Flattened {
 struct Builder {
   const ScenarioSpec& spec;
   std::map<std::string, int> robot_index;
-  std::map<const io::InterceptBehavior*, int> slots_taken;
+  // Slots taken so far, per intercept behavior (by name: each robot holds
+  // its own resolved copy of a named behavior).
+  std::map<std::string, int> slots_taken;
   SceneOverlay scene;
   int robot = 0;  // the robot being built
 
@@ -144,7 +146,7 @@ struct Builder {
       if (spec.intruders[i].name == k.intruder) intruder = static_cast<int>(i);
     }
     if (intruder < 0) throw ScenarioError(k.intruder_where, "intercept.intruder '" + k.intruder + "' is not an intruder");
-    int& taken = slots_taken[&k];
+    int& taken = slots_taken[b.name.empty() ? "#robot" + std::to_string(robot) : b.name];
     Vector2 slot = Vector2::Zero();
     if (!k.slots.empty()) {
       if (taken >= static_cast<int>(k.slots.size())) {

@@ -178,11 +178,10 @@ int BehaviorAutomaton::gather_constraints(const Vector2& x, bool include_soft) {
     for (const Row& r : rows) {
       const double slack = r.b - (r.a0 * x.x() + r.a1 * x.y());
       if (slack > reach) continue;
-      // The held motion may end at most `tol` (rounding level) past the
-      // facet, and never farther out than it already is: a facet crossed by
-      // rounding may not grow further, yet motion along it stays allowed, so
-      // the robot is neither frozen on the border nor lets it creep.
-      constraints_[count++] = {Vector2(r.a0, r.a1), std::max(slack + tol, 0.0)};
+      // A facet already crossed by rounding may not grow further, yet motion
+      // along it or inwards stays allowed (turning inwards makes the arc's
+      // support 0), so the robot neither creeps out nor freezes on the border.
+      constraints_[count++] = {Vector2(r.a0, r.a1), std::max(slack, 0.0)};
     }
   };
   if (include_soft) add(soft_rows_);

@@ -46,12 +46,20 @@ InputVector Unicycle::stabilizing_input(const StateVector& q, const Vector2& tar
     return stop_input(q);
   }
   const double theta = heading(q);
-  const double alpha = wrap_angle(std::atan2(d.y(), d.x()) - theta);
+  const double bearing = std::atan2(d.y(), d.x());
+  const double alpha = wrap_angle(bearing - theta);
   if (!memory.driving && std::abs(alpha) < params_.align_on) memory.driving = true;
   else if (memory.driving && std::abs(alpha) > params_.align_off) memory.driving = false;
 
   double w = params_.w_max * std::tanh(alpha);
   if (dt > 0.0) w = std::clamp(w, -std::abs(alpha) / dt, std::abs(alpha) / dt);
+  // A moving set turns d (a formation slot turns with its leader): follow
+  // that turn rate, estimated from the previous sample, or the heading lags
+  // d by a constant angle and the robot trails the set forever.
+  const bool moving = target_velocity.x() != 0.0 || target_velocity.y() != 0.0;
+  if (moving && dt > 0.0 && memory.has_bearing) w += wrap_angle(bearing - memory.bearing) / dt;
+  memory.has_bearing = true;
+  memory.bearing = bearing;
   const double v = memory.driving ? d.x() * std::cos(theta) + d.y() * std::sin(theta) : 0.0;
   return clamp_into_input_set(v, w);
 }

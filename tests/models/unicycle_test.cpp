@@ -152,8 +152,8 @@ TEST(Unicycle, ParameterErrors) {
   p.align_off = 4;
   EXPECT_EQ(message(p), "unicycle: parameter align_off = 4 is not allowed; it must be an angle in (0, pi) [rad]");
   p = {};
-  p.align_on = 0.6;
-  EXPECT_EQ(message(p), "unicycle: parameter align_on = 0.59999999999999998 is not allowed; it must be an angle in (0, align_off) [rad]");
+  p.align_on = 1.2;
+  EXPECT_EQ(message(p), "unicycle: parameter align_on = 1.2 is not allowed; it must be an angle in (0, align_off) [rad]");
   p = {};
   p.v_max = std::nan("");
   EXPECT_EQ(message(p), "unicycle: parameter v_max = nan is not allowed; it must be a finite speed > 0 [m/s]");
@@ -198,8 +198,8 @@ TEST(Unicycle, StabilizerHysteresis) {
   const Unicycle m(1.0, 2.0);
   StabilizerMemory mem;
   const StateVector q = pose(0, 0, 0);
-  // Target at 0.3 rad: not aligned, rotate in place.
-  InputVector u = m.stabilizing_input(q, Vector2(std::cos(0.3), std::sin(0.3)), Vector2::Zero(), mem);
+  // Target at 0.6 rad: not aligned, rotate in place.
+  InputVector u = m.stabilizing_input(q, Vector2(std::cos(0.6), std::sin(0.6)), Vector2::Zero(), mem);
   EXPECT_EQ(u[0], 0.0);
   EXPECT_GT(u[1], 0.0);
   EXPECT_FALSE(mem.driving);
@@ -207,8 +207,8 @@ TEST(Unicycle, StabilizerHysteresis) {
   u = m.stabilizing_input(q, Vector2(std::cos(0.01), std::sin(0.01)), Vector2::Zero(), mem);
   EXPECT_GT(u[0], 0.0);
   EXPECT_TRUE(mem.driving);
-  // 0.3 rad is inside the band: keep driving, correcting the heading.
-  u = m.stabilizing_input(q, Vector2(std::cos(0.3), std::sin(0.3)), Vector2::Zero(), mem);
+  // 0.6 rad is inside the band: keep driving, correcting the heading.
+  u = m.stabilizing_input(q, Vector2(std::cos(0.6), std::sin(0.6)), Vector2::Zero(), mem);
   EXPECT_GT(u[0], 0.0);
   EXPECT_GT(u[1], 0.0);
   EXPECT_TRUE(mem.driving);

@@ -54,6 +54,10 @@ struct AdmissibleInput {
 /// Memory a stabilizer keeps between samples (alignment hysteresis).
 struct StabilizerMemory {
   bool driving = false;
+  /// Direction [rad] of the desired velocity at the previous sample, for
+  /// the turn-rate feed-forward towards a moving set.
+  bool has_bearing = false;
+  double bearing = 0.0;
 };
 
 class RobotModel {

@@ -15,12 +15,18 @@
 //         (and s ≤ ‖ρ‖/dt when the period is known: one step cannot overshoot)
 //     d = c + s·ρ/‖ρ‖                          desired planar velocity
 //     α = wrap(atan2(d) − θ)                   for c = 0, α = β − θ as in the paper
-//     ω = w_max·tanh(α), clamped to U           (and |ω| ≤ |α|/dt when dt is known)
+//     ω = w_max·tanh(α)                         (and |ω| ≤ |α|/dt when dt is known)
+//         + φ̇ for a moving target (c ≠ 0, dt known): φ̇ the turn rate of
+//         d's direction, from the previous sample; all clamped to U
 //     v = driving ? clamp(d·(cos θ, sin θ), 0, v_max) : 0
 //
 // `driving` (StabilizerMemory) turns on when |α| < align_on and off when
 // |α| > align_off: rotate in place first, then drive while still correcting
-// the heading. For c = 0 this is Eq. (14) with the band instead of |α| ≠ 0,
+// the heading. The band is wide on purpose (0.3 / 0.9 rad): the direction of
+// d turns with a moving set (a formation slot turns with its leader at ω_L),
+// and a robot rotating in place lags it by the α at which w_max·tanh(α) =
+// ω_L; a band narrower than that lag would never let it start driving. At
+// |α| = 0.3 it still drives at cos 0.3 = 96% of d's speed. For c = 0 this is Eq. (14) with the band instead of |α| ≠ 0,
 // and L of Eq. (13) decreases along it. For a target moving at ‖c‖ < v_max
 // the error obeys ρ̇ = c − v·h ≈ −s·ρ/‖ρ‖ once aligned with d, so ρ → 0 instead
 // of lagging at a constant distance (the tests check this on simulated runs).
@@ -39,8 +45,8 @@ class Unicycle final : public ArcModel {
     double v_max = 0.1;       // [m/s], > 0
     double w_max = 1.0;       // [rad/s], > 0
     double w_scale = 0.5;     // in (0, 1]; |ω| ≤ w_scale·w_max (Eq. (12))
-    double align_on = 0.05;   // [rad], start driving when |α| < align_on; in (0, align_off)
-    double align_off = 0.5;   // [rad], stop driving when |α| > align_off; in (align_on, π)
+    double align_on = 0.3;    // [rad], start driving when |α| < align_on; in (0, align_off)
+    double align_off = 0.9;   // [rad], stop driving when |α| > align_off; in (align_on, π)
   };
 
   /// Throws ModelError "unicycle: parameter <name> = <value> is not allowed; it must be ...".
