@@ -11,6 +11,7 @@ find_package(benchmark REQUIRED)
 set(VIABOT_BENCH_SOURCES
   bench_main.cpp
   bench_geometry.cpp
+  bench_step.cpp
 )
 
 add_executable(viabot_bench ${VIABOT_BENCH_SOURCES})

@@ -85,7 +85,12 @@ std::uint32_t BehaviorAutomaton::update_sets(const Polytope& soft, const Polytop
   hard_set_empty_ = hard.is_empty();
   viable_set_empty_ = hard_set_empty_ || soft.intersect(hard).is_empty();
   soft_bounded_ = soft.is_bounded();
+  // A bounded soft set makes C (or C_s when C is empty) bounded, and then
+  // the z1 target is its Chebyshev center, independent of the position:
+  // computed here, at the supervisor's rate, it stays valid across reset()
+  // and z1 entries, so that step() never builds polytopes (which allocates).
   target_valid_ = false;
+  if (soft_bounded_ && !soft.is_empty()) compute_target(Vector2::Zero());
   std::uint32_t status = StepStatus::kNone;
   if (viable_set_empty_) status |= StepStatus::kEmptySet;
   if (soft_bounded_ && !soft.is_empty() && soft.chebyshev_ball().radius < model_->min_reachable_radius(dt_)) {
@@ -141,7 +146,7 @@ void BehaviorAutomaton::reset(double t, const StateVector& q) {
   has_previous_ = false;
   sets_jumped_ = false;
   previous_t_ = t;
-  target_valid_ = false;
+  target_valid_ = target_valid_ && soft_bounded_;
 }
 
 double BehaviorAutomaton::locate_crossing(const std::vector<Row>& rows) const {
@@ -209,7 +214,7 @@ StepResult BehaviorAutomaton::step(double t, const StateVector& q) {
     } else {
       out.event_time = t;
     }
-    if (mode_ == Mode::kNotViable) target_valid_ = false;
+    if (mode_ == Mode::kNotViable) target_valid_ = target_valid_ && soft_bounded_;
   }
   sets_jumped_ = false;
   out.soft_violation = violation(soft_rows_, x);

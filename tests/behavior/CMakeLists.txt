@@ -1,3 +1,5 @@
 viabot_add_test(test_velocity_profile SOURCES test_velocity_profile.cpp LAYERS geometry models behavior)
 viabot_add_test(test_behavior SOURCES test_behavior.cpp LAYERS geometry models behavior)
 viabot_add_test(test_behavior_automaton SOURCES test_behavior_automaton.cpp LAYERS geometry models behavior)
+viabot_add_test(test_step_allocations SOURCES test_step_allocations.cpp LAYERS geometry models behavior)
+target_link_libraries(test_step_allocations PRIVATE viabot_counting_allocator)
