@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 #include "viabot/core/error.hpp"
 
@@ -77,8 +78,7 @@ class Search {
         overflow_(overflow), hc_(heading_cos), hs_(heading_sin) {}
 
   // Largest admissible speed at ω, V(ω).
-  double speed_limit(double omega) const {
-    const arc::ArcStep st = arc::make_step(omega, dt_);
+  double speed_limit(const arc::ArcStep& st) const {
     double V = v_max_;
     for (const NearConstraint& c : near_) V = limit(V, arc::unit_arc_support(st, c.frame), c.growth);
     for (const PathConstraint& c : overflow_) {
@@ -89,11 +89,14 @@ class Search {
     return V;
   }
 
-  Candidate eval(double omega) {
+  Candidate eval(double omega) { return eval(arc::make_step(omega, dt_)); }
+
+  Candidate eval(const arc::ArcStep& st) {
     ++evaluations_;
     Candidate c;
+    const double omega = st.omega;
     c.omega = omega;
-    const double V = speed_limit(omega);
+    const double V = speed_limit(st);
     const double lo = r_ * std::abs(omega);
     if (lo > V) return c;  // infeasible for the car: h = ∞
     c.v = std::min(std::clamp(vstar_, lo, v_max_), V);
@@ -158,7 +161,48 @@ class Search {
 
   int evaluations() const { return evaluations_; }
 
+  // A lower bound of h over [a, b] from the arc steps at its two ends
+  // (certify() below). +∞ when no ω in [a, b] is feasible.
+  double lower_bound(double a, const arc::ArcStep& sa, double b, const arc::ArcStep& sb) const {
+    double V = v_max_;
+    for (const NearConstraint& c : near_) {
+      const double m = monotone_end_minimum(c.frame, sa, sb);
+      if (m > 0.0) V = std::min(V, c.growth / m);
+    }
+    const double abs_lo = (a <= 0.0 && b >= 0.0) ? 0.0 : std::min(std::abs(a), std::abs(b));
+    const double v_lo = r_ * abs_lo;
+    if (v_lo > V * (1.0 + 1e-12)) return kInf;
+    const double dv = vstar_ < v_lo ? v_lo - vstar_ : (vstar_ > V ? vstar_ - V : 0.0);
+    const double dw = wstar_ < a ? a - wstar_ : (wstar_ > b ? wstar_ - b : 0.0);
+    return dv * dv + dw * dw;
+  }
+
  private:
+  // min over ω ∈ [a, b] of the end value E(ω) = g(dt)/v ≤ M(ω), when E is
+  // monotone on [a, b]; else 0 (no bound). dE/dω = −∫₀^dt s·sin(ψ + ωs) ds
+  // keeps its sign when sin does over the swept angles ψ + [min(0, a·dt),
+  // max(0, b·dt)], a range shorter than π: then the signs at its two ends
+  // agree, and E is monotone, so its minimum is at a or b.
+  double monotone_end_minimum(const arc::FacetFrame& f, const arc::ArcStep& sa, const arc::ArcStep& sb) const {
+    const double ea = sa.chord * (f.cos_psi * sa.cos_half - f.sin_psi * sa.sin_half);
+    const double eb = sb.chord * (f.cos_psi * sb.cos_half - f.sin_psi * sb.sin_half);
+    const double e = std::min(ea, eb);
+    if (e <= 0.0) return 0.0;
+    if ((std::max(0.0, sb.omega) - std::min(0.0, sa.omega)) * dt_ >= 3.0) return 0.0;
+    // sin(ψ + ω·dt) at the two ends of the swept range, from the half-angle sincos.
+    auto sin_after = [&f](const arc::ArcStep& st) {
+      const double s2 = 2.0 * st.sin_half * st.cos_half;
+      const double c2 = st.cos_half * st.cos_half - st.sin_half * st.sin_half;
+      return f.sin_psi * c2 + f.cos_psi * s2;
+    };
+    const double lo_end = sa.omega < 0.0 ? sin_after(sa) : f.sin_psi;
+    const double hi_end = sb.omega > 0.0 ? sin_after(sb) : f.sin_psi;
+    constexpr double kSignMargin = 1e-9;  // far above the rounding of these sines
+    const bool same_sign = (lo_end > kSignMargin && hi_end > kSignMargin) ||
+                           (lo_end < -kSignMargin && hi_end < -kSignMargin);
+    return same_sign ? std::min(e, dt_) : 0.0;
+  }
+
   static double limit(double V, double m, double g) {
     if (m > 0.0 && V * m > g) return g / m;
     return V;
@@ -365,6 +409,68 @@ AdmissibleInput ArcModel::nearest_admissible_input(const StateVector& q, const S
   const double lo = std::max(-W, wstar - R);
   const double hi = std::min(W, wstar + R);
 
+  // 2a. Certified candidates. The global minimizer is often at a point
+  // known in closed form: ω* clamped, the projection's ω, a tangency turn
+  // rate, or the bracket's ends. Evaluate those nodes and bound h from below
+  // on every interval between neighbouring nodes (Search::lower_bound: the
+  // distance of ω* from the interval, and of v* from the speeds allowed
+  // there, with V bounded through the monotone end values of the
+  // constraints). If no interval can beat the best node by more than
+  // kCostTolerance·(1 + h), the best node is the answer; intervals that
+  // fail are bisected up to kMaxCertifyNodes nodes, then the robust search
+  // below takes over. Needs every near constraint preprocessed.
+  bool certified = false;
+  if (overflow.empty() && dt > 0.0) {
+    struct Node {
+      arc::ArcStep step;
+      Candidate value;
+    };
+    std::array<Node, kMaxCertifyNodes> cn;
+    int count = 0;
+    auto push_node = [&](double w) {
+      if (!(w >= lo && w <= hi) || count == kMaxCertifyNodes) return;
+      for (int k = 0; k < count; ++k)
+        if (cn[k].step.omega == w) return;
+      cn[count].step = arc::make_step(w, dt);
+      cn[count].value = search.eval(cn[count].step);
+      consider(cn[count].value);
+      ++count;
+    };
+    push_node(lo);
+    push_node(hi);
+    push_node(wclamp);
+    push_node(proj.y());
+    if (turn_radius_ > 0.0) push_node(0.0);
+    constexpr double kTwoPiT = 2.0 * std::numbers::pi;
+    for (const NearConstraint& c : near) {
+      if (c.frame.delta_pos > std::numbers::pi) push_node((2.0 * c.frame.delta_pos - kTwoPiT) / dt);
+      if (c.frame.delta_neg > std::numbers::pi) push_node(-(2.0 * c.frame.delta_neg - kTwoPiT) / dt);
+    }
+    std::sort(cn.begin(), cn.begin() + count,
+              [](const Node& a, const Node& b) { return a.step.omega < b.step.omega; });
+    // Intervals [cn[k], cn[k + 1]] still to prove; bisect the first that fails.
+    certified = true;
+    for (int k = 0; k + 1 < count;) {
+      const double bound = search.lower_bound(cn[k].step.omega, cn[k].step, cn[k + 1].step.omega, cn[k + 1].step);
+      if (bound >= best.h - kCostTolerance * (1.0 + best.h)) {
+        ++k;
+        continue;
+      }
+      const double mid = 0.5 * (cn[k].step.omega + cn[k + 1].step.omega);
+      if (count == kMaxCertifyNodes || !(mid > cn[k].step.omega && mid < cn[k + 1].step.omega)) {
+        certified = false;
+        break;
+      }
+      for (int j = count; j > k + 1; --j) cn[j] = cn[j - 1];
+      cn[k + 1].step = arc::make_step(mid, dt);
+      cn[k + 1].value = search.eval(cn[k + 1].step);
+      consider(cn[k + 1].value);
+      ++count;
+    }
+    st.certified = certified;
+  }
+
+  // 2b. Otherwise the robust search.
   // Nodes: uniform grid plus the special turn rates, sorted.
   constexpr int kMaxNodes = kGridIntervals + 1 + 3 + 2 * kMaxNearConstraints;
   std::array<double, kMaxNodes> nodes;
@@ -394,12 +500,13 @@ AdmissibleInput ArcModel::nearest_admissible_input(const StateVector& q, const S
 
   std::array<Candidate, kMaxNodes> values;
   int best_node = -1;
+  if (certified) num_nodes = 0;
   for (int k = 0; k < num_nodes; ++k) {
     values[k] = search.eval(nodes[k]);
     if (best_node < 0 || better(values[k], values[best_node], wstar)) best_node = k;
   }
-  consider(values[best_node]);
-  {
+  if (!certified) {
+    consider(values[best_node]);
     const double a = nodes[std::max(0, best_node - 1)];
     const double b = nodes[std::min(num_nodes - 1, best_node + 1)];
     if (b > a) consider(search.refine(a, b, values[best_node], kOmegaTolerance * W));

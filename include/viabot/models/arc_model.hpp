@@ -32,7 +32,23 @@
 //     (exact: M_i ≤ dt is enforced in floating point).
 //  3. Otherwise a deterministic 1-D search. Any ω that beats the best known
 //     value h_best lies within R = sqrt(h_best − (clamp(v*,0,v_max) − v*)²) of
-//     ω*, so the search runs on [ω* − R, ω* + R] ∩ [−W, W]: a grid of
+//     ω*, so the search runs on the bracket [ω* − R, ω* + R] ∩ [−W, W].
+//  3a. Certified candidates: h is evaluated at the bracket's ends, ω*
+//     (clamped), the projection's ω, 0 (for the car) and the tangency turn
+//     rates, and bounded from below on each interval [a, b] between
+//     neighbouring nodes by
+//         dist(ω*, [a, b])² + dist(v*, [r·min_{[a,b]}|ω|, V̄])²,
+//     V̄ = min(v_max, min_i g_i / min(E_i(a), E_i(b))) over the constraints
+//     whose end value E_i(ω) = g(dt)/v ≤ M_i(ω) is provably monotone on
+//     [a, b] (the sine of the swept heading angle keeps its sign). An
+//     interval whose bound is below h_best − kCostTolerance·(1 + h_best) is
+//     bisected, up to kMaxCertifyNodes nodes. When every interval is
+//     proven, the best node is returned: its cost is within
+//     kCostTolerance·(1 + h) of the global minimum (exactly: the bound is
+//     rigorous up to rounding, far below that slack). This answers the
+//     common border cases (a facet the heading points out of, ω* beyond W)
+//     in 2–6 evaluations. AdmissibleSearchStats::certified tells.
+//  3b. If that fails, the robust search: a grid of
 //     kGridIntervals + 1 uniform nodes plus ω* (clamped), the projection's ω,
 //     0 (for the car) and each constraint's tangency turn rates (where its
 //     M_i(ω) leaves 0). The best node is refined by Brent's method (parabolic
@@ -64,6 +80,7 @@ struct AdmissibleSearchStats {
   bool fast_path = false;     // the projection was admissible
   int near_constraints = 0;   // constraints within reach v_max·dt
   int evaluations = 0;        // evaluations of h(ω) (one sincos each)
+  bool certified = false;     // answered by the certified candidates (step 3a)
 };
 
 class ArcModel : public RobotModel {
@@ -71,6 +88,10 @@ class ArcModel : public RobotModel {
   static constexpr int kGridIntervals = 8;
   static constexpr double kOmegaTolerance = 1e-12;
   static constexpr int kMaxNearConstraints = 32;
+  /// Nodes the certified-candidate step may evaluate before the robust search takes over.
+  static constexpr int kMaxCertifyNodes = 12;
+  /// Relative cost slack of the certificate: h ≤ min h + kCostTolerance·(1 + h).
+  static constexpr double kCostTolerance = 1e-13;
 
   int state_size() const override { return 3; }
   int input_size() const override { return 2; }
