@@ -187,3 +187,47 @@ INSTANTIATE_TEST_SUITE_P(Models, ArcModelProperties, testing::Values(false, true
 
 }  // namespace
 }  // namespace viabot
+
+namespace viabot {
+namespace {
+
+TEST(ArcModelSearch, BorderCaseIsCertifiedInFewEvaluations) {
+  // On a facet (normal +x) of the paper's unicycle, heading 0.2 rad out of
+  // it, with the elliptic profile (ω* = 1 beyond W = 0.5): the answer is to
+  // turn at W in place (v at rounding level), proven by the certificate.
+  const Unicycle m(0.1, 1.0);
+  const double theta = 0.5 * std::numbers::pi - 0.2;
+  const StateVector q = test::pose(0.3, 0.0, -theta);  // heading (sin 0.2, −cos 0.2): outward
+  const StateVector p = test::pose(std::cos(q[2]), std::sin(q[2]), 1.0);
+  const PathConstraint border{Vector2(1.0, 0.0), 1.4e-14};
+  AdmissibleSearchStats stats;
+  const AdmissibleInput r = m.nearest_admissible_input(q, p, 0.01, {&border, 1}, &stats);
+  EXPECT_TRUE(stats.certified);
+  EXPECT_FALSE(stats.fast_path);
+  EXPECT_LE(stats.evaluations, 6);
+  EXPECT_EQ(r.u[1], 0.5);
+  EXPECT_LT(r.u[0], 1e-9);
+  EXPECT_LE(m.path_support(q, r.u, 0.01, border.normal), border.allowed_growth);
+}
+
+TEST(ArcModelSearch, CertifiedAnswersAreCommonInTheHarness) {
+  // Over the random cases of the property harness (whose optimality is
+  // checked against brute force above), the certificate answers a good
+  // share of the searched unicycle cases.
+  Rng rng(32);
+  int searched = 0, certified = 0;
+  for (int i = 0; i < 5000; ++i) {
+    const auto m = random_model(rng, false);
+    const Case c = random_case(rng, *m);
+    AdmissibleSearchStats stats;
+    m->nearest_admissible_input(c.q, c.p, c.dt, c.constraints, &stats);
+    if (stats.fast_path) continue;
+    ++searched;
+    if (stats.certified) ++certified;
+  }
+  std::printf("[ stats    ] certified %d of %d searched\n", certified, searched);
+  EXPECT_GT(certified, searched / 5);
+}
+
+}  // namespace
+}  // namespace viabot
