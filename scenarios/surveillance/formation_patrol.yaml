@@ -1,7 +1,9 @@
 # Three robots patrolling in formation past obstacles: the leader patrols a
 # closed route (corridor sets, one per leg) while avoiding the obstacles; two
 # followers keep slots 0.3 m to either side of it, in its frame, avoiding
-# the obstacles too. Obstacle avoidance is hard: no mode of any robot ever
+# the obstacles too. Two posts and a wall stand just beside the followers'
+# paths: passing them, a follower is pushed to the side of its slot by the
+# obstacle-avoidance half-plane and rejoins its path once clear. Obstacle avoidance is hard: no mode of any robot ever
 # drives into a safety region.
 description: "Formation patrol: a leader and two followers past obstacles"
 dt: 0.02
@@ -17,8 +19,8 @@ behaviors:
       tolerance: 0.2
   walls:
     obstacle_avoidance:
-      obstacles: [[2.0, 0.55], [4.6, 1.5]]
-      polygons: [[[1.5, 2.2], [2.5, 2.2], [2.5, 2.4], [1.5, 2.4]]]
+      obstacles: [[2.0, 0.44], [4.46, 1.5]]
+      polygons: [[[1.5, 2.35], [2.5, 2.35], [2.5, 2.44], [1.5, 2.44]]]
       safety_distance: 0.15
       width: 0.4
   lead: {compose: [route, walls]}
