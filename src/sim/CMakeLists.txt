@@ -7,5 +7,6 @@ viabot_add_layer(sim
     patrol_task.cpp
     intercept_task.cpp
     avoid_robots_task.cpp
+    neighbor_grid.cpp
     simulation.cpp
   DEPENDS geometry models behavior)

@@ -1,13 +1,15 @@
 #include "viabot/sim/avoid_robots_task.hpp"
 
 #include <cmath>
+#include <limits>
 
 #include "viabot/core/error.hpp"
 #include "viabot/core/format.hpp"
 
 namespace viabot {
 
-AvoidRobotsTask::AvoidRobotsTask(double radius, double range) : radius_(radius), range_(range) {
+AvoidRobotsTask::AvoidRobotsTask(double radius, double range, double pass_gain)
+    : radius_(radius), range_(range), pass_gain_(pass_gain), reach_(std::numeric_limits<double>::infinity()) {
   if (!(radius > 0) || !std::isfinite(radius)) {
     throw InputError("avoid_robots: radius must be a finite number > 0 m (got " + format_value(radius) + ")");
   }
@@ -15,25 +17,53 @@ AvoidRobotsTask::AvoidRobotsTask(double radius, double range) : radius_(radius),
     throw InputError("avoid_robots: range must be a finite number > 2·radius = " + format_value(2 * radius) +
                      " m (got " + format_value(range) + ")");
   }
+  if (!(pass_gain >= 0) || !std::isfinite(pass_gain)) {
+    throw InputError("avoid_robots: pass_gain must be a finite number >= 0 rad/s (got " + format_value(pass_gain) +
+                     ")");
+  }
 }
 
-TaskOutput AvoidRobotsTask::update(const SupervisorView& view) {
+double AvoidRobotsTask::compute(const SupervisorView& view, std::vector<Eigen::Vector3d>& rows) const {
+  rows.clear();
   const auto robots = view.robots();
-  const auto self = static_cast<std::size_t>(view.self());
-  const Vector2 x = RobotModel::position(robots[self].q);
-  std::vector<Eigen::Vector3d> rows;
-  for (std::size_t j = 0; j < robots.size(); ++j) {
-    if (j == self) continue;
-    const Vector2 gap = RobotModel::position(robots[j].q) - x;
+  const int self = view.self();
+  const StateVector& q = robots[static_cast<std::size_t>(self)].q;
+  const Vector2 x = RobotModel::position(q);
+  const Vector2 heading(std::cos(q[2]), std::sin(q[2]));
+  double turn = 0.0;
+  auto visit = [&](int j) {
+    if (j == self) return;
+    const Vector2 gap = RobotModel::position(robots[static_cast<std::size_t>(j)].q) - x;
     const double d = gap.norm();
-    if (d >= range_) continue;
+    if (d >= range_) return;
     // Coincident robots have no separating direction; split along +x by
     // index so that the two rows are mirror images.
     const Vector2 n = d > 0 ? Vector2(gap / d) : Vector2(j > self ? 1.0 : -1.0, 0.0);
-    rows.emplace_back(n.x(), n.y(), n.dot(x) + 0.5 * (d - 2.0 * radius_));
+    const double slack = 0.5 * (d - 2.0 * radius_);
+    if (slack <= reach_) rows.emplace_back(n.x(), n.y(), n.dot(x) + slack);
+    const double ahead = 2.0 * n.dot(heading) - 1.0;
+    if (ahead > 0) {
+      const double close = std::min(1.0, (range_ - d) / (range_ - 2.0 * radius_));
+      turn = std::max(turn, close * ahead);
+    }
+  };
+  if (grid_ != nullptr) {
+    grid_->for_each_within(x, range_, [&](int j, double) { visit(j); });
+  } else {
+    for (int j = 0; j < static_cast<int>(robots.size()); ++j) visit(j);
   }
+  return pass_gain_ * turn;
+}
+
+TaskOutput AvoidRobotsTask::update(const SupervisorView& view) {
+  const double turn = compute(view, rows_);
   TaskOutput out;
-  out.hard = Polytope::from_halfplanes(rows);
+  if (!rows_.empty()) out.hard = Polytope::from_halfplanes(rows_);
+  if (turn > 0) {
+    StateVector p = StateVector::Zero(view.robots()[static_cast<std::size_t>(view.self())].q.size());
+    p[2] = -turn;
+    out.profile = VelocityProfile::constant(p);
+  }
   return out;
 }
 

@@ -2,12 +2,19 @@
 
 #include <algorithm>
 #include <cmath>
+#include <condition_variable>
 #include <deque>
+#include <exception>
+#include <functional>
+#include <mutex>
 #include <sstream>
+#include <thread>
 
 #include "viabot/core/error.hpp"
 #include "viabot/core/format.hpp"
+#include "viabot/sim/avoid_robots_task.hpp"
 #include "viabot/sim/intercept_task.hpp"
+#include "viabot/sim/neighbor_grid.hpp"
 #include "viabot/sim/obstacle_avoidance_task.hpp"
 #include "viabot/sim/path_clearance.hpp"
 
@@ -15,6 +22,8 @@ namespace viabot {
 namespace {
 
 constexpr int kSubSamples = 4;  // instants checked inside every interval
+constexpr int kPathPoints = kSubSamples + 1;  // the sample and the sub-samples
+constexpr std::size_t kBruteForceRobots = 64;  // up to this many, every pair is checked
 
 bool is_multiple(double value, double unit) {
   const double ratio = value / unit;
@@ -23,7 +32,7 @@ bool is_multiple(double value, double unit) {
 
 // Largest excess of the held motion over max(bᵢ, aᵢ·x(0)) for the facets of
 // `set` that lie within `reach` of the start, at the sub-sampled positions.
-double interval_excess(const Polytope& set, const Vector2& x0, const std::vector<Vector2>& path, double reach) {
+double interval_excess(const Polytope& set, const Vector2& x0, std::span<const Vector2> path, double reach) {
   double worst = 0.0;
   for (int i = 0; i < set.num_facets(); ++i) {
     const double a0 = set.A()(i, 0), a1 = set.A()(i, 1), b = set.b()[i];
@@ -45,7 +54,184 @@ bool inside_hull(const std::vector<Vector2>& points, const Vector2& p) {
   }
 }
 
+// A fixed pool of T − 1 worker threads; run(job) calls job(c) for every chunk
+// c = 0 … T − 1, chunk 0 on the calling thread, and returns when all are
+// done. An exception thrown by a chunk is rethrown by run() (the first one,
+// by chunk index, so that which one wins does not depend on timing).
+class WorkerPool {
+ public:
+  explicit WorkerPool(int threads) : errors_(static_cast<std::size_t>(threads)) {
+    for (int w = 1; w < threads; ++w) workers_.emplace_back([this, w] { loop(w); });
+  }
+  ~WorkerPool() {
+    {
+      std::lock_guard lock(mutex_);
+      stop_ = true;
+      ++generation_;
+    }
+    wake_.notify_all();
+    for (auto& w : workers_) w.join();
+  }
+  WorkerPool(const WorkerPool&) = delete;
+  WorkerPool& operator=(const WorkerPool&) = delete;
+
+  int size() const { return static_cast<int>(workers_.size()) + 1; }
+
+  void run(const std::function<void(int)>& job) {
+    if (workers_.empty()) {
+      job(0);
+      return;
+    }
+    {
+      std::lock_guard lock(mutex_);
+      job_ = &job;
+      pending_ = static_cast<int>(workers_.size());
+      ++generation_;
+    }
+    wake_.notify_all();
+    try {
+      job(0);
+    } catch (...) {
+      errors_[0] = std::current_exception();
+    }
+    {
+      std::unique_lock lock(mutex_);
+      done_.wait(lock, [this] { return pending_ == 0; });
+    }
+    for (auto& e : errors_) {
+      if (e) {
+        std::exception_ptr first = e;
+        for (auto& x : errors_) x = nullptr;
+        std::rethrow_exception(first);
+      }
+    }
+  }
+
+ private:
+  void loop(int w) {
+    std::uint64_t seen = 0;
+    for (;;) {
+      const std::function<void(int)>* job = nullptr;
+      {
+        std::unique_lock lock(mutex_);
+        wake_.wait(lock, [&] { return generation_ != seen; });
+        seen = generation_;
+        if (stop_) return;
+        job = job_;
+      }
+      try {
+        (*job)(w);
+      } catch (...) {
+        errors_[static_cast<std::size_t>(w)] = std::current_exception();
+      }
+      {
+        std::lock_guard lock(mutex_);
+        if (--pending_ == 0) done_.notify_one();
+      }
+    }
+  }
+
+  std::vector<std::thread> workers_;
+  std::vector<std::exception_ptr> errors_;
+  std::mutex mutex_;
+  std::condition_variable wake_, done_;
+  const std::function<void(int)>* job_ = nullptr;
+  std::uint64_t generation_ = 0;
+  int pending_ = 0;
+  bool stop_ = false;
+};
+
+// What one chunk reports, in the order it reports it. Direct mode forwards
+// to the observer at once (one thread); buffered mode keeps the calls until
+// flush(), which replays them in order.
+class Sink {
+ public:
+  void set_direct(RunObserver* observer) { direct_ = observer; }
+
+  void sample(double t, int robot, const StateVector& q, const InputVector& u, Mode mode,
+              const std::string* label) {
+    if (direct_ != nullptr) return direct_->on_sample(t, robot, q, u, mode, *label);
+    order_.push_back({Kind::kSample, samples_.size()});
+    samples_.push_back({t, robot, q, u, mode, label});
+  }
+  void event(double t, int robot, std::string_view kind, const std::string& detail) {
+    if (direct_ != nullptr) return direct_->on_event(t, robot, kind, detail);
+    order_.push_back({Kind::kEvent, events_.size()});
+    events_.push_back({t, robot, std::string(kind), detail});
+  }
+  void set(double t, int robot, const std::string& behavior, std::string_view role, const Polytope& set) {
+    if (direct_ != nullptr) return direct_->on_set(t, robot, behavior, role, set);
+    order_.push_back({Kind::kSet, sets_.size()});
+    sets_.push_back({t, robot, behavior, std::string(role), set});
+  }
+  void flush(RunObserver& observer) {
+    for (const Entry& e : order_) {
+      switch (e.kind) {
+        case Kind::kSample: {
+          const SampleRecord& s = samples_[e.index];
+          observer.on_sample(s.t, s.robot, s.q, s.u, s.mode, *s.label);
+          break;
+        }
+        case Kind::kEvent: {
+          const EventRecord& s = events_[e.index];
+          observer.on_event(s.t, s.robot, s.kind, s.detail);
+          break;
+        }
+        case Kind::kSet: {
+          const SetRecord& s = sets_[e.index];
+          observer.on_set(s.t, s.robot, s.behavior, s.role, s.set);
+          break;
+        }
+      }
+    }
+    order_.clear();
+    samples_.clear();
+    events_.clear();
+    sets_.clear();
+  }
+
+ private:
+  enum class Kind : std::uint8_t { kSample, kEvent, kSet };
+  struct Entry {
+    Kind kind;
+    std::size_t index;
+  };
+  struct SampleRecord {
+    double t;
+    int robot;
+    StateVector q;
+    InputVector u;
+    Mode mode;
+    const std::string* label;
+  };
+  struct EventRecord {
+    double t;
+    int robot;
+    std::string kind, detail;
+  };
+  struct SetRecord {
+    double t;
+    int robot;
+    std::string behavior, role;
+    Polytope set;
+  };
+  RunObserver* direct_ = nullptr;
+  std::vector<Entry> order_;
+  std::vector<SampleRecord> samples_;
+  std::vector<EventRecord> events_;
+  std::vector<SetRecord> sets_;
+};
+
 }  // namespace
+
+void ExecutionOptions::validate() const {
+  if (threads < 1 || threads > 1024) {
+    throw InputError("simulation: threads must be an integer in [1, 1024] (got " + std::to_string(threads) + ")");
+  }
+  if (record_every < 1) {
+    throw InputError("simulation: record_every must be an integer >= 1 (got " + std::to_string(record_every) + ")");
+  }
+}
 
 void SimulationOptions::validate() const {
   auto positive = [](double v, const char* what, const char* unit) {
@@ -68,6 +254,11 @@ void SimulationOptions::validate() const {
     }
   }
   positive(viability_tolerance, "viability_tolerance", "m");
+  positive(deadlock.time, "deadlock time", "s");
+  if (!(deadlock.goal_tolerance >= 0) || !std::isfinite(deadlock.goal_tolerance)) {
+    throw InputError("simulation: deadlock goal_tolerance must be a finite number >= 0 m (got " +
+                     format_value(deadlock.goal_tolerance) + ")");
+  }
   automaton.validate();
   if (remedy.enabled) {
     if (remedy.radius < 0 || !std::isfinite(remedy.radius)) {
@@ -87,7 +278,7 @@ std::int64_t SimulationOptions::supervisor_every() const {
   return supervisor_period == 0.0 ? 1 : std::max<std::int64_t>(1, std::llround(supervisor_period / dt));
 }
 
-struct Simulation::Impl final : SupervisorView {
+struct Simulation::Impl {
   struct Robot {
     std::string name;
     std::shared_ptr<const RobotModel> model;
@@ -98,37 +289,64 @@ struct Simulation::Impl final : SupervisorView {
     std::string label;
     Polytope applied_soft{2}, applied_hard{2};
     bool applied = false;
+    bool profile_is_base = true;  // the automaton's profile is base.profile
     std::uint32_t set_status = 0;
     bool outside_window = false;
     double remedy_until = -1.0;
     Polytope remedy_set{2};
+    // A set changed while output was not being recorded: reported at the
+    // next recorded sample, with the time it was set.
+    bool soft_pending = false, hard_pending = false;
+    double soft_time = 0.0, hard_time = 0.0;
     std::vector<DiskObstacle> point_obstacles;      // everything it avoids, for clearances
     std::vector<ConvexObstacle> polygon_obstacles;
+    // Deadlock detection (DeadlockOptions).
+    std::optional<Vector2> goal;
+    double goal_tolerance = 0.0;
+    double best_goal_distance = std::numeric_limits<double>::infinity();
+    double last_progress = 0.0;
+    bool deadlock_reported = false;
     RobotStats stats;
+  };
+
+  // The supervisor's view for one chunk: its own `self`, its own sink.
+  struct ChunkView final : SupervisorView {
+    const Impl* impl = nullptr;
+    Sink* sink = nullptr;
+    int self_index = 0;
+    double time() const override { return impl->now_; }
+    int self() const override { return self_index; }
+    const World& world() const override { return impl->world_; }
+    std::span<const RobotSnapshot> robots() const override { return impl->snapshots_; }
+    std::uint64_t seed() const override { return impl->options_.seed; }
+    void event(std::string_view kind, std::string detail) const override {
+      sink->event(impl->now_, self_index, kind, detail);
+    }
+    const RobotSnapshot& delayed(int j, double delay) const override { return impl->delayed(j, delay); }
   };
 
   World world_;
   SimulationOptions options_;
+  ExecutionOptions execution_;
   std::vector<Robot> robots_;
   std::vector<RobotSnapshot> snapshots_;
   // Snapshots at past supervisor instants, for delayed links.
   std::deque<std::pair<double, std::vector<RobotSnapshot>>> history_;
   double max_delay_ = 0.0;
   double now_ = 0.0;
-  int self_ = 0;
-  RunObserver* observer_ = nullptr;
   bool ran_ = false;
+  bool record_trajectory_ = true;
 
-  // SupervisorView
-  double time() const override { return now_; }
-  int self() const override { return self_; }
-  const World& world() const override { return world_; }
-  std::span<const RobotSnapshot> robots() const override { return snapshots_; }
-  std::uint64_t seed() const override { return options_.seed; }
-  void event(std::string_view kind, std::string detail) const override {
-    observer_->on_event(now_, self_, kind, detail);
-  }
-  const RobotSnapshot& delayed(int j, double delay) const override {
+  // Per-step fleet data, laid out for the loops that read them.
+  std::vector<Vector2> positions_;  // x_i(t_k), what the grid is built over
+  std::vector<Vector2> paths_;      // kPathPoints per robot: x_i at t_k + m·dt/kSubSamples
+  NeighborGrid grid_;
+  double cutoff_ = 10.0;
+  std::vector<Sink> sinks_;
+  std::vector<ChunkView> views_;
+  std::vector<double> chunk_min_;
+
+  const RobotSnapshot& delayed(int j, double delay) const {
     const double when = now_ - delay;
     for (auto it = history_.rbegin(); it != history_.rend(); ++it) {
       if (it->first <= when + 1e-12 * std::max(1.0, std::abs(when))) return it->second[static_cast<std::size_t>(j)];
@@ -136,65 +354,100 @@ struct Simulation::Impl final : SupervisorView {
     return history_.front().second[static_cast<std::size_t>(j)];
   }
 
-  void supervise(double t) {
-    now_ = t;
-    history_.emplace_back(t, snapshots_);
-    while (history_.size() > 1 && history_[1].first <= t - max_delay_ - 1e-12) history_.pop_front();
-    for (std::size_t i = 0; i < robots_.size(); ++i) {
-      Robot& r = robots_[i];
-      self_ = static_cast<int>(i);
-      const bool remedy_active = t < r.remedy_until;
-      if (r.tasks.empty() && r.applied && !remedy_active && r.remedy_until < 0) continue;
-      Polytope soft = r.base.soft_set, hard = r.base.hard_set;
-      std::vector<VelocityProfile> profiles{r.base.profile};
-      Vector2 set_velocity = Vector2::Zero();
-      std::string label = r.base.name;
-      for (auto& task : r.tasks) {
-        TaskOutput out = task->update(*this);
-        soft = soft.intersect(out.soft);
-        hard = hard.intersect(out.hard);
-        profiles.push_back(std::move(out.profile));
-        if (set_velocity.isZero() && !out.set_velocity.isZero()) set_velocity = out.set_velocity;
-        if (!out.label.empty()) label = out.label;
-      }
-      if (remedy_active) {
-        soft = r.remedy_set;
-      } else if (r.remedy_until >= 0) {
-        r.remedy_until = -1.0;  // expired: the task's set returns
-        observer_->on_event(t, self_, "remedy_end", "the behavior's own set is back");
-      }
-      r.label = label;
-      if (!r.tasks.empty()) r.automaton->update_profile(VelocityProfile::sum(profiles));
-      const bool soft_changed = !r.applied || !(soft == r.applied_soft);
-      const bool hard_changed = !r.applied || !(hard == r.applied_hard);
-      if (soft_changed || hard_changed) {
-        const std::uint32_t status = r.automaton->update_sets(soft, hard, t, set_velocity);
-        report_set_status(r, status, t);
-        if (soft_changed) observer_->on_set(t, self_, r.label, "soft", soft);
-        if (hard_changed) observer_->on_set(t, self_, r.label, "hard", hard);
-        r.applied_soft = std::move(soft);
-        r.applied_hard = std::move(hard);
-        r.applied = true;
-      }
+  std::size_t chunk_begin(int c) const {
+    return robots_.size() * static_cast<std::size_t>(c) / sinks_.size();
+  }
+
+  // A soft or hard set came into force at t: report it now, or at the next
+  // recorded sample.
+  void set_changed(Robot& r, int i, bool soft, double t, bool record_now, Sink& sink) {
+    if (!record_trajectory_ && t > 0) return;
+    if (record_now) {
+      sink.set(t, i, r.label, soft ? "soft" : "hard", soft ? r.applied_soft : r.applied_hard);
+      (soft ? r.soft_pending : r.hard_pending) = false;
+    } else {
+      (soft ? r.soft_pending : r.hard_pending) = true;
+      (soft ? r.soft_time : r.hard_time) = t;
     }
   }
 
-  void report_set_status(Robot& r, std::uint32_t status, double t) {
+  void supervise_robot(std::size_t i, double t, bool record_now, ChunkView& view, Sink& sink) {
+    Robot& r = robots_[i];
+    const int self = static_cast<int>(i);
+    view.self_index = self;
+    const bool remedy_active = t < r.remedy_until;
+    if (r.tasks.empty() && r.applied && !remedy_active && r.remedy_until < 0) return;
+    Polytope soft = r.base.soft_set, hard = r.base.hard_set;
+    // Composition by the paper's rule: sets intersect, profiles add. The
+    // whole plane is the identity of the intersection, so it is skipped.
+    auto meet = [](Polytope& into, Polytope&& part) {
+      if (part.is_whole_space()) return;
+      if (into.is_whole_space()) {
+        into = std::move(part);
+      } else {
+        into = into.intersect(part);
+      }
+    };
+    std::vector<VelocityProfile> profiles;
+    Vector2 set_velocity = Vector2::Zero();
+    const std::string* label = &r.base.name;
+    for (auto& task : r.tasks) {
+      TaskOutput out = task->update(view);
+      meet(soft, std::move(out.soft));
+      meet(hard, std::move(out.hard));
+      if (!out.profile.is_zero()) {
+        if (profiles.empty()) profiles.push_back(r.base.profile);
+        profiles.push_back(std::move(out.profile));
+      }
+      if (set_velocity.isZero() && !out.set_velocity.isZero()) set_velocity = out.set_velocity;
+      if (!out.label.empty()) {
+        if (r.label != out.label) r.label = std::move(out.label);
+        label = &r.label;
+      }
+    }
+    if (label != &r.label && r.label != *label) r.label = *label;
+    if (remedy_active) {
+      soft = r.remedy_set;
+    } else if (r.remedy_until >= 0) {
+      r.remedy_until = -1.0;  // expired: the task's set returns
+      sink.event(t, self, "remedy_end", "the behavior's own set is back");
+    }
+    if (!profiles.empty()) {
+      r.automaton->update_profile(VelocityProfile::sum(profiles));
+      r.profile_is_base = false;
+    } else if (!r.profile_is_base) {
+      r.automaton->update_profile(r.base.profile);
+      r.profile_is_base = true;
+    }
+    const bool soft_changed = !r.applied || !(soft == r.applied_soft);
+    const bool hard_changed = !r.applied || !(hard == r.applied_hard);
+    if (soft_changed || hard_changed) {
+      const std::uint32_t status = r.automaton->update_sets(soft, hard, t, set_velocity);
+      report_set_status(r, self, status, t, sink);
+      if (soft_changed) r.applied_soft = std::move(soft);
+      if (hard_changed) r.applied_hard = std::move(hard);
+      r.applied = true;
+      if (soft_changed) set_changed(r, self, true, t, record_now, sink);
+      if (hard_changed) set_changed(r, self, false, t, record_now, sink);
+    }
+  }
+
+  void report_set_status(Robot& r, int self, std::uint32_t status, double t, Sink& sink) {
     const std::uint32_t appeared = status & ~r.set_status;
     if (appeared & StepStatus::kEmptySet) {
-      observer_->on_event(t, self_, "empty_set",
-                          "soft and hard sets no longer intersect; fallback: keep to the hard set, else stop");
+      sink.event(t, self, "empty_set",
+                 "soft and hard sets no longer intersect; fallback: keep to the hard set, else stop");
     }
     if (appeared & StepStatus::kThinSet) {
-      observer_->on_event(t, self_, "thin_set", "the soft set is thinner than the model can be sure to enter");
+      sink.event(t, self, "thin_set", "the soft set is thinner than the model can be sure to enter");
     }
     if ((r.set_status & StepStatus::kEmptySet) && !(status & StepStatus::kEmptySet)) {
-      observer_->on_event(t, self_, "set_restored", "soft and hard sets intersect again");
+      sink.event(t, self, "set_restored", "soft and hard sets intersect again");
     }
     r.set_status = status;
   }
 
-  void apply_remedy(Robot& r, double t, const Vector2& x) {
+  void apply_remedy(Robot& r, int self, double t, const Vector2& x, bool record_now, Sink& sink) {
     const double r_min = r.model->min_reachable_radius(options_.dt);
     const double radius = options_.remedy.radius > 0
                               ? options_.remedy.radius
@@ -206,38 +459,65 @@ struct Simulation::Impl final : SupervisorView {
     std::ostringstream detail;
     detail << "new set C' = octagon of radius " << format_value(radius) << " m about (" << format_value(x.x())
            << ", " << format_value(x.y()) << ") for " << format_value(duration) << " s";
-    observer_->on_event(t, self_, "remedy", detail.str());
+    sink.event(t, self, "remedy", detail.str());
     r.automaton->update_sets(r.remedy_set, r.applied_hard, t, Vector2::Zero());
-    observer_->on_set(t, self_, r.label, "soft", r.remedy_set);
     r.applied_soft = r.remedy_set;
+    set_changed(r, self, true, t, record_now, sink);
   }
 
-  void handle_status(Robot& r, const StepResult& s, double t, const Vector2& x) {
+  void handle_status(Robot& r, int self, const StepResult& s, double t, const Vector2& x, bool record_now,
+                     Sink& sink) {
+    if (s.status == StepStatus::kNone && !r.outside_window) return;
     if (s.has(StepStatus::kEnteredSet)) {
       ++r.stats.entries;
       if (!r.stats.time_to_enter) r.stats.time_to_enter = s.event_time;
-      observer_->on_event(s.event_time, self_, "enter", r.label);
+      sink.event(s.event_time, self, "enter", r.label);
     }
     if (s.has(StepStatus::kLeftSet)) {
       ++r.stats.exits;
-      observer_->on_event(s.event_time, self_, "leave", r.label);
+      sink.event(s.event_time, self, "leave", r.label);
     }
     if (s.has(StepStatus::kStuck)) {
       ++r.stats.stuck_events;
-      observer_->on_event(t, self_, "stuck",
-                          "at rest in z0 for " + format_value(options_.automaton.stuck_time) +
-                              " s while the profile asks for motion: only the trivial trajectory is viable");
-      if (options_.remedy.enabled && t >= r.remedy_until) apply_remedy(r, t, x);
+      sink.event(t, self, "stuck",
+                 "at rest in z0 for " + format_value(options_.automaton.stuck_time) +
+                     " s while the profile asks for motion: only the trivial trajectory is viable");
+      if (options_.remedy.enabled && t >= r.remedy_until) apply_remedy(r, self, t, x, record_now, sink);
     }
     const bool outside = s.has(StepStatus::kOutsideWindow);
     if (outside != r.outside_window) {
-      observer_->on_event(t, self_, outside ? "outside_window" : "inside_window",
-                          outside ? "the behavior's time window does not cover t: stop" : r.label);
+      sink.event(t, self, outside ? "outside_window" : "inside_window",
+                 outside ? "the behavior's time window does not cover t: stop" : r.label);
       r.outside_window = outside;
     }
   }
 
-  void check_interval(Robot& r, const StepResult& s, const StateVector& q, double dt) {
+  void track_goal(Robot& r, int self, double t, const Vector2& x, Sink& sink) {
+    if (!r.goal || r.stats.time_to_goal) return;
+    const double d = (x - *r.goal).norm();
+    if (d <= r.goal_tolerance) {
+      r.stats.time_to_goal = t;
+      return;
+    }
+    if (d < r.best_goal_distance - r.model->max_speed() * options_.dt) {
+      r.best_goal_distance = d;
+      r.last_progress = t;
+      r.deadlock_reported = false;
+      return;
+    }
+    r.best_goal_distance = std::min(r.best_goal_distance, d);
+    if (!r.deadlock_reported && t - r.last_progress >= options_.deadlock.time * (1 - 1e-12)) {
+      r.deadlock_reported = true;
+      ++r.stats.deadlock_events;
+      sink.event(t, self, "deadlock",
+                 "robot '" + r.name + "' has not come closer to its goal (" + format_value(r.goal->x()) + ", " +
+                     format_value(r.goal->y()) + ") for " + format_value(t - r.last_progress) + " s; " +
+                     format_value(d) + " m away");
+    }
+  }
+
+  // The interval counters; fills the robot's kPathPoints positions.
+  void check_interval(Robot& r, const StepResult& s, const StateVector& q, double dt, Vector2* path_out) {
     RobotStats& st = r.stats;
     const RobotModel& model = *r.model;
     const Vector2 x0 = RobotModel::position(q);
@@ -245,15 +525,16 @@ struct Simulation::Impl final : SupervisorView {
     for (int k = 0; k < kSubSamples; ++k) {
       sub[static_cast<std::size_t>(k)] = RobotModel::position(model.advance(q, s.u, dt * (k + 1) / kSubSamples));
     }
-    const std::vector<Vector2> path(sub.begin(), sub.end());
+    path_out[0] = x0;
+    for (int k = 0; k < kSubSamples; ++k) path_out[k + 1] = sub[static_cast<std::size_t>(k)];
+    const std::span<const Vector2> path(sub);
     const double reach = model.max_speed() * dt + options_.viability_tolerance;
+    const double hard_excess = interval_excess(r.applied_hard, x0, path, reach);
     if (s.mode == Mode::kViable && !s.has(StepStatus::kOutsideWindow) && !s.has(StepStatus::kEmptySet)) {
-      const double excess = std::max(interval_excess(r.applied_soft, x0, path, reach),
-                                     interval_excess(r.applied_hard, x0, path, reach));
+      const double excess = std::max(interval_excess(r.applied_soft, x0, path, reach), hard_excess);
       if (excess > options_.viability_tolerance) ++st.viability_violations;
       st.max_viability_exit = std::max(st.max_viability_exit, excess);
     }
-    const double hard_excess = interval_excess(r.applied_hard, x0, path, reach);
     if (hard_excess > options_.viability_tolerance) ++st.hard_violations;
     st.max_hard_exit = std::max(st.max_hard_exit, hard_excess);
     if (!model.input_set().contains(s.u, 1e-12)) ++st.input_violations;
@@ -272,6 +553,61 @@ struct Simulation::Impl final : SupervisorView {
       c.min_clearance = std::min(c.min_clearance, d - o.safety_distance);
     }
     st.path_length += (path.back() - x0).norm();
+  }
+
+  void step_robot(std::size_t i, double t, bool interval, bool record_now, Sink& sink) {
+    Robot& r = robots_[i];
+    const int self = static_cast<int>(i);
+    const Vector2 x = RobotModel::position(r.q);
+    const StepResult res = r.automaton->step(t, r.q);
+    handle_status(r, self, res, t, x, record_now, sink);
+    track_goal(r, self, t, x, sink);
+    if (record_now) {
+      if (r.soft_pending) sink.set(r.soft_time, self, r.label, "soft", r.applied_soft);
+      if (r.hard_pending) sink.set(r.hard_time, self, r.label, "hard", r.applied_hard);
+      r.soft_pending = r.hard_pending = false;
+      if (record_trajectory_) sink.sample(t, self, r.q, res.u, res.mode, &r.label);
+    }
+    ++r.stats.samples;
+    if (res.mode == Mode::kViable) ++r.stats.samples_viable;
+    RobotSnapshot& snap = snapshots_[i];
+    snap.u = res.u;
+    snap.mode = res.mode;
+    snap.velocity = r.model->velocity(r.q, res.u);
+    Vector2* path = &paths_[i * kPathPoints];
+    if (interval) {
+      check_interval(r, res, r.q, options_.dt, path);
+      r.q = r.model->advance(r.q, res.u, options_.dt);
+    } else {
+      for (int m = 0; m < kPathPoints; ++m) path[m] = x;
+    }
+    snap.q = r.q;
+  }
+
+  // Minimum distance of robot i to the others over the interval, on the
+  // shared sub-sample instants.
+  double separation_of(std::size_t i) {
+    const Vector2* pi = &paths_[i * kPathPoints];
+    double best = std::numeric_limits<double>::infinity();
+    auto pair = [&](std::size_t j) {
+      const Vector2* pj = &paths_[j * kPathPoints];
+      double d2 = std::numeric_limits<double>::infinity();
+      for (int m = 0; m < kPathPoints; ++m) d2 = std::min(d2, (pi[m] - pj[m]).squaredNorm());
+      best = std::min(best, d2);
+    };
+    if (robots_.size() <= kBruteForceRobots) {
+      for (std::size_t j = 0; j < robots_.size(); ++j) {
+        if (j != i) pair(j);
+      }
+    } else {
+      grid_.for_each_within(pi[0], cutoff_, [&](int j, double) {
+        if (static_cast<std::size_t>(j) != i) pair(static_cast<std::size_t>(j));
+      });
+    }
+    const double d = std::sqrt(best);
+    RobotStats& st = robots_[i].stats;
+    st.min_robot_distance = std::min(st.min_robot_distance, d);
+    return d;
   }
 };
 
@@ -322,6 +658,16 @@ int Simulation::add_robot(RobotSetup setup) {
     r.stats.clearances.push_back({"polygon " + std::to_string(i)});
   }
   r.stats.name = r.name;
+  for (const auto& term : r.base.profile.terms()) {
+    if (term.kind == VelocityProfile::Kind::kGoTo) {
+      r.goal = term.goal;
+      break;
+    }
+  }
+  r.stats.has_goal = r.goal.has_value();
+  r.goal_tolerance = s.options_.deadlock.goal_tolerance > 0
+                         ? s.options_.deadlock.goal_tolerance
+                         : std::max(0.1, r.model->max_speed() * s.options_.dt);
   s.robots_.push_back(std::move(r));
   RobotSnapshot snap;
   const auto& added = s.robots_.back();
@@ -346,24 +692,68 @@ const RobotModel& Simulation::robot_model(int i) const {
 const World& Simulation::world() const { return impl_->world_; }
 const SimulationOptions& Simulation::options() const { return impl_->options_; }
 
+void Simulation::set_execution(ExecutionOptions execution) {
+  execution.validate();
+  impl_->execution_ = execution;
+}
+const ExecutionOptions& Simulation::execution() const { return impl_->execution_; }
+
+double Simulation::separation_cutoff() const {
+  double cutoff = 10.0;
+  for (const auto& r : impl_->robots_) {
+    for (const auto& task : r.tasks) {
+      if (const auto* a = dynamic_cast<const AvoidRobotsTask*>(task.get())) cutoff = std::max(cutoff, a->range());
+    }
+  }
+  return cutoff;
+}
+
 RunStats Simulation::run(RunObserver& observer) {
   Impl& s = *impl_;
   if (s.ran_) throw Error("simulation: run() may be called only once");
   s.ran_ = true;
-  s.observer_ = &observer;
   const double dt = s.options_.dt;
   const std::int64_t steps = s.options_.steps();
   const std::int64_t every = s.options_.supervisor_every();
+  const std::int64_t record_every = s.execution_.record_every;
+  s.record_trajectory_ = s.execution_.record_trajectory;
+  const std::size_t n = s.robots_.size();
   // Link delays bound how much history the supervisor keeps.
   s.max_delay_ = 0.0;
   for (const auto& r : s.robots_) {
     for (const auto& task : r.tasks) s.max_delay_ = std::max(s.max_delay_, task->link_delay());
   }
 
+  // Robot avoidance: one grid per step over the snapshot, rows out of reach
+  // left out, and the range the guarantee needs checked.
+  s.cutoff_ = separation_cutoff();
+  s.grid_.set_cell_size(s.cutoff_);
+  const double period = dt * static_cast<double>(every);
+  double fastest = 0.0;
+  for (const auto& r : s.robots_) fastest = std::max(fastest, r.model->max_speed());
+  std::vector<std::pair<int, std::string>> warnings;
+  for (std::size_t i = 0; i < n; ++i) {
+    auto& r = s.robots_[i];
+    for (auto& task : r.tasks) {
+      if (auto* a = dynamic_cast<AvoidRobotsTask*>(task.get())) {
+        a->set_grid(n > kBruteForceRobots ? &s.grid_ : nullptr);
+        const double reach = r.model->max_speed() * period;
+        a->bind(reach + 1e-9 * std::max(1.0, reach));
+        const double needed = 2 * a->radius() + (r.model->max_speed() + fastest) * period;
+        if (a->range() < needed) {
+          warnings.emplace_back(static_cast<int>(i),
+                                "avoid_robots range " + format_value(a->range()) +
+                                    " m is below 2·radius + (v_max + fastest v_max)·supervisor period = " +
+                                    format_value(needed) + " m: a robot beyond range may come too close");
+        }
+      }
+    }
+  }
+
   // Intruders and the robots that intercept them.
   RunStats stats;
   std::vector<std::vector<int>> interceptors(s.world_.intruders.size());
-  for (std::size_t i = 0; i < s.robots_.size(); ++i) {
+  for (std::size_t i = 0; i < n; ++i) {
     for (const auto& task : s.robots_[i].tasks) {
       if (const auto* it = dynamic_cast<const InterceptTask*>(task.get())) {
         interceptors[static_cast<std::size_t>(it->intruder())].push_back(static_cast<int>(i));
@@ -378,44 +768,82 @@ RunStats Simulation::run(RunObserver& observer) {
   }
   std::vector<double> time_after_reached(s.world_.intruders.size(), 0.0);
 
+  // The pool and one sink and view per chunk.
+  const int chunks = s.execution_.threads;
+  WorkerPool pool(chunks);
+  s.sinks_.assign(static_cast<std::size_t>(chunks), Sink{});
+  if (chunks == 1) s.sinks_[0].set_direct(&observer);
+  s.views_.assign(static_cast<std::size_t>(chunks), Impl::ChunkView{});
+  for (int c = 0; c < chunks; ++c) {
+    s.views_[static_cast<std::size_t>(c)].impl = &s;
+    s.views_[static_cast<std::size_t>(c)].sink = &s.sinks_[static_cast<std::size_t>(c)];
+  }
+  s.chunk_min_.assign(static_cast<std::size_t>(chunks), std::numeric_limits<double>::infinity());
+  s.positions_.resize(n);
+  s.paths_.resize(n * kPathPoints);
+  auto flush = [&] {
+    if (chunks == 1) return;
+    for (auto& sink : s.sinks_) sink.flush(observer);
+  };
+  for (const auto& [i, text] : warnings) observer.on_event(0.0, i, "warning", text);
+
+  double t = 0.0;
+  bool interval = false, record_now = false, supervise_now = false;
+  const std::function<void(int)> supervise_job = [&](int c) {
+    Impl::ChunkView& view = s.views_[static_cast<std::size_t>(c)];
+    for (std::size_t i = s.chunk_begin(c), end = s.chunk_begin(c + 1); i < end; ++i) {
+      s.supervise_robot(i, t, record_now, view, *view.sink);
+    }
+  };
+  const std::function<void(int)> step_job = [&](int c) {
+    Sink& sink = s.sinks_[static_cast<std::size_t>(c)];
+    for (std::size_t i = s.chunk_begin(c), end = s.chunk_begin(c + 1); i < end; ++i) {
+      s.step_robot(i, t, interval, record_now, sink);
+    }
+  };
+  const std::function<void(int)> separation_job = [&](int c) {
+    double m = std::numeric_limits<double>::infinity();
+    for (std::size_t i = s.chunk_begin(c), end = s.chunk_begin(c + 1); i < end; ++i) {
+      m = std::min(m, s.separation_of(i));
+    }
+    s.chunk_min_[static_cast<std::size_t>(c)] = m;
+  };
+
   bool stopped = false;
   std::int64_t k = 0;
   for (; k <= steps; ++k) {
-    const double t = static_cast<double>(k) * dt;
-    if (k % every == 0) s.supervise(t);
+    t = static_cast<double>(k) * dt;
+    interval = k < steps;
+    record_now = k % record_every == 0 || k == steps;
+    supervise_now = k % every == 0;
+    if (supervise_now) {
+      s.now_ = t;
+      s.history_.emplace_back(t, s.snapshots_);
+      while (s.history_.size() > 1 && s.history_[1].first <= t - s.max_delay_ - 1e-12) s.history_.pop_front();
+      if (n > kBruteForceRobots) {
+        for (std::size_t i = 0; i < n; ++i) s.positions_[i] = RobotModel::position(s.snapshots_[i].q);
+        s.grid_.build(s.positions_);
+      }
+      pool.run(supervise_job);
+      flush();
+    } else if (n > kBruteForceRobots) {
+      for (std::size_t i = 0; i < n; ++i) s.positions_[i] = RobotModel::position(s.snapshots_[i].q);
+      s.grid_.build(s.positions_);
+    }
     if (k == 0) {
       for (auto& r : s.robots_) {
         r.automaton->reset(0.0, r.q);
         if (r.automaton->mode() == Mode::kViable) r.stats.time_to_enter = 0.0;
       }
     }
-    // Separation between robots at the sample.
-    for (std::size_t i = 0; i < s.robots_.size(); ++i) {
-      for (std::size_t j = i + 1; j < s.robots_.size(); ++j) {
-        const double d = (RobotModel::position(s.robots_[i].q) - RobotModel::position(s.robots_[j].q)).norm();
-        s.robots_[i].stats.min_robot_distance = std::min(s.robots_[i].stats.min_robot_distance, d);
-        s.robots_[j].stats.min_robot_distance = std::min(s.robots_[j].stats.min_robot_distance, d);
-        stats.min_robot_separation = std::min(stats.min_robot_separation, d);
-      }
-    }
-    for (std::size_t i = 0; i < s.robots_.size(); ++i) {
-      Impl::Robot& r = s.robots_[i];
-      s.self_ = static_cast<int>(i);
-      s.now_ = t;
-      const StepResult res = r.automaton->step(t, r.q);
-      s.handle_status(r, res, t, RobotModel::position(r.q));
-      observer.on_sample(t, static_cast<int>(i), r.q, res.u, res.mode, r.label);
-      ++r.stats.samples;
-      if (res.mode == Mode::kViable) ++r.stats.samples_viable;
-      RobotSnapshot& snap = s.snapshots_[i];
-      snap.u = res.u;
-      snap.mode = res.mode;
-      snap.velocity = r.model->velocity(r.q, res.u);
-      if (k < steps) {
-        s.check_interval(r, res, r.q, dt);
-        r.q = r.model->advance(r.q, res.u, dt);
-      }
-      snap.q = r.q;
+    s.now_ = t;
+    pool.run(step_job);
+    flush();
+    // Separation between robots over [t_k, t_k+1] (the grid is still that
+    // of the positions at t_k).
+    if (n > 1) {
+      pool.run(separation_job);
+      for (double m : s.chunk_min_) stats.min_robot_separation = std::min(stats.min_robot_separation, m);
     }
     // Interception metrics, on the samples.
     for (std::size_t j = 0; j < interceptors.size(); ++j) {
@@ -449,7 +877,21 @@ RunStats Simulation::run(RunObserver& observer) {
   stats.completed = !stopped;
   stats.steps = std::min(k, steps + 1);
   stats.simulated_time = static_cast<double>(std::min(k - 1, steps)) * dt;
-  for (auto& r : s.robots_) stats.robots.push_back(r.stats);
+  for (std::size_t i = 0; i < n; ++i) {
+    auto& r = s.robots_[i];
+    if (r.goal) {
+      ++stats.robots_with_goal;
+      if (r.stats.time_to_goal) {
+        ++stats.robots_at_goal;
+      } else {
+        observer.on_event(stats.simulated_time, static_cast<int>(i), "goal_not_reached",
+                          "robot '" + r.name + "' is " +
+                              format_value((RobotModel::position(r.q) - *r.goal).norm()) +
+                              " m from its goal at the end of the run");
+      }
+    }
+    stats.robots.push_back(r.stats);
+  }
   return stats;
 }
 

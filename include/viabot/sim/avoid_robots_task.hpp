@@ -6,31 +6,79 @@
 // within `range` (d = ‖x_j − x_i‖, n = (x_j − x_i)/d), the gap beyond the two
 // safety disks is split evenly and robot i keeps to its half:
 //     n·y ≤ n·x_i + (d − 2r)/2.
-// Robot j's task writes the mirror row, from the same snapshot. While both
-// hold, n·(y_j − y_i) ≥ 2r, so ‖y_j − y_i‖ ≥ 2r. The rows are hard, so the
-// automaton keeps each robot inside them at every instant of the interval
-// (sampled-data viability), and the pair cannot collide until the next
-// instant, when the rows are rebuilt from the new positions. A pair that is
-// already closer than 2r (a bad start) gets rows its robots may not cross
-// further.
+// Robot j's task writes the mirror row, from the same snapshot (every task
+// of a supervisor instant reads the positions of that instant, never a
+// position already advanced). While both hold, n·(y_j − y_i) ≥ 2r, so
+// ‖y_j − y_i‖ ≥ 2r. The rows are hard, so the automaton keeps each robot
+// inside them at every instant of the interval (sampled-data viability), and
+// the pair cannot collide until the next instant, when the rows are rebuilt
+// from the new positions. A pair that is already closer than 2r (a bad
+// start) gets rows its robots may not cross further.
+//
+// Two things keep the cost linear in the number of robots:
+//  - neighbours come from a NeighborGrid over the snapshot (set_grid; the
+//    simulator builds it once per instant), else from a scan of all robots;
+//  - a row whose slack (d − 2r)/2 exceeds the distance the robot can cover
+//    before the next supervisor instant (bind(): v_max·period) cannot be
+//    reached, so it is left out: it would not change the command. Far from
+//    every other robot the set is the whole plane and unchanged, and the
+//    automaton's set update is skipped.
+// Robots farther apart than `range` are not constrained: the guarantee needs
+// range ≥ 2r + (v_i + v_j)·period, which the simulator checks at the start
+// of a run (a "warning" event when it does not hold).
+//
+// Symmetry breaking (the profile part). Position half-planes alone deadlock
+// two robots heading straight at each other: each stops on its row with its
+// heading into it. The task therefore also contributes a profile term, a
+// turn to the right p = (0, 0, −ω_b) that composes with the robot's own
+// profile by the sum of Eq. (16):
+//     ω_b = pass_gain · max_j c_j · a_j,
+// over the neighbours j ahead (a_j = (n·h − ½)/½ > 0 with h the heading: within
+// 60° of it), c_j = min(1, (range − d)/(range − 2r)) their closeness. Every
+// robot passes on the right, so a head-on pair swerves apart and a crowd
+// turns into a roundabout. This part is heuristic (liveness), never safety:
+// safety is the hard set alone. pass_gain = 0 gives the null profile.
+#include <vector>
+
+#include "viabot/sim/neighbor_grid.hpp"
 #include "viabot/sim/supervisor_task.hpp"
 
 namespace viabot {
 
 class AvoidRobotsTask final : public SupervisorTask {
  public:
-  /// radius r > 0 [m], each robot's safety radius; range > 2r [m].
-  AvoidRobotsTask(double radius, double range);
+  /// radius r > 0 [m], each robot's safety radius; range > 2r [m];
+  /// pass_gain ≥ 0 [rad/s], the largest right turn asked for.
+  AvoidRobotsTask(double radius, double range, double pass_gain = kDefaultPassGain);
+  static constexpr double kDefaultPassGain = 1.0;
 
   std::string_view kind() const override { return "avoid_robots"; }
   TaskOutput update(const SupervisorView& view) override;
 
+  /// The rows of update()'s hard set, (a1, a2, b) meaning a1 x + a2 y ≤ b,
+  /// into `rows` (cleared first), and the turn ω_b ≥ 0; allocation-free once
+  /// `rows` has grown.
+  double compute(const SupervisorView& view, std::vector<Eigen::Vector3d>& rows) const;
+
+  /// Rows with slack beyond `reach` [m] are left out (the robot's v_max
+  /// times the supervisor period, plus tolerance); +∞ (the default) keeps
+  /// every row within range.
+  void bind(double reach) { reach_ = reach; }
+  /// Neighbour queries through `grid` (built over view.robots()' positions,
+  /// with cell size ≥ range); nullptr scans all robots.
+  void set_grid(const NeighborGrid* grid) { grid_ = grid; }
+
   double radius() const { return radius_; }
   double range() const { return range_; }
+  double pass_gain() const { return pass_gain_; }
 
  private:
   double radius_;
   double range_;
+  double pass_gain_;
+  double reach_;
+  const NeighborGrid* grid_ = nullptr;
+  std::vector<Eigen::Vector3d> rows_;
 };
 
 }  // namespace viabot

@@ -14,7 +14,7 @@
 // state and the snapshot), so the result does not depend on their order.
 //
 // The run keeps the counters a careful test bench keeps (RunStats), checked
-// independently of the controller, on the samples and at kSubSamples
+// independently of the controller, on the samples and at the kSubSamples = 4
 // instants inside every interval:
 //   - viability violations: intervals that begin in z0 and during which the
 //     position leaves C_s ∩ C_h by more than viability_tolerance beyond
@@ -24,7 +24,31 @@
 //     exact along arcs for point obstacles) and to each other robot;
 //   - input-bound violations (u ∉ U);
 //   - the time of the first entry into the soft set (the located crossing
-//     time), and every entry and exit as events.
+//     time), and every entry and exit as events;
+//   - for a robot whose fixed profile has a goto term: the time it first
+//     comes within DeadlockOptions::goal_tolerance of that goal, and a
+//     "deadlock" event when it has not reached it and has not come closer
+//     to it by v_max·dt for DeadlockOptions::time seconds (being stuck,
+//     kStuck, is one way of not coming closer); robots still short of their
+//     goal when the run ends get a "goal_not_reached" event.
+//
+// Separation between robots (RobotStats::min_robot_distance and
+// RunStats::min_robot_separation) is measured at every sample and at the
+// kSubSamples = 4 instants inside every interval, on both robots' held motions
+// at the same instants: the relative motion of the pair, sub-sampled. With
+// more than kBruteForceRobots = 64 robots it is measured through a NeighborGrid
+// for the pairs closer than separation_cutoff() at the sample (O(N) per
+// step); a robot with no other robot that close has no distance recorded
+// for that interval. The guarantee between sub-samples is the hard sets'
+// (avoid_robots_task.hpp), not this counter.
+//
+// Fleets. Per step the robots are stepped in ExecutionOptions::threads
+// fixed contiguous chunks (robot i is in chunk ⌊i·T/N⌋), each on its own
+// thread of a pool that lives for the run. Every phase reads only the
+// snapshot of the previous phase and writes only its own robots, and what a
+// chunk reports to the observer is buffered and handed over chunk after
+// chunk, so the observer sees the same calls in the same order, and every
+// number is bit-identical, for any thread count.
 #include <cstdint>
 #include <limits>
 #include <memory>
@@ -51,6 +75,22 @@ struct RemedyOptions {
   double duration = 0.0;  // [s] > 0; 0 means the automaton's stuck_time
 };
 
+/// When a robot that heads for a goal counts as deadlocked (see above).
+struct DeadlockOptions {
+  double time = 30.0;           // [s] > 0 without progress
+  double goal_tolerance = 0.0;  // [m] ≥ 0; 0 means max(0.1 m, v_max·dt)
+};
+
+/// How a run is executed and recorded; none of it changes a counter of
+/// RunStats or an event.
+struct ExecutionOptions {
+  int threads = 1;                 // ≥ 1, robots stepped in parallel
+  std::int64_t record_every = 1;   // K ≥ 1: on_sample at every K-th sample and the last
+  bool record_trajectory = true;   // false: no on_sample at all, on_set only at t = 0
+  /// Throws InputError naming the bad option.
+  void validate() const;
+};
+
 struct SimulationOptions {
   double dt = 0.01;                // [s] > 0
   double duration = 10.0;          // [s] > 0, a multiple of dt
@@ -59,6 +99,7 @@ struct SimulationOptions {
   AutomatonOptions automaton;
   RemedyOptions remedy;
   double viability_tolerance = 1e-9;  // [m] for the violation counters
+  DeadlockOptions deadlock;
   /// Throws InputError naming the bad option.
   void validate() const;
   std::int64_t steps() const;             // N
@@ -115,6 +156,9 @@ struct RobotStats {
   std::vector<ObstacleClearance> clearances;
   double min_robot_distance = std::numeric_limits<double>::infinity();  // to any other robot [m]
   double path_length = 0.0;  // [m]
+  bool has_goal = false;                // its fixed profile has a goto term
+  std::optional<double> time_to_goal;   // first time within goal_tolerance of it [s]
+  int deadlock_events = 0;
 };
 
 struct IntruderStats {
@@ -135,6 +179,8 @@ struct RunStats {
   std::vector<RobotStats> robots;
   std::vector<IntruderStats> intruders;
   double min_robot_separation = std::numeric_limits<double>::infinity();  // [m]
+  int robots_with_goal = 0;
+  int robots_at_goal = 0;
 };
 
 class Simulation {
@@ -156,6 +202,12 @@ class Simulation {
   const RobotModel& robot_model(int i) const;
   const World& world() const;
   const SimulationOptions& options() const;
+  /// Threads and recording; call before run(). Throws InputError.
+  void set_execution(ExecutionOptions execution);
+  const ExecutionOptions& execution() const;
+  /// Pairs closer than this at a sample are checked for separation (see
+  /// above): max(10 m, the largest avoid_robots range).
+  double separation_cutoff() const;
 
   /// Runs from t = 0 to the duration (or until the observer stops it;
   /// RunStats::completed tells which). Call once.

@@ -1,0 +1,106 @@
+#pragma once
+// A spatial hash for fixed-radius neighbour queries among N points in the
+// plane: the building block that keeps robot avoidance and the simulator's
+// separation counters linear in N.
+//
+// The plane is cut into square cells of side h (cell (i, j) is
+// [i·h, (i+1)·h) × [j·h, (j+1)·h)); each occupied cell is hashed into one of
+// 2^k ≥ 2N buckets. build() sorts the points by bucket (a counting sort:
+// O(N), and no allocation once the buffers have grown to N). A query for the
+// points within radius ρ of x visits the cells that meet the square
+// [x − ρ, x + ρ]², (2⌈ρ/h⌉ + 1)² of them at most, and in each the points
+// whose own cell is that cell (so two cells sharing a bucket never report a
+// point twice). With ρ ≤ h a query costs 9 bucket visits plus the points
+// found there: O(1) per query for a bounded density, O(N) for all of them.
+//
+// Guarantees:
+//  - for_each_within(x, ρ, f) calls f exactly once for every point p_j with
+//    ‖p_j − x‖² ≤ ρ² (the same test a brute-force scan makes, to the bit),
+//    and for no other point;
+//  - the order of the calls depends only on the points and the query, never
+//    on a thread count or on earlier queries, so results built from it are
+//    deterministic;
+//  - queries are const and may run concurrently.
+#include <cmath>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "viabot/core/numeric.hpp"
+
+namespace viabot {
+
+class NeighborGrid {
+ public:
+  /// cell > 0 [m], the side h of a cell; queries are cheapest with ρ ≤ h.
+  explicit NeighborGrid(double cell = 1.0);
+
+  /// Changes the cell side; takes effect at the next build(). Throws
+  /// InputError for a non-finite or non-positive side.
+  void set_cell_size(double cell);
+  double cell_size() const { return cell_; }
+
+  /// Rebuilds the grid over `points` (indices 0 … N−1). Coordinates must be
+  /// finite. O(N).
+  void build(std::span<const Vector2> points);
+  int size() const { return static_cast<int>(position_.size()); }
+  /// The position of point j as given to build().
+  const Vector2& point(int j) const { return position_[static_cast<std::size_t>(j)]; }
+
+  /// Calls f(j, d2) with d2 = ‖p_j − x‖² for every point within `radius`
+  /// of x (closed ball), including a point at x itself.
+  template <class F>
+  void for_each_within(const Vector2& x, double radius, F&& f) const;
+
+  /// The indices within `radius` of x, in the order for_each_within visits
+  /// them, appended to `out` (for tests and callers that want a list).
+  void within(const Vector2& x, double radius, std::vector<int>& out) const;
+
+ private:
+  struct Cell {
+    std::int64_t i, j;
+    bool operator==(const Cell&) const = default;
+  };
+  Cell cell_of(const Vector2& p) const {
+    return {static_cast<std::int64_t>(std::floor(p.x() * inv_cell_)),
+            static_cast<std::int64_t>(std::floor(p.y() * inv_cell_))};
+  }
+  std::uint32_t bucket_of(const Cell& c) const {
+    const std::uint64_t h = static_cast<std::uint64_t>(c.i) * 0x9E3779B97F4A7C15ull ^
+                            static_cast<std::uint64_t>(c.j) * 0xC2B2AE3D27D4EB4Full;
+    return static_cast<std::uint32_t>((h ^ (h >> 29)) & mask_);
+  }
+
+  double cell_ = 1.0;
+  double inv_cell_ = 1.0;
+  std::uint64_t mask_ = 0;
+  std::vector<Vector2> position_;        // by point index
+  std::vector<std::uint32_t> bucket_;    // by point index, then scratch
+  std::vector<std::uint32_t> start_;     // bucket b's points are order_[start_[b] … start_[b+1])
+  std::vector<std::uint32_t> order_;     // point indices sorted by bucket (stable: by index within)
+  std::vector<Vector2> sorted_position_; // position_[order_[k]]
+  std::vector<Cell> sorted_cell_;        // cell of order_[k]
+};
+
+template <class F>
+void NeighborGrid::for_each_within(const Vector2& x, double radius, F&& f) const {
+  if (position_.empty()) return;
+  const double r2 = radius * radius;
+  const Cell lo = cell_of(Vector2(x.x() - radius, x.y() - radius));
+  const Cell hi = cell_of(Vector2(x.x() + radius, x.y() + radius));
+  for (std::int64_t ci = lo.i; ci <= hi.i; ++ci) {
+    for (std::int64_t cj = lo.j; cj <= hi.j; ++cj) {
+      const Cell c{ci, cj};
+      const std::uint32_t b = bucket_of(c);
+      for (std::uint32_t k = start_[b], end = start_[b + 1]; k < end; ++k) {
+        if (!(sorted_cell_[k] == c)) continue;
+        const double dx = sorted_position_[k].x() - x.x();
+        const double dy = sorted_position_[k].y() - x.y();
+        const double d2 = dx * dx + dy * dy;
+        if (d2 <= r2) f(static_cast<int>(order_[k]), d2);
+      }
+    }
+  }
+}
+
+}  // namespace viabot

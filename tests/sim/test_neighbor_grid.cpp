@@ -1,0 +1,86 @@
+#include "viabot/sim/neighbor_grid.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+#include <string>
+
+#include "viabot/core/error.hpp"
+
+namespace viabot {
+namespace {
+
+double unit(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
+
+TEST(NeighborGrid, MatchesBruteForceOnRandomSets) {
+  std::mt19937_64 rng(20240605);
+  for (int c = 0; c < 60; ++c) {
+    SCOPED_TRACE("case " + std::to_string(c));
+    const int n = 1 + static_cast<int>(rng() % 400);
+    const double extent = 1.0 + 200.0 * unit(rng);
+    const double cell = 0.5 + 20.0 * unit(rng);
+    std::vector<Vector2> pts(static_cast<std::size_t>(n));
+    for (auto& p : pts) p = Vector2(extent * (2 * unit(rng) - 1), extent * (2 * unit(rng) - 1));
+    // Duplicates and points on cell borders on purpose.
+    if (n > 3) pts[1] = pts[0];
+    if (n > 4) pts[2] = Vector2(cell * 3, -cell * 2);
+    NeighborGrid grid(cell);
+    grid.build(pts);
+    ASSERT_EQ(grid.size(), n);
+    for (int q = 0; q < 20; ++q) {
+      const Vector2 x = q < 10 ? pts[static_cast<std::size_t>(rng() % pts.size())]
+                               : Vector2(extent * (2 * unit(rng) - 1), extent * (2 * unit(rng) - 1));
+      const double radius = cell * 2.5 * unit(rng);
+      std::vector<int> got;
+      grid.within(x, radius, got);
+      std::vector<int> want;
+      for (int j = 0; j < n; ++j) {
+        const double dx = pts[static_cast<std::size_t>(j)].x() - x.x();
+        const double dy = pts[static_cast<std::size_t>(j)].y() - x.y();
+        if (dx * dx + dy * dy <= radius * radius) want.push_back(j);
+      }
+      std::sort(got.begin(), got.end());
+      EXPECT_EQ(got, want) << "query " << q;
+    }
+  }
+}
+
+TEST(NeighborGrid, ReportsSquaredDistanceAndPointAtQuery) {
+  NeighborGrid grid(1.0);
+  const std::vector<Vector2> pts{{0, 0}, {3, 4}, {-0.5, 0.25}};
+  grid.build(pts);
+  std::vector<std::pair<int, double>> hits;
+  grid.for_each_within(Vector2(0, 0), 5.0, [&](int j, double d2) { hits.emplace_back(j, d2); });
+  std::sort(hits.begin(), hits.end());
+  ASSERT_EQ(hits.size(), 3u);
+  EXPECT_EQ(hits[0], std::make_pair(0, 0.0));
+  EXPECT_EQ(hits[1], std::make_pair(1, 25.0));  // on the closed ball's border
+  EXPECT_EQ(hits[2], std::make_pair(2, 0.3125));
+}
+
+TEST(NeighborGrid, RebuildReusesAndEmptyIsQuiet) {
+  NeighborGrid grid(2.0);
+  grid.build({});
+  std::vector<int> out;
+  grid.within(Vector2(0, 0), 10.0, out);
+  EXPECT_TRUE(out.empty());
+  const std::vector<Vector2> a{{0, 0}, {1, 0}}, b{{100, 100}};
+  grid.build(a);
+  grid.build(b);
+  grid.within(Vector2(100, 100), 0.0, out);
+  EXPECT_EQ(out, std::vector<int>{0});
+}
+
+TEST(NeighborGrid, RefusesBadCellSize) {
+  try {
+    NeighborGrid grid(0.0);
+    FAIL() << "no throw";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("cell size must be a finite number > 0 m (got 0)"), std::string::npos)
+        << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace viabot

@@ -1,0 +1,214 @@
+// The simulator on fleets: robot avoidance in RVO2's Circle for unicycles
+// (issue 5), thread-count bit-identity, recording options that leave the
+// counters alone, and deadlock events.
+#include "viabot/sim/simulation.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <sstream>
+#include <string>
+
+#include "viabot/core/error.hpp"
+#include "viabot/models/unicycle.hpp"
+#include "viabot/sim/avoid_robots_task.hpp"
+
+namespace viabot {
+namespace {
+
+constexpr double kRadius = 1.5;
+
+// RVO2's Circle: n robots spaced 5 m apart on a circle, each heading for its
+// antipode at the preferred speed 1 m/s, v_max 2 m/s, range 15 m, dt 0.25 s.
+Simulation make_circle(int n, double duration, double pass_gain = AvoidRobotsTask::kDefaultPassGain) {
+  SimulationOptions options;
+  options.dt = 0.25;
+  options.duration = duration;
+  Simulation sim(World{}, options);
+  const double r = 5.0 * n / (2 * std::numbers::pi);
+  auto model = std::make_shared<Unicycle>(2.0, 2.0);
+  for (int i = 0; i < n; ++i) {
+    const double a = 2 * std::numbers::pi * i / n;
+    const Vector2 x(r * std::cos(a), r * std::sin(a));
+    RobotSetup setup;
+    setup.name = "r" + std::to_string(i);
+    setup.model = model;
+    setup.start = StateVector(3);
+    setup.start << x.x(), x.y(), a + std::numbers::pi;
+    setup.behavior.name = "circle";
+    setup.behavior.profile = VelocityProfile::go_to(-x, 1.0, 1.0, 1.0);
+    setup.tasks.push_back(std::make_unique<AvoidRobotsTask>(kRadius, 15.0, pass_gain));
+    sim.add_robot(std::move(setup));
+  }
+  return sim;
+}
+
+// Writes every call, numbers at full precision, so that two runs can be
+// compared byte for byte.
+class TextObserver final : public RunObserver {
+ public:
+  void on_sample(double t, int robot, const StateVector& q, const InputVector& u, Mode mode,
+                 const std::string& behavior) override {
+    out_ << "s " << t << ' ' << robot << ' ' << q[0] << ' ' << q[1] << ' ' << q[2] << ' ' << u[0] << ' ' << u[1]
+         << ' ' << to_string(mode) << ' ' << behavior << '\n';
+    ++samples_;
+  }
+  void on_event(double t, int robot, std::string_view kind, const std::string& detail) override {
+    out_ << "e " << t << ' ' << robot << ' ' << kind << ' ' << detail << '\n';
+    if (kind == "deadlock") ++deadlocks_;
+  }
+  void on_set(double t, int robot, const std::string& behavior, std::string_view role, const Polytope& set) override {
+    out_ << "c " << t << ' ' << robot << ' ' << behavior << ' ' << role << ' ' << set.to_string() << '\n';
+  }
+  TextObserver() { out_.precision(17); }
+  std::string text() const { return out_.str(); }
+  int samples() const { return samples_; }
+  int deadlocks() const { return deadlocks_; }
+
+ private:
+  std::ostringstream out_;
+  int samples_ = 0;
+  int deadlocks_ = 0;
+};
+
+std::string stats_text(const RunStats& s) {
+  std::ostringstream o;
+  o.precision(17);
+  o << s.steps << ' ' << s.min_robot_separation << ' ' << s.robots_at_goal << '\n';
+  for (const auto& r : s.robots) {
+    o << r.name << ' ' << r.samples << ' ' << r.samples_viable << ' ' << r.hard_violations << ' ' << r.max_hard_exit
+      << ' ' << r.viability_violations << ' ' << r.min_robot_distance << ' ' << r.path_length << ' '
+      << r.deadlock_events << ' ' << (r.time_to_goal ? *r.time_to_goal : -1.0) << '\n';
+  }
+  return o.str();
+}
+
+TEST(SimulationFleet, Circle100KeepsSeparationAndReachesAntipodes) {
+  // Three times the straight-line time 2R/1 m/s, as issue 5 asks.
+  const int n = 100;
+  const double straight = 2 * 5.0 * n / (2 * std::numbers::pi);
+  Simulation sim = make_circle(n, std::ceil(3 * straight));
+  TextObserver obs;
+  const RunStats stats = sim.run(obs);
+  ASSERT_TRUE(stats.completed);
+  EXPECT_GE(stats.min_robot_separation, 2 * kRadius - 1e-9);
+  std::int64_t hard = 0;
+  for (const auto& r : stats.robots) hard += r.hard_violations;
+  EXPECT_EQ(hard, 0);
+  EXPECT_EQ(stats.robots_with_goal, n);
+  EXPECT_GE(stats.robots_at_goal, 95) << "robots at their antipodes";
+  for (const auto& r : stats.robots) {
+    if (!r.time_to_goal) EXPECT_GE(r.deadlock_events, 1) << r.name << " missed its goal without a deadlock event";
+  }
+}
+
+TEST(SimulationFleet, Circle1000FewStepsNoCollision) {
+  Simulation sim = make_circle(1000, 2.5);
+  RunObserver quiet;
+  const RunStats stats = sim.run(quiet);
+  EXPECT_GE(stats.min_robot_separation, 2 * kRadius - 1e-9);
+  EXPECT_LE(stats.min_robot_separation, 5.0 + 1e-9);  // the neighbours on the circle are seen
+}
+
+TEST(SimulationFleet, OutputIsBitIdenticalForAnyThreadCount) {
+  std::string reference, reference_stats;
+  for (int threads : {1, 2, 3}) {
+    SCOPED_TRACE("threads " + std::to_string(threads));
+    Simulation sim = make_circle(80, 30.0);
+    sim.set_execution({threads, 1, true});
+    TextObserver obs;
+    const RunStats stats = sim.run(obs);
+    if (threads == 1) {
+      reference = obs.text();
+      reference_stats = stats_text(stats);
+      EXPECT_EQ(obs.samples(), 80 * 121);
+    } else {
+      EXPECT_TRUE(obs.text() == reference) << "observer calls differ";
+      EXPECT_EQ(stats_text(stats), reference_stats);
+    }
+  }
+}
+
+TEST(SimulationFleet, GridPathIsBitIdenticalForAnyThreadCount) {
+  // Over 64 robots the neighbours come from the grid.
+  std::string reference;
+  for (int threads : {1, 2, 3}) {
+    SCOPED_TRACE("threads " + std::to_string(threads));
+    Simulation sim = make_circle(200, 5.0);
+    sim.set_execution({threads, 1, true});
+    TextObserver obs;
+    const RunStats stats = sim.run(obs);
+    const std::string text = obs.text() + stats_text(stats);
+    if (threads == 1) reference = text;
+    else EXPECT_TRUE(text == reference);
+  }
+}
+
+TEST(SimulationFleet, RecordingOptionsKeepTheSummary) {
+  std::string reference;
+  for (const ExecutionOptions& e : {ExecutionOptions{1, 1, true}, ExecutionOptions{1, 7, true},
+                                    ExecutionOptions{2, 3, true}, ExecutionOptions{1, 1, false}}) {
+    SCOPED_TRACE("record_every " + std::to_string(e.record_every) + " trajectory " +
+                 std::to_string(e.record_trajectory));
+    Simulation sim = make_circle(70, 20.0);
+    sim.set_execution(e);
+    TextObserver obs;
+    const std::string text = stats_text(sim.run(obs));
+    const int samples_per_robot = e.record_trajectory ? static_cast<int>(80 / e.record_every) + 1 +
+                                                            (80 % e.record_every != 0 ? 1 : 0)
+                                                      : 0;
+    EXPECT_EQ(obs.samples(), 70 * samples_per_robot);
+    if (reference.empty()) reference = text;
+    else EXPECT_EQ(text, reference);
+  }
+}
+
+TEST(SimulationFleet, DeadlockEventNamesTheRobot) {
+  // Without the pass-on-the-right term two robots head-on block each other
+  // on their rows: both are named in deadlock events.
+  SimulationOptions options;
+  options.dt = 0.25;
+  options.duration = 60;
+  options.deadlock.time = 10;
+  Simulation sim(World{}, options);
+  auto model = std::make_shared<Unicycle>(2.0, 2.0);
+  for (int i = 0; i < 2; ++i) {
+    RobotSetup setup;
+    setup.name = i == 0 ? "west" : "east";
+    setup.model = model;
+    setup.start = StateVector(3);
+    setup.start << (i == 0 ? -10.0 : 10.0), 0.0, (i == 0 ? 0.0 : std::numbers::pi);
+    setup.behavior.name = "cross";
+    setup.behavior.profile = VelocityProfile::go_to(Vector2(i == 0 ? 10.0 : -10.0, 0.0), 1.0);
+    setup.tasks.push_back(std::make_unique<AvoidRobotsTask>(kRadius, 15.0, 0.0));
+    sim.add_robot(std::move(setup));
+  }
+  TextObserver obs;
+  const RunStats stats = sim.run(obs);
+  EXPECT_EQ(stats.robots_at_goal, 0);
+  EXPECT_GE(stats.min_robot_separation, 2 * kRadius - 1e-9);
+  EXPECT_EQ(obs.deadlocks(), 2);
+  EXPECT_NE(obs.text().find("robot 'west' has not come closer to its goal (10, 0)"), std::string::npos);
+  EXPECT_NE(obs.text().find("robot 'east' has not come closer to its goal (-10, 0)"), std::string::npos);
+  EXPECT_NE(obs.text().find("goal_not_reached"), std::string::npos);
+}
+
+TEST(SimulationFleet, RefusesBadExecutionOptions) {
+  Simulation sim = make_circle(3, 1.0);
+  try {
+    sim.set_execution({0, 1, true});
+    FAIL() << "no throw";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("threads must be an integer in [1, 1024] (got 0)"), std::string::npos);
+  }
+  try {
+    sim.set_execution({1, 0, true});
+    FAIL() << "no throw";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("record_every must be an integer >= 1 (got 0)"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace viabot
