@@ -1,0 +1,63 @@
+# Every command-line error path ends with exit status 2 and one clear message
+# on stderr, and writes nothing.
+source "$(dirname "$0")/lib.sh"
+good="$src/scenarios/paper/fig4_elliptic.yaml"
+cd "$work"
+
+run_viabot nocmd
+expect_status nocmd 2
+expect_stderr nocmd 'subcommand'
+
+run_viabot unknown_cmd frobnicate
+expect_status unknown_cmd 2
+expect_stderr unknown_cmd 'frobnicate'
+
+run_viabot unknown_opt run "$good" --out out --frobnicate
+expect_status unknown_opt 2
+expect_stderr unknown_opt 'frobnicate'
+[[ -e out ]] && fail "unknown option: the output folder was created"
+
+run_viabot unknown_opt_validate validate "$good" --no-such-option
+expect_status unknown_opt_validate 2
+expect_stderr unknown_opt_validate 'no-such-option'
+
+run_viabot no_out run "$good"
+expect_status no_out 2
+expect_stderr no_out '--out'
+
+run_viabot no_scenario validate
+expect_status no_scenario 2
+expect_stderr no_scenario 'scenario'
+
+run_viabot bad_limit validate "$good" --max-samples lots
+expect_status bad_limit 2
+expect_stderr bad_limit 'max-samples'
+
+for cmd in validate run; do
+  run_viabot "missing_$cmd" $cmd "$work/does_not_exist.yaml" --out "$work/out_missing"
+  [[ $cmd == validate ]] && run_viabot "missing_$cmd" validate "$work/does_not_exist.yaml"
+  expect_status "missing_$cmd" 2
+  expect_stderr "missing_$cmd" 'does_not_exist\.yaml'
+  [[ $(wc -l <"$work/missing_$cmd.err") == 1 ]] || fail "missing file ($cmd): not one line: $(cat "$work/missing_$cmd.err")"
+done
+cmp -s "$work/missing_validate.err" "$work/missing_run.err" ||
+  fail "missing file: validate and run disagree: $(cat "$work/missing_validate.err") / $(cat "$work/missing_run.err")"
+[[ -e "$work/out_missing" ]] && fail "missing scenario: run created its output folder"
+
+mkdir "$work/a_directory"
+run_viabot dir_as_file validate "$work/a_directory"
+expect_status dir_as_file 2
+expect_stderr dir_as_file 'a_directory'
+
+run_viabot bad_format run "$good" --out "$work/out_format" --format pdf
+expect_status bad_format 2
+expect_stderr bad_format 'pdf'
+[[ -e "$work/out_format/summary.json" ]] && fail "bad --format: a summary.json was written"
+
+run_viabot help --help
+expect_status help 0
+
+# Nothing but the test's own files appeared in the working directory.
+left="$(ls -A "$work" | grep -v -E '\.(out|err)$|^a_directory$' || true)"
+[[ -z "$left" ]] || fail "files left in the working directory: $left"
+finish

@@ -1,0 +1,57 @@
+# Resource limits (issue 4 §2): past a limit the answer is a clear refusal
+# (exit 2) before any work, fast and without an output folder; the option
+# raising the limit makes the same file acceptable.
+source "$(dirname "$0")/lib.sh"
+long_scenario "$work/huge.yaml" 1e7  # 1e9 samples at dt 0.01
+cd "$work"
+
+# The refusal comes before any work: bounded by `timeout`, no folder made.
+status=0
+timeout 20 "$viabot" run "$work/huge.yaml" --out "$work/out_huge" -q >"$work/huge.out" 2>"$work/huge.err" || status=$?
+expect_status huge 2
+expect_stderr huge 'samples'
+expect_stderr huge 'max-samples|max_samples'
+[[ -e "$work/out_huge" ]] && fail "a refused run created its output folder"
+
+run_viabot huge_validate validate "$work/huge.yaml"
+expect_status huge_validate 2
+cmp -s "$work/huge.err" "$work/huge_validate.err" || fail "validate and run disagree on the sample limit"
+
+# Raising the sample limit alone meets the next limit, the output size
+# (1e9 rows of ~160 bytes); raising both is accepted.
+run_viabot huge_samples validate "$work/huge.yaml" --max-samples 2000000000
+expect_status huge_samples 2
+expect_stderr huge_samples 'output'
+run_viabot huge_ok validate "$work/huge.yaml" --max-samples 2000000000 --max-output-bytes 1000000000000
+expect_status huge_ok 0
+
+# Facets and robots.
+cat >"$work/facets.yaml" <<YAML
+dt: 0.01
+duration: 1
+sets:
+  arena: {polygon: {facets: 64, radius: 1}}
+robots:
+  - {name: a, model: {type: unicycle, v_max: 0.1, w_max: 1}, start: [0, 0, 0], behavior: {set: arena}}
+  - {name: b, model: {type: unicycle, v_max: 0.1, w_max: 1}, start: [0.5, 0, 0], behavior: {set: arena}}
+YAML
+run_viabot facets validate "$work/facets.yaml" --max-facets 16
+expect_status facets 2
+expect_stderr facets 'facets'
+expect_stderr facets 'facets[.]yaml:[0-9]+:[0-9]+: '
+run_viabot robots validate "$work/facets.yaml" --max-robots 1
+expect_status robots 2
+expect_stderr robots 'robots'
+run_viabot small_ok validate "$work/facets.yaml" --max-facets 64 --max-robots 2
+expect_status small_ok 0
+
+# A limit lowered on the command line is enforced on run too.
+run_viabot samples_low run "$work/facets.yaml" --out "$work/out_low" --max-samples 10 -q
+expect_status samples_low 2
+expect_stderr samples_low 'samples'
+[[ -e "$work/out_low" ]] && fail "a run refused by --max-samples created its output folder"
+
+# Nonsense limit values are refused as such.
+run_viabot limit_negative validate "$work/facets.yaml" --max-samples -5
+expect_status limit_negative 2
+finish
