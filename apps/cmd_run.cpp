@@ -3,6 +3,8 @@
 #include <chrono>
 #include <cstdio>
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "commands.hpp"
 #include "viabot/app/run_scenario.hpp"
@@ -46,6 +48,7 @@ Command add_run_command(CLI::App& app) {
   struct State {
     std::string scenario, out;
     bool plot = false, force = false, quiet = false;
+    std::vector<std::string> formats;
     LimitOptions limits;
   };
   auto state = std::make_shared<State>();
@@ -57,6 +60,10 @@ Command add_run_command(CLI::App& app) {
   run->add_flag("--plot", state->plot, "Also draw plot.png and plot.svg");
   run->add_flag("--force", state->force,
                 "Write into a non-empty folder that no viabot run made (its files of the same names are replaced)");
+  run->add_option("--format", state->formats,
+                  "Also export the trace: mat (trajectory.mat, MATLAB/Octave) and/or json (trajectory.json); "
+                  "repeat it or give a comma list. The CSV files are always written")
+      ->type_name("FORMAT[,FORMAT]");
   run->add_flag("--quiet,-q", state->quiet, "No progress bar and no closing line");
   state->limits.add_to(*run);
   run->footer(
@@ -74,6 +81,7 @@ Command add_run_command(CLI::App& app) {
             request.out = state->out;
             request.plot = state->plot;
             request.force = state->force;
+            request.formats = state->formats;
             request.progress = [&bar](double f) { bar.update(f); };
             const auto result = run_scenario(spec, request);
             if (!state->quiet) {

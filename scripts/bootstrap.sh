@@ -27,6 +27,8 @@ PACKAGES=(
   clang                 # sanitizer build and libFuzzer
   libclang-rt-14-dev    # clang's sanitizer and fuzzer runtimes
   valgrind              # scripts/callgrind_step.sh
+  libmatio-dev          # viabot run --format mat (trajectory.mat)
+  doxygen               # the `docs` target: API documentation from the headers
 )
 
 check_only=0

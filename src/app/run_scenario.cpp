@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "viabot/io/export_format.hpp"
 #include "viabot/io/output_writer.hpp"
 #include "viabot/io/plot.hpp"
 
@@ -141,6 +142,7 @@ nlohmann::json summary_json(const io::ScenarioSpec& spec, const Simulation& sim,
 
 RunResult run_scenario(const io::ScenarioSpec& spec, const RunRequest& request) {
   BuiltScenario built = build_scenario(spec);
+  const std::vector<ExportFormat> formats = parse_export_formats(request.formats);
   OutputDirectory dir = OutputDirectory::create(request.out, request.force);
   TrajectoryWriter trajectory = dir.open_trajectory();
   EventWriter events = dir.open_events();
@@ -155,6 +157,11 @@ RunResult run_scenario(const io::ScenarioSpec& spec, const RunRequest& request) 
   if (request.plot) {
     // The plot is drawn from the files just written, as `viabot plot` would.
     plot_output_directory(dir.path(), {}, /*force=*/true);
+  }
+  if (!formats.empty()) {
+    // The exports are made from the files just written, so they hold
+    // exactly what the CSV files hold.
+    write_exports(dir, read_output_directory(dir.path()), formats);
   }
   result.summary = summary_json(spec, built.simulation, result.stats);
   dir.write_summary(result.summary);

@@ -22,7 +22,15 @@ set(VIABOT_IO_OUTPUT_SOURCES
   plot_output_directory.cpp
 )
 
-viabot_add_layer(io SOURCES ${VIABOT_IO_SCENARIO_SOURCES} ${VIABOT_IO_OUTPUT_SOURCES} DEPENDS geometry)
+# Exports (`viabot run --format mat,json`): libmatio for MAT files.
+set(VIABOT_IO_EXPORT_SOURCES
+  export_columns.cpp
+  export_format.cpp
+  export_json.cpp
+  export_mat.cpp
+)
+
+viabot_add_layer(io SOURCES ${VIABOT_IO_SCENARIO_SOURCES} ${VIABOT_IO_OUTPUT_SOURCES} ${VIABOT_IO_EXPORT_SOURCES} DEPENDS geometry)
 target_link_libraries(viabot_io PRIVATE yaml-cpp)
 set_property(GLOBAL APPEND PROPERTY VIABOT_PUBLIC_DEPENDENCIES "yaml-cpp")
 set_property(GLOBAL APPEND PROPERTY VIABOT_PKGCONFIG_REQUIRES "yaml-cpp")
@@ -41,3 +49,12 @@ endif()
 target_link_libraries(viabot_io PUBLIC nlohmann_json::nlohmann_json PRIVATE PkgConfig::CAIRO)
 set_property(GLOBAL APPEND PROPERTY VIABOT_PUBLIC_DEPENDENCIES "nlohmann_json 3" "PKGCONFIG CAIRO cairo")
 set_property(GLOBAL APPEND PROPERTY VIABOT_PKGCONFIG_REQUIRES "nlohmann_json")
+
+# Exports: libmatio (Debian libmatio-dev, pkg-config `matio`), only inside
+# export_mat.cpp; found GLOBAL like Cairo so that viabot::viabot forwards it.
+if(NOT TARGET PkgConfig::MATIO)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET GLOBAL matio)
+endif()
+target_link_libraries(viabot_io PRIVATE PkgConfig::MATIO)
+set_property(GLOBAL APPEND PROPERTY VIABOT_PUBLIC_DEPENDENCIES "PKGCONFIG MATIO matio")

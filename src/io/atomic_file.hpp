@@ -27,6 +27,9 @@ class AtomicFile {
   void commit();
   bool committed() const { return file_ == nullptr && committed_; }
   const std::filesystem::path& final_path() const { return final_; }
+  /// The hidden temporary, for a library that must open the file by name
+  /// itself (PathFileWriter); nothing may be written through write() then.
+  const std::filesystem::path& temporary_path() const { return temp_; }
 
   /// The temporary name used for `name` by this process.
   static std::string temporary_name(std::string_view name);

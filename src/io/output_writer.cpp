@@ -23,8 +23,8 @@ const char* to_string(SetRole role) { return role == SetRole::kSoft ? "soft" : "
 namespace {
 
 // The files a run writes; a rerun deletes them after summary.json.
-constexpr std::string_view kRunFiles[] = {"trajectory.csv", "events.csv", "sets.json",
-                                          "scene.json",     "plot.png",   "plot.svg"};
+constexpr std::string_view kRunFiles[] = {"trajectory.csv", "events.csv",     "sets.json",      "scene.json",
+                                          "plot.png",       "plot.svg",       "trajectory.mat", "trajectory.json"};
 
 void finite_or_throw(double v, const char* file, const char* field, std::uint64_t row, std::string_view robot,
                      double t) {
@@ -253,6 +253,25 @@ void OutputDirectory::write_summary(const nlohmann::json& summary) {
   j["completed"] = true;
   write_file("summary.json", j.dump(2) + "\n");
 }
+
+PathFileWriter::PathFileWriter(std::unique_ptr<AtomicFile> file) : file_(std::move(file)) {}
+PathFileWriter::PathFileWriter(PathFileWriter&&) noexcept = default;
+PathFileWriter& PathFileWriter::operator=(PathFileWriter&&) noexcept = default;
+PathFileWriter::~PathFileWriter() = default;
+
+const fs::path& PathFileWriter::temporary_path() const {
+  VIABOT_ASSERT(file_ != nullptr, "PathFileWriter used after move");
+  return file_->temporary_path();
+}
+
+// The AtomicFile's own stream never wrote a byte, so its flush and close in
+// commit() leave what the library wrote through the name untouched.
+void PathFileWriter::commit() {
+  VIABOT_ASSERT(file_ != nullptr, "PathFileWriter used after move");
+  file_->commit();
+}
+
+PathFileWriter OutputDirectory::open_by_path(std::string_view name) { return PathFileWriter(open_file(name)); }
 
 void OutputDirectory::write_file(std::string_view name, std::string_view bytes) {
   auto f = open_file(name);

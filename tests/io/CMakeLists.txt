@@ -13,3 +13,10 @@ viabot_add_test(test_plot SOURCES test_plot.cpp LAYERS geometry io)
 target_link_libraries(test_plot PRIVATE PkgConfig::CAIRO)
 target_compile_definitions(test_plot PRIVATE
   VIABOT_TEST_OUTPUT_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../data/outputs")
+
+# Exports (--format mat, json): read back with libmatio and nlohmann_json;
+# the end-to-end cases run a scenario, hence the app layer.
+viabot_add_test(test_export
+  SOURCES test_export_format.cpp test_export_json.cpp test_export_mat.cpp
+  LAYERS geometry models behavior sim io app)
+target_link_libraries(test_export PRIVATE PkgConfig::MATIO)

@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <functional>
 #include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
 
 #include "viabot/app/scenario_builder.hpp"
 
@@ -16,6 +18,11 @@ struct RunRequest {
   std::filesystem::path out;
   bool force = false;  // write into a foreign non-empty folder
   bool plot = false;   // also plot.png and plot.svg
+  /// Extra exports (io/export_format.hpp): values of `--format`, each a name
+  /// or a comma list ("mat", "json"), checked before the run starts (an
+  /// unknown one throws OutputError). Written from the files just written,
+  /// after the plot and before summary.json.
+  std::vector<std::string> formats;
   /// Called with the fraction done (0…1), for a progress bar; may be empty.
   std::function<void(double)> progress;
 };

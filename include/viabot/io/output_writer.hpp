@@ -11,7 +11,8 @@
 //  2. On a rerun into its own folder, the old summary.json is deleted before
 //     anything else is written, so a half-rewritten folder never looks
 //     complete. In a marked folder the other files a run writes
-//     (trajectory.csv, events.csv, sets.json, scene.json, plot.png, plot.svg)
+//     (trajectory.csv, events.csv, sets.json, scene.json, plot.png, plot.svg,
+//     trajectory.mat, trajectory.json)
 //     are deleted next, so no stale file of an older run survives; in any
 //     folder, temporaries left by a killed run are deleted.
 //  3. Every file is written to a temporary name in the same folder
@@ -144,6 +145,28 @@ class SetsWriter {
   std::uint64_t count_ = 0;
 };
 
+/// A file that a library writes through its own open-by-name call (libmatio's
+/// Mat_CreateVer): rule 3 still holds. temporary_path() is the hidden
+/// temporary, already created empty with O_EXCL|O_NOFOLLOW; the library opens
+/// it by that name, writes and closes it; commit() then renames it onto NAME.
+/// Destroyed before commit(), it deletes the temporary. Until committed it
+/// counts as an open file (rule 6).
+class PathFileWriter {
+ public:
+  PathFileWriter(PathFileWriter&&) noexcept;
+  PathFileWriter& operator=(PathFileWriter&&) noexcept;
+  ~PathFileWriter();
+
+  const std::filesystem::path& temporary_path() const;
+  /// Renames the (closed) temporary onto NAME.
+  void commit();
+
+ private:
+  friend class OutputDirectory;
+  explicit PathFileWriter(std::unique_ptr<AtomicFile> file);
+  std::unique_ptr<AtomicFile> file_;
+};
+
 class OutputDirectory {
  public:
   static constexpr std::string_view kMarkerName = ".viabot-run";
@@ -178,6 +201,9 @@ class OutputDirectory {
   /// Any other file (a plot), written atomically with `bytes` as contents.
   /// `name` must be a single component (rule 4).
   void write_file(std::string_view name, std::string_view bytes);
+  /// Any other file, for a library that writes files by path (see
+  /// PathFileWriter). `name` must be a single component (rule 4).
+  PathFileWriter open_by_path(std::string_view name);
 
   /// Number of writers opened and not yet closed or destroyed.
   int open_files() const;
