@@ -20,6 +20,11 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 # its own; users only ever see viabot::viabot.
 add_subdirectory(src)
 add_subdirectory(apps)
+# libFuzzer targets, clang only (fuzz/CMakeLists.txt, scripts/fuzz.sh).
+option(VIABOT_FUZZ "Build the libFuzzer targets in fuzz/ (clang only)" OFF)
+if(VIABOT_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
 if(PROJECT_IS_TOP_LEVEL)
   option(VIABOT_BUILD_TESTS "Build the tests" ON)
