@@ -63,12 +63,51 @@ release_tests() {
   run_ctest "$build"
 }
 
+# Stage: the whole tree built with clang, AddressSanitizer and
+# UndefinedBehaviorSanitizer (-DVIABOT_SANITIZE=ON: -fno-sanitize-recover=all,
+# so every UBSan finding aborts its test) in build-asan/, and every test run
+# there. Left out, each with its reason:
+#   - the Python module and its tests (VIABOT_BUILD_PYTHON=OFF): an ASan
+#     module cannot be loaded into the uninstrumented python3 interpreter;
+#   - the benchmarks (VIABOT_BUILD_BENCH=OFF): they are timing tools, not
+#     tests, and ctest does not run them.
+# Tests that cannot run under ASan skip themselves (the counting allocator's
+# malloc tests: ASan replaces malloc). Suppressions, each with its reason,
+# are in scripts/sanitizers/ (LeakSanitizer: lsan.supp).
+# Switch: VIABOT_SANITIZE_STAGE=0 skips it (default 1).
+sanitizer_tests() {
+  if [[ "${VIABOT_SANITIZE_STAGE:-1}" == 0 ]]; then
+    step "sanitizer stage skipped (VIABOT_SANITIZE_STAGE=0)"
+    return 0
+  fi
+  local dir="${VIABOT_ASAN_BUILD_DIR:-$root/build-asan}"
+  CC=clang CXX=clang++ configure_and_build "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVIABOT_SANITIZE=ON \
+    -DVIABOT_BUILD_PYTHON=OFF -DVIABOT_BUILD_BENCH=OFF
+  ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1" \
+    LSAN_OPTIONS="suppressions=$root/scripts/sanitizers/lsan.supp:print_suppressions=0" \
+    UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1:suppressions=$root/scripts/sanitizers/ubsan.supp" \
+    run_ctest "$dir"
+}
+
+# Stage: each fuzz target (fuzz/) for VIABOT_FUZZ_SECONDS (default 60) from
+# its seed corpus, by scripts/fuzz.sh (clang, ASan + UBSan, in build-fuzz/).
+# Switch: VIABOT_FUZZ_STAGE=0 skips it (default 1).
+fuzz_runs() {
+  if [[ "${VIABOT_FUZZ_STAGE:-1}" == 0 ]]; then
+    step "fuzz stage skipped (VIABOT_FUZZ_STAGE=0)"
+    return 0
+  fi
+  step "fuzz (${VIABOT_FUZZ_SECONDS:-60} s per target)"
+  VIABOT_JOBS="$jobs" "$root/scripts/fuzz.sh" "${VIABOT_FUZZ_SECONDS:-60}"
+}
+
 # Each stage is a function that returns non-zero on failure; later stages
-# (the sanitizer build, bounded fuzz runs) are added here, each behind its own
-# switch once it exists.
+# are added here, each behind its own switch.
 main() {
   bootstrap
   release_tests
+  sanitizer_tests
+  fuzz_runs
 }
 
 main "$@"
