@@ -1,15 +1,28 @@
 #include "viabot/sim/avoid_robots_task.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 #include "viabot/core/error.hpp"
 #include "viabot/core/format.hpp"
 
 namespace viabot {
+namespace {
 
-AvoidRobotsTask::AvoidRobotsTask(double radius, double range, double pass_gain)
-    : radius_(radius), range_(range), pass_gain_(pass_gain), reach_(std::numeric_limits<double>::infinity()) {
+// A fixed pseudo-random priority per robot index (splitmix64's finalizer):
+// who yields to whom, the same on every run and for every thread count.
+std::uint64_t priority(int index) {
+  std::uint64_t z = static_cast<std::uint64_t>(index) + 0x9E3779B97F4A7C15ull;
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
+
+}  // namespace
+
+AvoidRobotsTask::AvoidRobotsTask(double radius, double range, double pass_gain, double yield_gain)
+    : radius_(radius), range_(range), pass_gain_(pass_gain), yield_gain_(yield_gain), reach_(std::numeric_limits<double>::infinity()) {
   if (!(radius > 0) || !std::isfinite(radius)) {
     throw InputError("avoid_robots: radius must be a finite number > 0 m (got " + format_value(radius) + ")");
   }
@@ -21,16 +34,22 @@ AvoidRobotsTask::AvoidRobotsTask(double radius, double range, double pass_gain)
     throw InputError("avoid_robots: pass_gain must be a finite number >= 0 rad/s (got " + format_value(pass_gain) +
                      ")");
   }
+  if (!(yield_gain >= 0) || !std::isfinite(yield_gain)) {
+    throw InputError("avoid_robots: yield_gain must be a finite number >= 0 m/s (got " +
+                     format_value(yield_gain) + ")");
+  }
 }
 
-double AvoidRobotsTask::compute(const SupervisorView& view, std::vector<Eigen::Vector3d>& rows) const {
+AvoidRobotsTask::Liveness AvoidRobotsTask::compute(const SupervisorView& view,
+                                                   std::vector<Eigen::Vector3d>& rows) const {
   rows.clear();
   const auto robots = view.robots();
   const int self = view.self();
   const StateVector& q = robots[static_cast<std::size_t>(self)].q;
   const Vector2 x = RobotModel::position(q);
   const Vector2 heading(std::cos(q[2]), std::sin(q[2]));
-  double turn = 0.0;
+  const std::uint64_t mine = priority(self);
+  double turn = 0.0, yield = 0.0;
   auto visit = [&](int j) {
     if (j == self) return;
     const Vector2 gap = RobotModel::position(robots[static_cast<std::size_t>(j)].q) - x;
@@ -41,27 +60,30 @@ double AvoidRobotsTask::compute(const SupervisorView& view, std::vector<Eigen::V
     const Vector2 n = d > 0 ? Vector2(gap / d) : Vector2(j > self ? 1.0 : -1.0, 0.0);
     const double slack = 0.5 * (d - 2.0 * radius_);
     if (slack <= reach_) rows.emplace_back(n.x(), n.y(), n.dot(x) + slack);
-    const double ahead = 2.0 * n.dot(heading) - 1.0;
-    if (ahead > 0) {
-      const double close = std::min(1.0, (range_ - d) / (range_ - 2.0 * radius_));
-      turn = std::max(turn, close * ahead);
-    }
+    const double along = n.dot(heading);
+    const double close = std::min(1.0, (range_ - d) / (range_ - 2.0 * radius_));
+    const double ahead = 2.0 * along - 1.0;
+    if (ahead > 0) turn = std::max(turn, close * ahead);
+    if (along > 0 && priority(j) > mine) yield = std::max(yield, close);
   };
   if (grid_ != nullptr) {
     grid_->for_each_within(x, range_, [&](int j, double) { visit(j); });
   } else {
     for (int j = 0; j < static_cast<int>(robots.size()); ++j) visit(j);
   }
-  return pass_gain_ * turn;
+  return {pass_gain_ * turn, yield_gain_ * yield};
 }
 
 TaskOutput AvoidRobotsTask::update(const SupervisorView& view) {
-  const double turn = compute(view, rows_);
+  const Liveness l = compute(view, rows_);
   TaskOutput out;
   if (!rows_.empty()) out.hard = Polytope::from_halfplanes(rows_);
-  if (turn > 0) {
-    StateVector p = StateVector::Zero(view.robots()[static_cast<std::size_t>(view.self())].q.size());
-    p[2] = -turn;
+  if (l.turn > 0 || l.brake > 0) {
+    const StateVector& q = view.robots()[static_cast<std::size_t>(view.self())].q;
+    StateVector p = StateVector::Zero(q.size());
+    p[0] = -l.brake * std::cos(q[2]);
+    p[1] = -l.brake * std::sin(q[2]);
+    p[2] = -l.turn;
     out.profile = VelocityProfile::constant(p);
   }
   return out;

@@ -82,9 +82,10 @@ TEST(AvoidRobotsTask, GridGivesTheRowsOfTheFullScan) {
     for (int i = 0; i < n; ++i) {
       view.self_ = i;
       std::vector<Eigen::Vector3d> a, b;
-      const double ta = scan.compute(view, a);
-      const double tb = fast.compute(view, b);
-      EXPECT_EQ(ta, tb);
+      const auto la = scan.compute(view, a);
+      const auto lb = fast.compute(view, b);
+      EXPECT_EQ(la.turn, lb.turn);
+      EXPECT_EQ(la.brake, lb.brake);
       EXPECT_EQ(sorted(a), sorted(b)) << "robot " << i;
     }
   }
@@ -105,21 +106,38 @@ TEST(AvoidRobotsTask, RowsOutOfReachAreLeftOut) {
 
 TEST(AvoidRobotsTask, TurnsRightForRobotsAhead) {
   FakeView view({at(0, 0, 0), at(5, 0, 0)});
-  AvoidRobotsTask task(1.0, 10.0, 0.8);
+  AvoidRobotsTask task(1.0, 10.0, 0.8, 0.0);
   std::vector<Eigen::Vector3d> rows;
   // Straight ahead at d = 5: closeness (10 − 5)/(10 − 2) = 5/8, ahead 1.
-  EXPECT_DOUBLE_EQ(task.compute(view, rows), 0.8 * 5.0 / 8.0);
+  EXPECT_DOUBLE_EQ(task.compute(view, rows).turn, 0.8 * 5.0 / 8.0);
   const TaskOutput out = task.update(view);
   StateVector q(3);
   q << 0, 0, 0;
   EXPECT_DOUBLE_EQ(out.profile.evaluate(0.0, q)[2], -0.5);
   // Behind: no turn, null profile.
   view.self_ = 1;
-  EXPECT_EQ(task.compute(view, rows), 0.0);
+  EXPECT_EQ(task.compute(view, rows).turn, 0.0);
   EXPECT_TRUE(task.update(view).profile.is_zero());
-  AvoidRobotsTask quiet(1.0, 10.0, 0.0);
+  AvoidRobotsTask quiet(1.0, 10.0, 0.0, 0.0);
   view.self_ = 0;
   EXPECT_TRUE(quiet.update(view).profile.is_zero());
+}
+
+TEST(AvoidRobotsTask, ExactlyOneOfTwoSideBySideRobotsYields) {
+  // Side by side, both heading +y, each slightly ahead of the other's
+  // heading line is impossible; put them on a line tilted forward so that
+  // each lies in the other's forward half-plane.
+  FakeView view({at(0, 0, 0), at(0.2, 5, 0)});
+  AvoidRobotsTask task(1.0, 10.0, 0.0, 0.5);
+  std::vector<Eigen::Vector3d> rows;
+  // Headings (1, 0): robot 0 sees robot 1 at n·h = 0.04 > 0; robot 1 sees
+  // robot 0 at n·h < 0: only robot 0 can yield, and only if robot 1 has the
+  // higher priority.
+  const double b0 = task.compute(view, rows).brake;
+  view.self_ = 1;
+  const double b1 = task.compute(view, rows).brake;
+  EXPECT_EQ(b1, 0.0);
+  EXPECT_TRUE(b0 == 0.0 || b0 == 0.5 * 5.0 / 8.0) << b0;
 }
 
 TEST(AvoidRobotsTask, CoincidentRobotsGetMirroredRows) {
@@ -149,6 +167,8 @@ TEST(AvoidRobotsTask, RefusesBadParameters) {
             "avoid_robots: range must be a finite number > 2·radius = 2 m (got 2)");
   EXPECT_EQ(message([] { AvoidRobotsTask(1.0, 3.0, -1.0); }),
             "avoid_robots: pass_gain must be a finite number >= 0 rad/s (got -1)");
+  EXPECT_EQ(message([] { AvoidRobotsTask(1.0, 3.0, 1.0, -2.0); }),
+            "avoid_robots: yield_gain must be a finite number >= 0 m/s (got -2)");
 }
 
 }  // namespace

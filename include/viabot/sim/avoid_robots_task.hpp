@@ -36,8 +36,15 @@
 // over the neighbours j ahead (a_j = (n·h − ½)/½ > 0 with h the heading: within
 // 60° of it), c_j = min(1, (range − d)/(range − 2r)) their closeness. Every
 // robot passes on the right, so a head-on pair swerves apart and a crowd
-// turns into a roundabout. This part is heuristic (liveness), never safety:
-// safety is the hard set alone. pass_gain = 0 gives the null profile.
+// turns into a roundabout. A second term breaks the symmetry of a front of
+// robots that advance side by side (RVO2's Circle: the ring shrinks until
+// neighbours touch, and then none may move): each robot has a fixed
+// pseudo-random priority (a hash of its index), and it brakes,
+//     p = −v_y·(cos θ, sin θ, 0),  v_y = yield_gain · max_j c_j,
+// over the neighbours j of higher priority in its forward half-plane
+// (n·h > 0). The front staggers instead of jamming. Both terms are
+// heuristic (liveness), never safety: safety is the hard set alone.
+// pass_gain = yield_gain = 0 gives the null profile.
 #include <vector>
 
 #include "viabot/sim/neighbor_grid.hpp"
@@ -49,16 +56,25 @@ class AvoidRobotsTask final : public SupervisorTask {
  public:
   /// radius r > 0 [m], each robot's safety radius; range > 2r [m];
   /// pass_gain ≥ 0 [rad/s], the largest right turn asked for.
-  AvoidRobotsTask(double radius, double range, double pass_gain = kDefaultPassGain);
+  /// yield_gain ≥ 0 [m/s], the largest braking asked for.
+  AvoidRobotsTask(double radius, double range, double pass_gain = kDefaultPassGain,
+                  double yield_gain = kDefaultYieldGain);
   static constexpr double kDefaultPassGain = 1.0;
+  static constexpr double kDefaultYieldGain = 0.5;
+
+  /// The profile part: the right turn ω_b ≥ 0 and the braking v_y ≥ 0.
+  struct Liveness {
+    double turn = 0.0;
+    double brake = 0.0;
+  };
 
   std::string_view kind() const override { return "avoid_robots"; }
   TaskOutput update(const SupervisorView& view) override;
 
   /// The rows of update()'s hard set, (a1, a2, b) meaning a1 x + a2 y ≤ b,
-  /// into `rows` (cleared first), and the turn ω_b ≥ 0; allocation-free once
+  /// into `rows` (cleared first), and the profile part; allocation-free once
   /// `rows` has grown.
-  double compute(const SupervisorView& view, std::vector<Eigen::Vector3d>& rows) const;
+  Liveness compute(const SupervisorView& view, std::vector<Eigen::Vector3d>& rows) const;
 
   /// Rows with slack beyond `reach` [m] are left out (the robot's v_max
   /// times the supervisor period, plus tolerance); +∞ (the default) keeps
@@ -71,11 +87,13 @@ class AvoidRobotsTask final : public SupervisorTask {
   double radius() const { return radius_; }
   double range() const { return range_; }
   double pass_gain() const { return pass_gain_; }
+  double yield_gain() const { return yield_gain_; }
 
  private:
   double radius_;
   double range_;
   double pass_gain_;
+  double yield_gain_;
   double reach_;
   const NeighborGrid* grid_ = nullptr;
   std::vector<Eigen::Vector3d> rows_;
