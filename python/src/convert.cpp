@@ -1,0 +1,216 @@
+// numpy conversions, the callback-error hand-off, and the exception types.
+#include <sstream>
+
+#include "common.hpp"
+#include "viabot/core/error.hpp"
+#include "viabot/io/output_error.hpp"
+#include "viabot/io/scenario.hpp"
+
+namespace viabot::python {
+
+std::string shape_of(const py::array& a) {
+  std::ostringstream out;
+  out << "(";
+  for (py::ssize_t i = 0; i < a.ndim(); ++i) {
+    if (i) out << ", ";
+    out << a.shape(i);
+  }
+  if (a.ndim() == 1) out << ",";
+  out << ")";
+  return out.str();
+}
+
+namespace {
+
+template <class V>
+V to_vec(const Array& a, const char* what, int n, int max_size) {
+  const bool ok_rank = a.ndim() == 1;
+  const py::ssize_t size = ok_rank ? a.shape(0) : -1;
+  const bool ok_size = ok_rank && (n >= 0 ? size == n : size >= 1 && size <= max_size);
+  if (!ok_size) {
+    std::ostringstream msg;
+    msg << what << " must be a 1-D array of ";
+    if (n >= 0) msg << n; else msg << "1 to " << max_size;
+    msg << " numbers, got shape " << shape_of(a);
+    throw InputError(msg.str());
+  }
+  V v(static_cast<Eigen::Index>(size));
+  const double* d = a.data();
+  for (py::ssize_t i = 0; i < size; ++i) v[i] = d[i];
+  return v;
+}
+
+}  // namespace
+
+Vector to_vector(const Array& a, const char* what, int n) { return to_vec<Vector>(a, what, n, 1 << 20); }
+StateVector to_state(const Array& a, const char* what, int n) {
+  return to_vec<StateVector>(a, what, n, kMaxStateSize);
+}
+InputVector to_input(const Array& a, const char* what, int n) {
+  return to_vec<InputVector>(a, what, n, kMaxInputSize);
+}
+Vector2 to_vector2(const Array& a, const char* what) {
+  const Vector v = to_vec<Vector>(a, what, 2, 2);
+  return {v[0], v[1]};
+}
+
+Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> to_matrix(const Array& a, const char* what,
+                                                                                  int cols) {
+  // An empty list is a (0, cols) matrix.
+  if (a.ndim() == 1 && a.shape(0) == 0 && cols >= 0) {
+    return Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>(0, cols);
+  }
+  if (a.ndim() != 2 || (cols >= 0 && a.shape(1) != cols)) {
+    std::ostringstream msg;
+    msg << what << " must be a 2-D array with ";
+    if (cols >= 0) msg << cols; else msg << "any number of";
+    msg << " columns, got shape " << shape_of(a);
+    throw InputError(msg.str());
+  }
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> m(a.shape(0), a.shape(1));
+  std::copy(a.data(), a.data() + a.size(), m.data());
+  return m;
+}
+
+py::array_t<double> to_array(const Eigen::VectorXd& v) {
+  py::array_t<double> out(v.size());
+  std::copy(v.data(), v.data() + v.size(), out.mutable_data());
+  return out;
+}
+
+py::array_t<double> to_array_2d(const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>& m) {
+  py::array_t<double> out({m.rows(), m.cols()});
+  auto r = out.mutable_unchecked<2>();
+  for (Eigen::Index i = 0; i < m.rows(); ++i)
+    for (Eigen::Index j = 0; j < m.cols(); ++j) r(i, j) = m(i, j);
+  return out;
+}
+
+namespace {
+thread_local std::exception_ptr pending_callback_error;
+}
+
+void remember_callback_error() {
+  if (!pending_callback_error) pending_callback_error = std::current_exception();
+}
+bool has_pending_callback_error() { return static_cast<bool>(pending_callback_error); }
+void rethrow_pending_callback_error() {
+  if (pending_callback_error) {
+    std::exception_ptr e = pending_callback_error;
+    pending_callback_error = nullptr;
+    std::rethrow_exception(e);
+  }
+}
+
+// ---------------------------------------------------------------- errors ---
+
+namespace {
+
+PyObject* new_exception(py::module_& m, const char* name, const char* doc, PyObject* bases) {
+  const std::string full = std::string("viabot.") + name;
+  PyObject* type = PyErr_NewExceptionWithDoc(full.c_str(), doc, bases, nullptr);
+  if (!type) throw py::error_already_set();
+  m.add_object(name, py::handle(type));  // steals nothing: add_object increfs
+  return type;                           // the module keeps it alive; we keep our reference forever
+}
+
+PyObject* tuple_of(std::initializer_list<PyObject*> types) {
+  PyObject* t = PyTuple_New(static_cast<Py_ssize_t>(types.size()));
+  Py_ssize_t i = 0;
+  for (PyObject* type : types) {
+    Py_INCREF(type);
+    PyTuple_SET_ITEM(t, i++, type);
+  }
+  return t;
+}
+
+PyObject* error_type = nullptr;
+PyObject* input_error_type = nullptr;
+PyObject* geometry_error_type = nullptr;
+PyObject* model_error_type = nullptr;
+PyObject* behavior_error_type = nullptr;
+PyObject* scenario_error_type = nullptr;
+PyObject* output_error_type = nullptr;
+PyObject* io_failure_type = nullptr;
+PyObject* non_finite_error_type = nullptr;
+
+void raise_scenario_error(const io::ScenarioError& e) {
+  py::object inst = py::reinterpret_steal<py::object>(
+      PyObject_CallFunction(scenario_error_type, "s", e.what()));
+  if (!inst) throw py::error_already_set();
+  inst.attr("file") = e.file();
+  inst.attr("line") = e.line();
+  inst.attr("column") = e.column();
+  inst.attr("message") = e.message();
+  PyErr_SetObject(scenario_error_type, inst.ptr());
+}
+
+}  // namespace
+
+void bind_errors(py::module_& m) {
+  error_type = new_exception(m, "Error",
+                             "Base of every exception viabot raises on purpose (C++ viabot::Error).",
+                             PyExc_RuntimeError);
+  input_error_type = new_exception(
+      m, "InputError",
+      "The input (arguments, a scenario, a set) is invalid (C++ viabot::InputError; the viabot program's exit "
+      "status 2). The message names the object, the bad value and what is allowed.",
+      tuple_of({error_type, PyExc_ValueError}));
+  geometry_error_type = new_exception(
+      m, "GeometryError",
+      "Degenerate or invalid geometry: zero normal, non-finite value, infeasible system where a non-empty set is "
+      "required, collinear hull points (C++ viabot::GeometryError).",
+      input_error_type);
+  model_error_type = new_exception(m, "ModelError",
+                                   "A robot model was given parameters outside its domain (C++ viabot::ModelError).",
+                                   input_error_type);
+  behavior_error_type = new_exception(
+      m, "BehaviorError",
+      "A behavior or a composition is invalid: empty intersection, empty window, a set too thin to be reached "
+      "(C++ viabot::BehaviorError).",
+      input_error_type);
+  scenario_error_type = new_exception(
+      m, "ScenarioError",
+      "A scenario (or a file it references) is invalid (C++ viabot::io::ScenarioError). str(e) is "
+      "'FILE:LINE:COLUMN: message'; the attributes file, line, column (1-based, 0 = unknown) and message (the "
+      "part after the location) give the pieces.",
+      input_error_type);
+  output_error_type = new_exception(
+      m, "OutputError",
+      "An output folder or file name was refused: a non-empty folder viabot did not make, a name that would leave "
+      "the folder, a malformed output file (C++ viabot::OutputError).",
+      input_error_type);
+  io_failure_type = new_exception(
+      m, "IoFailure",
+      "The system failed: a folder cannot be created or written, the disk is full (C++ viabot::IoFailure).",
+      error_type);
+  non_finite_error_type = new_exception(
+      m, "NonFiniteValueError", "A record held a NaN or an infinity (C++ viabot::NonFiniteValueError).",
+      error_type);
+
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const io::ScenarioError& e) {
+      raise_scenario_error(e);
+    } catch (const GeometryError& e) {
+      PyErr_SetString(geometry_error_type, e.what());
+    } catch (const ModelError& e) {
+      PyErr_SetString(model_error_type, e.what());
+    } catch (const BehaviorError& e) {
+      PyErr_SetString(behavior_error_type, e.what());
+    } catch (const OutputError& e) {
+      PyErr_SetString(output_error_type, e.what());
+    } catch (const InputError& e) {
+      PyErr_SetString(input_error_type, e.what());
+    } catch (const IoFailure& e) {
+      PyErr_SetString(io_failure_type, e.what());
+    } catch (const NonFiniteValueError& e) {
+      PyErr_SetString(non_finite_error_type, e.what());
+    } catch (const Error& e) {
+      PyErr_SetString(error_type, e.what());
+    }
+  });
+}
+
+}  // namespace viabot::python

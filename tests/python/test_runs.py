@@ -1,0 +1,131 @@
+"""Whole runs: a scenario in memory, into an output folder, and from objects."""
+import csv
+import json
+import math
+
+import numpy as np
+import pytest
+
+import viabot
+from viabot import Behavior, Polytope, Unicycle, VelocityProfile as VP
+
+
+def test_fig4_in_memory(fig4_path):
+    spec = viabot.load_scenario(str(fig4_path))
+    assert spec.robots == ["robot"] and spec.dt == 0.01 and spec.duration == 40
+    assert "arena" in spec.sets and spec.sets["arena"].num_facets == 15
+    result = viabot.run_scenario(spec)
+    assert result.completed
+    r = result.robots["robot"]
+    assert set(r) == {"t", "x", "y", "theta", "v", "w", "mode", "behavior"}
+    n = spec.samples_per_robot
+    assert all(len(r[k]) == n for k in r)
+    assert r["t"][0] == 0.0 and r["t"][-1] == pytest.approx(40.0)
+    assert r["x"][0] == 0.6 and r["y"][0] == 0.4
+    assert r["mode"][0] == 1 and r["mode"][-1] == 0
+    assert r["behavior"][0] == "elliptic"
+    stats = result.stats["robots"]["robot"]
+    assert stats["viability_violations"] == 0 and stats["entries"] >= 1
+    assert result.summary["robots"][0]["name"] == "robot"
+    assert result.summary["viability_violations"] == 0
+    assert stats["time_to_enter"] == result.summary["robots"][0]["time_to_enter"]
+    assert "enter" in result.events["kind"]
+    assert result.sets and result.sets[0]["role"] == "soft" and isinstance(result.sets[0]["set"], Polytope)
+    # Once inside, the robot stays in the arena at every sample.
+    arena = spec.sets["arena"]
+    k = int(np.argmax(r["mode"] == 0))
+    viol = arena.max_violation_many(np.stack([r["x"][k:], r["y"][k:]], axis=1))
+    assert np.max(viol) <= 1e-9
+
+
+def test_fig4_into_a_folder_matches_the_in_memory_run(fig4_path, tmp_path):
+    out = tmp_path / "fig4"
+    folder = viabot.run_scenario(str(fig4_path), out=out)
+    assert folder.folder == str(out) and folder.completed
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["completed"] is True
+    assert folder.summary["steps"] == summary["steps"]
+    with open(out / "trajectory.csv") as f:
+        rows = list(csv.DictReader(f))
+    mem = viabot.run_scenario(viabot.load_scenario(str(fig4_path))).robots["robot"]
+    assert len(rows) == len(mem["t"])
+    for i in (0, 1, 1234, len(rows) - 1):
+        assert float(rows[i]["x"]) == mem["x"][i] and float(rows[i]["w"]) == mem["w"][i]
+        assert rows[i]["mode"] == ("viable" if mem["mode"][i] == 0 else "not_viable")
+    # A foreign non-empty folder is refused with the C++ message.
+    foreign = tmp_path / "mine"
+    foreign.mkdir()
+    (foreign / "notes.txt").write_text("keep")
+    with pytest.raises(viabot.OutputError, match="not made by viabot"):
+        viabot.run_scenario(str(fig4_path), out=foreign)
+
+
+def test_scenario_errors_have_locations(tmp_path):
+    text = "dt: 0.01\nduration: 1\nrobots:\n  - name: r\n    model: {type: unicycle, v_max: -1, w_max: 1}\n    start: [0, 0, 0]\n    behavior: {profile: forward}\n"
+    with pytest.raises(viabot.ScenarioError) as e:
+        viabot.parse_scenario(text, "bad.yaml")
+    err = e.value
+    assert isinstance(err, ValueError)
+    assert str(err).startswith("bad.yaml:5:")
+    assert err.file == "bad.yaml" and err.line == 5 and err.column > 0
+    assert "robots[0].model.v_max" in err.message
+    with pytest.raises(viabot.ScenarioError, match="missing.yaml: file not found"):
+        viabot.load_scenario(str(tmp_path / "missing.yaml"))
+
+
+def test_parse_scenario_and_run_in_memory():
+    text = """
+dt: 0.05
+duration: 2
+sets:
+  room: {box: {min: [0, 0], max: [2, 1]}}
+behaviors:
+  home: {set: room, profile: {goto: {point: [1.5, 0.5], speed: 0.2}}}
+robots:
+  - name: a
+    model: {type: car, v_max: 0.2, r_min: 0.2}
+    start: [0.5, 0.5, 0]
+    behavior: home
+"""
+    result = viabot.run_scenario(viabot.parse_scenario(text, "inline.yaml"))
+    x = result.robots["a"]["x"]
+    assert len(x) == 41 and x[-1] > x[0]
+    with pytest.raises(viabot.InputError, match="give out=DIR"):
+        viabot.run_scenario(viabot.parse_scenario(text, "inline.yaml"), plot=True)
+
+
+def test_simulation_from_objects_matches_the_scenario_file(fig4_path):
+    arena = Polytope.regular_polygon(15, 0.3, center=[0, 0])
+    f = Behavior("forward", soft_set=arena, profile=VP.forward())
+    l = Behavior("left", soft_set=arena, profile=VP.turn_left())
+    sim = viabot.Simulation(dt=0.01, duration=40, seed=1)
+    assert sim.add_robot("robot", Unicycle(0.1, 1.0), [0.6, 0.4, 0.0], viabot.compose([f, l], "elliptic")) == 0
+    ours = sim.run().robots["robot"]
+    theirs = viabot.run_scenario(str(fig4_path)).robots["robot"]
+    for key in ("t", "x", "y", "theta", "v", "w", "mode"):
+        np.testing.assert_array_equal(ours[key], theirs[key], err_msg=key)
+    with pytest.raises(viabot.InputError, match="runs once"):
+        sim.run()
+
+
+def test_simulation_with_python_profile_obstacles_and_a_follower():
+    sim = viabot.Simulation(dt=0.02, duration=6, point_obstacles=[(0.5, 0.0, 0.1)])
+    drive = Behavior("drive", profile=VP.callable("east", lambda t, q: np.array([0.1, 0.0, -q[2]])))
+    sim.add_robot("leader", Unicycle(0.1, 1.0), [0, 0.0, 0], drive, avoid_obstacles=0.2)
+    slot = Polytope.regular_polygon(8, 0.05)
+    sim.add_robot("f", Unicycle(0.3, 3.0), [-0.2, 0.2, 0], Behavior("follow"),
+                  follow={"leader": "leader", "offset": (-0.1, 0.1), "set": slot})
+    result = sim.run()
+    assert sim.robots == ["leader", "f"]
+    lead = result.robots["leader"]
+    d = np.hypot(lead["x"] - 0.5, lead["y"] - 0.0)
+    assert np.min(d) >= 0.1 - 1e-9  # never inside the obstacle's safety disk
+    assert result.stats["robots"]["leader"]["hard_violations"] == 0
+    with pytest.raises(viabot.InputError, match="follows 'nobody'"):
+        viabot.Simulation().add_robot("x", Unicycle(), [0, 0, 0], Behavior("b"),
+                                      follow={"leader": "nobody", "offset": (0, 0), "set": slot})
+
+
+def test_simulation_option_errors():
+    with pytest.raises(viabot.InputError, match="dt"):
+        viabot.Simulation(dt=-1.0)
