@@ -6,7 +6,10 @@
 #   FILTER  a --benchmark_filter regex (default: all benchmarks)
 #   N       iterations of the measured run (default 2048; benchmarks that cycle
 #           through K inputs give exact per-iteration counts when 3N/4 is a
-#           multiple of K: the geometry benchmarks cycle through 64)
+#           multiple of K: the geometry benchmarks cycle through 64). A
+#           benchmark that reports a counter "cycle" = K (bench_step.cpp) is
+#           run with K·ceil(N/(4K)) and four times as many iterations, whole
+#           cycles both.
 # Environment: VIABOT_BUILD_DIR (default build/), where viabot_bench is built
 #   (the script builds it there in Release if it is missing).
 #
@@ -67,10 +70,26 @@ total_ir() {
   awk '/^(summary|totals):/ {print $2; exit}' "$out"
 }
 
-printf '%-48s %14s\n' "benchmark ($base vs $n iterations)" "Ir/iteration"
+# cycle_of NAME: the benchmark's "cycle" counter (the number of inputs it
+# cycles through), or 0. With it, both runs cover whole cycles of inputs:
+# base = K·ceil(N/(4K)) and 4·base iterations, so the difference is exact.
+cycle_of() {
+  local name="$1" regex
+  regex="^$(printf '%s' "$name" | sed 's/[][\.*^$(){}?+|]/\\&/g')(/iterations:[0-9]+)?\$"
+  VIABOT_BENCH_ITERATIONS=1 "$bench" --benchmark_filter="$regex" 2>/dev/null |
+    sed -n 's/.*cycle=\([0-9.]*\)\(k\?\).*/\1 \2/p' | head -1 |
+    awk '{ v = $1; if ($2 == "k") v *= 1000; printf "%d\n", v + 0.5 }'
+}
+
+printf '%-48s %10s %14s\n' "benchmark" "runs" "Ir/iteration"
 for name in "${names[@]}"; do
-  low="$(total_ir "$name" "$base")"
-  high="$(total_ir "$name" "$n")"
-  awk -v name="$name" -v lo="$low" -v hi="$high" -v d="$((n - base))" \
-    'BEGIN { printf "%-48s %14.1f\n", name, (hi - lo) / d }'
+  k="$(cycle_of "$name")"
+  b="$base"; top="$n"
+  if [[ -n "$k" ]] && ((k > 0)); then
+    b=$(( (n / 4 + k - 1) / k * k )); top=$((4 * b))
+  fi
+  low="$(total_ir "$name" "$b")"
+  high="$(total_ir "$name" "$top")"
+  awk -v name="$name" -v lo="$low" -v hi="$high" -v d="$((top - b))" -v runs="$b/$top" \
+    'BEGIN { printf "%-48s %10s %14.1f\n", name, runs, (hi - lo) / d }'
 done

@@ -351,6 +351,17 @@ AdmissibleInput ArcModel::nearest_admissible_input(const StateVector& q, const S
   const Vector2 proj = project_input(vstar, wstar);
   const double reach = v_max_ * dt;
 
+  // No constraint within reach: the projection, before any per-call setup
+  // (the buffer below is ~2 KB to initialize).
+  {
+    bool any_near = false;
+    for (const PathConstraint& c : constraints) any_near = any_near || !(c.allowed_growth >= reach);
+    if (!any_near) {
+      st.fast_path = true;
+      return result(proj.x(), proj.y(), true);
+    }
+  }
+
   // Constraints within reach, with their per-facet trigonometry done once.
   std::array<NearConstraint, kMaxNearConstraints> near_buf;
   int num_near = 0;
