@@ -57,7 +57,7 @@ def main():
     ax.set_ylabel("y [m]")
     ax.set_title("elliptic + push: entered at t = %.2f s, %d viability violations"
                  % (stats["time_to_enter"], stats["viability_violations"]))
-    ax.legend(loc="upper left", fontsize=8, markerscale=4)
+    ax.legend(loc="upper left", fontsize=8)
     fig.savefig(args.out, dpi=120)
 
     clearance = np.hypot(r["x"] - obstacle[0], r["y"] - obstacle[1]) - obstacle[2]
