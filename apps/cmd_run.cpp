@@ -48,6 +48,7 @@ Command add_run_command(CLI::App& app) {
   struct State {
     std::string scenario, out;
     bool plot = false, force = false, quiet = false;
+    bool html = false;
     std::vector<std::string> formats;
     LimitOptions limits;
   };
@@ -58,6 +59,7 @@ Command add_run_command(CLI::App& app) {
                   "Output folder: trajectory.csv, events.csv, sets.json, then summary.json last")
       ->required();
   run->add_flag("--plot", state->plot, "Also draw plot.png and plot.svg");
+  run->add_flag("--html", state->html, "Also write replay.html, an animated replay (see `viabot replay`)");
   run->add_flag("--force", state->force,
                 "Write into a non-empty folder that no viabot run made (its files of the same names are replaced)");
   run->add_option("--format", state->formats,
@@ -80,6 +82,7 @@ Command add_run_command(CLI::App& app) {
             RunRequest request;
             request.out = state->out;
             request.plot = state->plot;
+            request.html = state->html;
             request.force = state->force;
             request.formats = state->formats;
             request.progress = [&bar](double f) { bar.update(f); };

@@ -29,5 +29,6 @@ void print_warnings(const io::ScenarioSpec& spec);
 Command add_run_command(CLI::App& app);
 Command add_validate_command(CLI::App& app);
 Command add_plot_command(CLI::App& app);
+Command add_replay_command(CLI::App& app);
 
 }  // namespace viabot::cli

@@ -36,6 +36,7 @@ int main(int argc, char** argv) {
       viabot::cli::add_run_command(app),
       viabot::cli::add_validate_command(app),
       viabot::cli::add_plot_command(app),
+      viabot::cli::add_replay_command(app),
   };
   try {
     app.parse(argc, argv);

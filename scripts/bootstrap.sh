@@ -34,6 +34,7 @@ PACKAGES=(
   python3-numpy
   python3-pytest        # tests/python, run by ctest
   python3-matplotlib    # examples/python
+  chromium              # tests/replay: the HTML replay in headless Chromium
 )
 
 check_only=0
@@ -42,6 +43,34 @@ case "${1:-}" in
   "") ;;
   *) echo "bootstrap.sh: unknown argument '$1' (allowed: --check)" >&2; exit 2 ;;
 esac
+
+# tests/replay drives Chromium with playwright-core from npm, installed into
+# tests/replay/node_modules exactly as tests/replay/package-lock.json pins it
+# (`npm ci`). No browser is downloaded: the test uses Debian's chromium.
+replay_dir="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)/tests/replay"
+replay_npm_current() {
+  [[ -f "$replay_dir/node_modules/playwright-core/package.json" ]] &&
+    node -e 'const w = require(process.argv[1]).dependencies["playwright-core"];
+             const h = require(process.argv[2]).version;
+             process.exit(w === h ? 0 : 1)' \
+      "$replay_dir/package.json" "$replay_dir/node_modules/playwright-core/package.json" 2>/dev/null
+}
+if ! replay_npm_current; then
+  if ((check_only)); then
+    echo "bootstrap: missing npm packages in tests/replay (playwright-core)"
+    exit 1
+  fi
+  if ! command -v npm >/dev/null 2>&1; then
+    echo "bootstrap: npm is not installed; it is needed for tests/replay (Node.js >= 20)" >&2
+    exit 1
+  fi
+  echo "bootstrap: npm ci in tests/replay (playwright-core)"
+  if ! (cd "$replay_dir" && PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD=1 npm ci --no-audit --no-fund --ignore-scripts \
+          --loglevel=error </dev/null); then
+    echo "bootstrap: npm ci in $replay_dir failed" >&2
+    exit 1
+  fi
+fi
 
 is_installed() {
   [[ "$(dpkg-query -W -f='${db:Status-Status}' "$1" 2>/dev/null || true)" == installed ]]

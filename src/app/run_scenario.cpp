@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "viabot/io/export_format.hpp"
+#include "viabot/io/html_replay.hpp"
 #include "viabot/io/output_writer.hpp"
 #include "viabot/io/plot.hpp"
 
@@ -157,6 +158,12 @@ RunResult run_scenario(const io::ScenarioSpec& spec, const RunRequest& request) 
   if (request.plot) {
     // The plot is drawn from the files just written, as `viabot plot` would.
     plot_output_directory(dir.path(), {}, /*force=*/true);
+  }
+  if (request.html) {
+    // The replay too, from the files just written, titled like the plot.
+    ReplayOptions replay;
+    replay.title = spec.description.empty() ? spec.file : spec.description;
+    replay_output_directory(dir.path(), replay, /*force=*/true);
   }
   if (!formats.empty()) {
     // The exports are made from the files just written, so they hold

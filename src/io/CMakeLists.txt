@@ -30,8 +30,27 @@ set(VIABOT_IO_EXPORT_SOURCES
   export_mat.cpp
 )
 
-viabot_add_layer(io SOURCES ${VIABOT_IO_SCENARIO_SOURCES} ${VIABOT_IO_OUTPUT_SOURCES} ${VIABOT_IO_EXPORT_SOURCES} DEPENDS geometry)
+# HTML replay (html_replay.hpp): the page's template, style and script are
+# files in replay_assets/, turned into a generated header at build time.
+set(VIABOT_REPLAY_ASSET_DIR ${CMAKE_CURRENT_SOURCE_DIR}/replay_assets)
+set(VIABOT_REPLAY_ASSETS_HEADER ${CMAKE_CURRENT_BINARY_DIR}/replay_assets/replay_assets.hpp)
+add_custom_command(
+  OUTPUT ${VIABOT_REPLAY_ASSETS_HEADER}
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${VIABOT_REPLAY_ASSETS_HEADER}
+          "-DINPUTS=Template=${VIABOT_REPLAY_ASSET_DIR}/replay.html|Style=${VIABOT_REPLAY_ASSET_DIR}/replay.css|Script=${VIABOT_REPLAY_ASSET_DIR}/replay.js"
+          -P ${VIABOT_REPLAY_ASSET_DIR}/embed_assets.cmake
+  DEPENDS ${VIABOT_REPLAY_ASSET_DIR}/embed_assets.cmake ${VIABOT_REPLAY_ASSET_DIR}/replay.html
+          ${VIABOT_REPLAY_ASSET_DIR}/replay.css ${VIABOT_REPLAY_ASSET_DIR}/replay.js
+  COMMENT "Embedding the HTML replay page"
+  VERBATIM)
+set(VIABOT_IO_REPLAY_SOURCES
+  html_replay.cpp
+  ${VIABOT_REPLAY_ASSETS_HEADER}
+)
+
+viabot_add_layer(io SOURCES ${VIABOT_IO_SCENARIO_SOURCES} ${VIABOT_IO_OUTPUT_SOURCES} ${VIABOT_IO_EXPORT_SOURCES} ${VIABOT_IO_REPLAY_SOURCES} DEPENDS geometry)
 target_link_libraries(viabot_io PRIVATE yaml-cpp)
+target_include_directories(viabot_io PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/replay_assets)  # HTML replay
 set_property(GLOBAL APPEND PROPERTY VIABOT_PUBLIC_DEPENDENCIES "yaml-cpp")
 set_property(GLOBAL APPEND PROPERTY VIABOT_PKGCONFIG_REQUIRES "yaml-cpp")
 

@@ -2,8 +2,9 @@
 // `viabot run`: a scenario run end to end into an output folder, with the
 // formats and the safety rules of output_writer.hpp. Written in this order:
 // trajectory.csv, events.csv and sets.json (streamed during the run),
-// plot.png and plot.svg (with `plot`), and last summary.json, which says the
-// run completed. A run that fails or is stopped leaves no summary.json.
+// plot.png and plot.svg (with `plot`), replay.html (with `html`), and last
+// summary.json, which says the run completed. A run that fails or is stopped
+// leaves no summary.json.
 #include <filesystem>
 #include <functional>
 #include <nlohmann/json.hpp>
@@ -18,6 +19,7 @@ struct RunRequest {
   std::filesystem::path out;
   bool force = false;  // write into a foreign non-empty folder
   bool plot = false;   // also plot.png and plot.svg
+  bool html = false;   // also replay.html (io/html_replay.hpp), after the plot
   /// Extra exports (io/export_format.hpp): values of `--format`, each a name
   /// or a comma list ("mat", "json"), checked before the run starts (an
   /// unknown one throws OutputError). Written from the files just written,
