@@ -12,6 +12,7 @@ set(VIABOT_BENCH_SOURCES
   bench_main.cpp
   bench_geometry.cpp
   bench_step.cpp
+  bench_fleet.cpp
 )
 
 add_executable(viabot_bench ${VIABOT_BENCH_SOURCES})
