@@ -5,6 +5,7 @@
 // file, the line and what is wrong); 1 any other failure (a full disk, an
 // unwritable folder, an internal error).
 #include <iostream>
+#include <string>
 #include <vector>
 
 #include "commands.hpp"
@@ -38,6 +39,21 @@ int main(int argc, char** argv) {
       viabot::cli::add_plot_command(app),
       viabot::cli::add_replay_command(app),
   };
+  // CLI11 answers an unknown first word with "A subcommand is required",
+  // which does not say what was wrong: name it and the allowed commands.
+  if (argc > 1 && argv[1][0] != '-') {
+    bool known = false;
+    std::string allowed;
+    for (const auto& c : commands) {
+      known = known || c.app->get_name() == argv[1];
+      allowed += (allowed.empty() ? "" : ", ") + c.app->get_name();
+    }
+    if (!known) {
+      std::cerr << "viabot: unknown command '" << argv[1] << "'; allowed: " << allowed
+                << " (see viabot --help)\n";
+      return 2;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
