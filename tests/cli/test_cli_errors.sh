@@ -8,9 +8,10 @@ run_viabot nocmd
 expect_status nocmd 2
 expect_stderr nocmd 'subcommand'
 
-run_viabot unknown_cmd frobnicate
-expect_status unknown_cmd 2
-expect_stderr unknown_cmd 'frobnicate'
+# Regression (apps/viabot.cpp): an unknown command is named, not "A subcommand is required".
+run_viabot unknown_command_is_named frobnicate
+expect_status unknown_command_is_named 2
+expect_stderr unknown_command_is_named "unknown command .frobnicate.; allowed: run, validate"
 
 run_viabot unknown_opt run "$good" --out out --frobnicate
 expect_status unknown_opt 2
