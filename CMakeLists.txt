@@ -40,6 +40,7 @@ if(PROJECT_IS_TOP_LEVEL)
   if(VIABOT_BUILD_EXAMPLES)
     add_subdirectory(examples)
   endif()
+  add_subdirectory(docs)  # the `docs` target (Doxygen), not built by default
   # The Python module; skipped with a message when pybind11 or Python's
   # headers are missing (python/CMakeLists.txt).
   option(VIABOT_BUILD_PYTHON "Build the Python module (pybind11)" ON)

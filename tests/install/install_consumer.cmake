@@ -30,7 +30,7 @@ if(NOT found_dir MATCHES "${PREFIX}")
   message(FATAL_ERROR "install test: the consumer found another viabot: ${found_dir}")
 endif()
 run("building examples/consumer" ${CMAKE_COMMAND} --build "${CONSUMER_BUILD}")
-run("running viabot_consumer" "${CONSUMER_BUILD}/viabot_consumer")
+run("running viabot_consumer" "${CONSUMER_BUILD}/viabot_consumer" "${CONSUMER_BUILD}/run")
 message(STATUS "${run_output}")
 
 # 2. The same program through pkg-config.
@@ -40,9 +40,17 @@ if(PKG_CONFIG)
   separate_arguments(pc_flags UNIX_COMMAND "${run_output}")
   run("compiling with pkg-config flags" ${CXX} -std=c++20 "${CONSUMER_SOURCE}/main.cpp"
       -o "${CONSUMER_BUILD}/viabot_consumer_pc" ${pc_flags})
-  run("running viabot_consumer_pc" "${CONSUMER_BUILD}/viabot_consumer_pc")
+  run("running viabot_consumer_pc" "${CONSUMER_BUILD}/viabot_consumer_pc" "${CONSUMER_BUILD}/run_pc")
   message(STATUS "${run_output}")
 else()
   message(STATUS "pkg-config not found: viabot.pc not checked")
 endif()
+# 3. The installed program, with the exports.
+run("installed viabot run --format mat,json" "${PREFIX}/bin/viabot" run "${CONSUMER_SOURCE}/../../scenarios/paper/fig4_elliptic.yaml"
+    --out "${CONSUMER_BUILD}/run_cli" --format mat --format json --quiet)
+foreach(f trajectory.csv trajectory.mat trajectory.json summary.json)
+  if(NOT EXISTS "${CONSUMER_BUILD}/run_cli/${f}")
+    message(FATAL_ERROR "install test: the installed viabot did not write ${f}")
+  endif()
+endforeach()
 message(STATUS "install test: ok")
