@@ -1,5 +1,5 @@
 find_package(CLI11 CONFIG REQUIRED)
-add_executable(viabot_cli viabot.cpp cli_common.cpp cmd_run.cpp cmd_validate.cpp cmd_plot.cpp cmd_replay.cpp)
+add_executable(viabot_cli viabot.cpp cli_common.cpp cmd_run.cpp cmd_validate.cpp cmd_plot.cpp cmd_replay.cpp cmd_sweep.cpp)
 set_target_properties(viabot_cli PROPERTIES OUTPUT_NAME viabot RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 target_link_libraries(viabot_cli PRIVATE viabot::viabot viabot_flags CLI11::CLI11)
 install(TARGETS viabot_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -30,5 +30,7 @@ Command add_run_command(CLI::App& app);
 Command add_validate_command(CLI::App& app);
 Command add_plot_command(CLI::App& app);
 Command add_replay_command(CLI::App& app);
+/// `sweep` needs argc/argv for MPI_Init under mpirun.
+Command add_sweep_command(CLI::App& app, int* argc, char*** argv);
 
 }  // namespace viabot::cli

@@ -38,6 +38,7 @@ int main(int argc, char** argv) {
       viabot::cli::add_validate_command(app),
       viabot::cli::add_plot_command(app),
       viabot::cli::add_replay_command(app),
+      viabot::cli::add_sweep_command(app, &argc, &argv),
   };
   // CLI11 answers an unknown first word with "A subcommand is required",
   // which does not say what was wrong: name it and the allowed commands.

@@ -34,6 +34,8 @@ PACKAGES=(
   python3-numpy
   python3-pytest        # tests/python, run by ctest
   python3-matplotlib    # examples/python
+  libopenmpi-dev        # viabot sweep over MPI ranks (optional at build time)
+  openmpi-bin           # mpirun, for the MPI sweep tests
   chromium              # tests/replay: the HTML replay in headless Chromium
 )
 

@@ -19,6 +19,7 @@ add_subdirectory(behavior)
 add_subdirectory(sim)
 add_subdirectory(io)
 add_subdirectory(app)
+add_subdirectory(sweep)
 
 get_property(layers GLOBAL PROPERTY VIABOT_LAYERS)
 set(objects)

@@ -1,0 +1,177 @@
+#include "viabot/sweep/sweep_spec.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "sweep/sweep_test_support.hpp"
+#include "viabot/core/counter_rng.hpp"
+
+namespace viabot::sweep {
+namespace {
+
+using testing::fig4_path;
+using testing::slurp;
+
+SweepSpec parse(const std::string& sweep) {
+  return parse_sweep(sweep, "s.yaml", slurp(fig4_path()), "fig4_elliptic.yaml", VIABOT_SCENARIOS_DIR "/paper");
+}
+
+std::string error_of(const std::string& sweep) {
+  try {
+    parse(sweep);
+  } catch (const SweepError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(KeyPath, NamesAndIndices) {
+  const auto s = parse_key_path("robots[0].start[2]");
+  ASSERT_EQ(s.size(), 4u);
+  EXPECT_EQ(s[0].key, "robots");
+  EXPECT_EQ(s[1].index, 0);
+  EXPECT_EQ(s[2].key, "start");
+  EXPECT_EQ(s[3].index, 2);
+  EXPECT_EQ(parse_key_path("a.b.c").size(), 3u);
+  EXPECT_EQ(parse_key_path("m[1][2]").size(), 3u);
+}
+
+TEST(KeyPath, MalformedPathsAreRefused) {
+  for (const char* bad : {"", "a.", ".a", "a..b", "a[", "a[x]", "a[-1]", "a[1]b"}) {
+    SCOPED_TRACE(bad);
+    EXPECT_THROW(parse_key_path(bad), SweepError);
+  }
+}
+
+TEST(SweepSpec, LoadsTheShippedSweeps) {
+  for (const char* name : {"fig4_random_start.yaml", "fig4_fragile.yaml", "fig4_grid.yaml"}) {
+    SCOPED_TRACE(name);
+    const auto s = load_sweep_file(std::string(VIABOT_SCENARIOS_DIR) + "/sweeps/" + name);
+    EXPECT_GE(s.runs, 1);
+    EXPECT_NO_THROW(run_scenario_text(s, 0));
+  }
+  EXPECT_EQ(load_sweep_file(VIABOT_SCENARIOS_DIR "/sweeps/fig4_random_start.yaml").runs, 10000);
+}
+
+TEST(SweepSpec, RunSeedIsTheDocumentedCounterFunction) {
+  for (std::int64_t k : {0, 1, 7, 123456}) {
+    EXPECT_EQ(run_seed(42, k), counter_draw(42, 0, static_cast<std::uint64_t>(k)));
+  }
+  EXPECT_NE(run_seed(42, 0), run_seed(43, 0));
+}
+
+TEST(SweepSpec, UniformDrawIsTheClosedFormOfTheCounter) {
+  const auto s = parse(testing::small_sweep(50, 9));
+  for (std::int64_t k = 0; k < 50; ++k) {
+    SCOPED_TRACE(k);
+    const auto v = draw_parameters(s, k);
+    const double u = counter_unit(9, 1, static_cast<std::uint64_t>(k));
+    EXPECT_EQ(std::stod(v[0]), -0.8 + 1.6 * u);
+    double z0 = 0, z1 = 0;
+    counter_normal_pair(9, 2, static_cast<std::uint64_t>(k), z0, z1);
+    EXPECT_EQ(std::stod(v[1]), 0.3 + 0.2 * z0);
+    EXPECT_TRUE(v[2] == "0" || v[2] == "1.5" || v[2] == "3") << v[2];
+  }
+}
+
+TEST(SweepSpec, DrawsDoNotDependOnTheOrderOfAsking) {
+  const auto s = parse(testing::small_sweep(200));
+  std::vector<std::vector<std::string>> forward;
+  for (std::int64_t k = 0; k < 200; ++k) forward.push_back(draw_parameters(s, k));
+  std::mt19937_64 rng(17);
+  for (int i = 0; i < 100; ++i) {
+    const auto k = static_cast<std::int64_t>(rng() % 200);
+    SCOPED_TRACE(k);
+    EXPECT_EQ(draw_parameters(s, k), forward[static_cast<std::size_t>(k)]);
+  }
+}
+
+TEST(SweepSpec, ChoiceReachesEveryValue) {
+  const auto s = parse(testing::small_sweep(300));
+  std::set<std::string> seen;
+  for (std::int64_t k = 0; k < 300; ++k) seen.insert(draw_parameters(s, k)[2]);
+  EXPECT_EQ(seen, (std::set<std::string>{"0", "1.5", "3"}));
+}
+
+TEST(SweepSpec, GridsAreCrossedLastFastestWithRepeats) {
+  const auto s = parse("scenario: x\nrepeats: 2\nparameters:\n"
+                       "  sets.arena.polygon.radius: {grid: [0.2, 0.3, 0.4]}\n"
+                       "  robots[0].start[2]: {grid: [0, 1]}\n");
+  ASSERT_EQ(s.runs, 12);
+  const std::vector<std::pair<std::string, std::string>> expected = {
+      {"0.2", "0"}, {"0.2", "0"}, {"0.2", "1"}, {"0.2", "1"}, {"0.3", "0"}, {"0.3", "0"},
+      {"0.3", "1"}, {"0.3", "1"}, {"0.4", "0"}, {"0.4", "0"}, {"0.4", "1"}, {"0.4", "1"}};
+  for (std::int64_t k = 0; k < 12; ++k) {
+    const auto v = draw_parameters(s, k);
+    EXPECT_EQ(std::make_pair(v[0], v[1]), expected[static_cast<std::size_t>(k)]) << "run " << k;
+  }
+}
+
+TEST(SweepSpec, RunScenarioCarriesTheDrawsFixedValuesAndSeed) {
+  const auto s = parse(testing::small_sweep(5, 3));
+  for (std::int64_t k = 0; k < 5; ++k) {
+    SCOPED_TRACE(k);
+    const auto v = draw_parameters(s, k);
+    const auto spec = run_scenario_spec(s, k);
+    EXPECT_EQ(spec.duration, 2.0);
+    EXPECT_EQ(spec.seed, run_seed(3, k));
+    EXPECT_EQ(spec.robots[0].start[0], std::stod(v[0]));
+    EXPECT_EQ(spec.robots[0].start[1], std::stod(v[1]));
+    EXPECT_EQ(spec.robots[0].start[2], std::stod(v[2]));
+    EXPECT_EQ(spec.robots[0].model.index(), 0u);
+  }
+}
+
+TEST(SweepSpec, InvalidDrawIsAScenarioErrorNamingTheRun) {
+  const auto s = parse("scenario: x\nruns: 3\nparameters:\n  sets.arena.polygon.radius: {uniform: [-2, -1]}\n");
+  try {
+    run_scenario_spec(s, 2);
+    FAIL() << "no error";
+  } catch (const io::ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("fig4_elliptic.yaml [run 2]"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("radius"), std::string::npos) << e.what();
+  }
+}
+
+TEST(SweepSpec, ErrorsNameTheFileLineAndWhatIsAllowed) {
+  EXPECT_EQ(error_of("scenario: x\nparameters: {}\n"), "s.yaml: the sweep has no 'runs' key (an integer in [1, 1000000000])");
+  EXPECT_EQ(error_of("scenario: x\nruns: 0\n"), "s.yaml:2:7: runs must be an integer in [1, 1000000000] (got '0')");
+  EXPECT_EQ(error_of("scenario: x\nruns: 2\nwhat: 1\n").rfind("s.yaml:3:1: sweep: unknown key 'what'; allowed:", 0),
+            0u);
+  EXPECT_EQ(error_of("scenario: x\nruns: 2\nparameters:\n  robots[3].start[0]: {uniform: [0, 1]}\n"),
+            "s.yaml:4:3: key path 'robots[3].start[0]': index [3] is not in a list of that length");
+  EXPECT_EQ(error_of("scenario: x\nruns: 2\nparameters:\n  nope.x: {uniform: [0, 1]}\n"),
+            "s.yaml:4:3: key path 'nope.x': the scenario has no key 'nope' there");
+  EXPECT_EQ(error_of("scenario: x\nruns: 2\nparameters:\n  robots: {uniform: [0, 1]}\n"),
+            "s.yaml:4:3: key path 'robots' names a list or mapping, not a value");
+  EXPECT_EQ(error_of("scenario: x\nruns: 2\nparameters:\n  dt: {beta: [0, 1]}\n"),
+            "s.yaml:4:8: parameters.dt: unknown distribution 'beta'; allowed: uniform, normal, choice, grid");
+  EXPECT_EQ(error_of("scenario: x\nruns: 2\nparameters:\n  dt: {uniform: [1, 0]}\n"),
+            "s.yaml:4:17: parameters.dt.uniform: lo must not exceed hi");
+  EXPECT_EQ(error_of("scenario: x\nruns: 2\nparameters:\n  dt: {normal: {mean: 1, std: -1}}\n"),
+            "s.yaml:4:31: parameters.dt.normal.std must be >= 0");
+  EXPECT_EQ(error_of("scenario: x\nruns: 2\nparameters:\n  dt: {uniform: [0, nan]}\n"),
+            "s.yaml:4:21: parameters.dt.uniform[1] must be a finite number (got 'nan')");
+  EXPECT_EQ(error_of("scenario: x\nruns: 2\nparameters:\n  seed: {uniform: [0, 1]}\n"),
+            "s.yaml:4:3: the scenario's seed is derived per run from base_seed; do not sweep it");
+  EXPECT_EQ(error_of("scenario: x\nruns: 5\nparameters:\n  dt: {grid: [0.01, 0.02]}\n"),
+            "s.yaml:2:7: runs is 5 but the grids give 2 cells x 1 repeats = 2 (leave runs out, or match it)");
+  EXPECT_EQ(error_of("scenario: x\nruns: 2\nrepeats: 2\n"),
+            "s.yaml:3:10: repeats needs at least one grid parameter (without grids, use runs)");
+  EXPECT_EQ(error_of("scenario: x\nruns: 2\nparameters:\n  dt: {uniform: [0, 1]}\n  dt: {uniform: [0, 1]}\n"),
+            "s.yaml:5:3: parameters: duplicate key 'dt'");
+}
+
+TEST(SweepSpec, IdentityChangesWithEitherText) {
+  const auto a = parse(testing::small_sweep(4));
+  const auto b = parse(testing::small_sweep(5));
+  EXPECT_NE(a.identity, b.identity);
+  const auto c = parse_sweep(testing::small_sweep(4), "s.yaml", slurp(fig4_path()) + "\n", "f.yaml", ".");
+  EXPECT_NE(a.identity, c.identity);
+  EXPECT_EQ(a.identity, parse(testing::small_sweep(4)).identity);
+}
+
+}  // namespace
+}  // namespace viabot::sweep
