@@ -108,7 +108,7 @@ struct Builder {
     out.tasks.push_back(std::make_unique<AvoidRobotsTask>(k.radius, k.range));
   }
 
-  void add(const io::FollowBehavior& k, const std::string& name, const BehaviorSpec& b, Flattened& out) {
+  void add(const io::FollowBehavior& k, const std::string& name, const BehaviorSpec&, Flattened& out) {
     const auto it = robot_index.find(k.leader);
     if (it == robot_index.end()) throw ScenarioError(k.leader_where, "follow.leader '" + k.leader + "' is not a robot");
     const auto& leader = spec.robots[static_cast<std::size_t>(it->second)];

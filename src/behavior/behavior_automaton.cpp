@@ -174,24 +174,27 @@ double BehaviorAutomaton::locate_crossing(const std::vector<Row>& rows) const {
   return previous_t_ + hi;
 }
 
-int BehaviorAutomaton::gather_constraints(const Vector2& x, bool include_soft) {
-  // Only facets within reach in one period can be touched by the held motion.
-  const double tol = tolerance_at(x);
-  const double reach = model_->max_speed() * dt_ + tol;
-  int count = 0;
-  auto add = [&](const std::vector<Row>& rows) {
-    for (const Row& r : rows) {
-      const double slack = r.b - (r.a0 * x.x() + r.a1 * x.y());
-      if (slack > reach) continue;
-      // A facet already crossed by rounding may not grow further, yet motion
-      // along it or inwards stays allowed (turning inwards makes the arc's
-      // support 0), so the robot neither creeps out nor freezes on the border.
-      constraints_[count++] = {Vector2(r.a0, r.a1), std::max(slack, 0.0)};
-    }
-  };
-  if (include_soft) add(soft_rows_);
-  add(hard_rows_);
-  return count;
+double BehaviorAutomaton::scan_rows(const std::vector<Row>& rows, const Vector2& x, double reach, int& count) {
+  // One pass per set does both jobs of the step: the largest violation (for
+  // the guards) and the facets within reach in one period, the only ones the
+  // held motion can touch (for the command).
+  double worst = -std::numeric_limits<double>::infinity();
+  for (const Row& r : rows) {
+    const double slack = r.b - (r.a0 * x.x() + r.a1 * x.y());
+    worst = std::max(worst, -slack);
+    if (slack > reach) continue;
+    // A facet already crossed by rounding may not grow further, yet motion
+    // along it or inwards stays allowed (turning inwards makes the arc's
+    // support 0), so the robot neither creeps out nor freezes on the border.
+    constraints_[count++] = {Vector2(r.a0, r.a1), std::max(slack, 0.0)};
+  }
+  return worst;
+}
+
+Mode BehaviorAutomaton::guard_from(double violation, const Vector2& x, Mode from) const {
+  const double tol_in = tolerance_at(x);
+  if (from == Mode::kNotViable) return violation <= tol_in ? Mode::kViable : Mode::kNotViable;
+  return violation > kExitToleranceFactor * tol_in ? Mode::kNotViable : Mode::kViable;
 }
 
 StepResult BehaviorAutomaton::step(double t, const StateVector& q) {
@@ -199,11 +202,22 @@ StepResult BehaviorAutomaton::step(double t, const StateVector& q) {
   const Vector2 x = RobotModel::position(q);
   const Mode before = mode_;
 
+  // The constraints: hard facets first, then soft ones, so that z1 (hard
+  // only) and z0 (both) each read one contiguous range.
+  const double reach = model_->max_speed() * dt_ + tolerance_at(x);
+  int hard_count = 0;
+  out.hard_violation = scan_rows(hard_rows_, x, reach, hard_count);
+  int all_count = hard_count;
+  out.soft_violation = scan_rows(soft_rows_, x, reach, all_count);
+  const std::span<const PathConstraint> hard_constraints(constraints_.data(), static_cast<std::size_t>(hard_count));
+  const std::span<const PathConstraint> all_constraints(constraints_.data(), static_cast<std::size_t>(all_count));
+
   // Guards: first the motion over the previous interval, judged against the
   // set that was in force then; then the jump of the set, if any.
   const std::vector<Row>& motion_rows = sets_jumped_ ? previous_soft_rows_ : soft_rows_;
-  const Mode after_motion = guard(motion_rows, x, before);
-  const Mode after_jump = sets_jumped_ ? guard(soft_rows_, x, after_motion) : after_motion;
+  const Mode after_motion =
+      sets_jumped_ ? guard(previous_soft_rows_, x, before) : guard_from(out.soft_violation, x, before);
+  const Mode after_jump = sets_jumped_ ? guard_from(out.soft_violation, x, after_motion) : after_motion;
   mode_ = after_jump;
   if (mode_ != before) {
     out.status |= mode_ == Mode::kViable ? StepStatus::kEnteredSet : StepStatus::kLeftSet;
@@ -217,8 +231,6 @@ StepResult BehaviorAutomaton::step(double t, const StateVector& q) {
     if (mode_ == Mode::kNotViable) target_valid_ = target_valid_ && soft_bounded_;
   }
   sets_jumped_ = false;
-  out.soft_violation = violation(soft_rows_, x);
-  out.hard_violation = violation(hard_rows_, x);
 
   if (!behavior_.window.contains(t)) {
     out.status |= StepStatus::kOutsideWindow;
@@ -228,18 +240,13 @@ StepResult BehaviorAutomaton::step(double t, const StateVector& q) {
     if (hard_set_empty_) {
       out.u = model_->stop_input(q);
     } else {
-      const int n = gather_constraints(x, /*include_soft=*/false);
-      out.u = model_->nearest_admissible_input(q, behavior_.profile.evaluate(t, q), dt_,
-                                               std::span<const PathConstraint>(constraints_.data(), n))
-                  .u;
+      out.u = model_->nearest_admissible_input(q, behavior_.profile.evaluate(t, q), dt_, hard_constraints).u;
     }
   } else if (mode_ == Mode::kViable) {
     const StateVector p = behavior_.profile.evaluate(t, q);
-    const int n = gather_constraints(x, /*include_soft=*/true);
-    out.u = model_->nearest_admissible_input(q, p, dt_, std::span<const PathConstraint>(constraints_.data(), n)).u;
+    out.u = model_->nearest_admissible_input(q, p, dt_, all_constraints).u;
     // DESIGN point 5: at rest in z0 while the profile asks for motion.
-    const bool at_rest = model_->velocity(q, out.u).norm() <= options_.rest_speed;
-    if (at_rest && p.norm() > options_.rest_speed) {
+    if (p.norm() > options_.rest_speed && model_->velocity(q, out.u).norm() <= options_.rest_speed) {
       rest_time_ += dt_;
       if (rest_time_ >= options_.stuck_time * (1.0 - 1e-12) && !stuck_reported_) {
         stuck_reported_ = true;
@@ -252,11 +259,9 @@ StepResult BehaviorAutomaton::step(double t, const StateVector& q) {
   } else {
     if (!target_valid_) compute_target(x);
     const InputVector u_stab = model_->stabilizing_input(q, target_, set_velocity_, dt_, stabilizer_memory_);
-    const int n = gather_constraints(x, /*include_soft=*/false);
-    out.u = n == 0 ? u_stab
-                   : model_->nearest_admissible_input(q, model_->velocity(q, u_stab), dt_,
-                                                      std::span<const PathConstraint>(constraints_.data(), n))
-                         .u;
+    out.u = hard_constraints.empty()
+                ? u_stab
+                : model_->nearest_admissible_input(q, model_->velocity(q, u_stab), dt_, hard_constraints).u;
     rest_time_ = 0.0;
     stuck_reported_ = false;
   }

@@ -153,7 +153,8 @@ class BehaviorAutomaton {
   Mode guard(const std::vector<Row>& rows, const Vector2& x, Mode from) const;
   double tolerance_at(const Vector2& x) const;
   double locate_crossing(const std::vector<Row>& rows) const;
-  int gather_constraints(const Vector2& x, bool include_soft);
+  double scan_rows(const std::vector<Row>& rows, const Vector2& x, double reach, int& count);
+  Mode guard_from(double violation, const Vector2& x, Mode from) const;
 
   const RobotModel* model_;
   Behavior behavior_;
