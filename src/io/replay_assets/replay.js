@@ -25,7 +25,7 @@
 
   // Robot glyph in CSS pixels, in the robot's frame (x ahead, y left): the
   // logged position lies well inside it, so its pixel is the body colour.
-  const GLYPH = { tip: 13, back: 7, half: 7.5 };
+  const GLYPH = { tip: 14, back: 7.5, half: 8 };
   const TRAIL_ALPHA = 0.5;
 
   // ---------------------------------------------------------------- data
@@ -226,7 +226,7 @@
     ctx.textAlign = 'center';
     for (let x = Math.ceil(wx0 / step) * step; x <= wx1; x += step) {
       const px = worldToPixel(x, 0)[0];
-      if (px > 30 && px < view.width - 30) ctx.fillText(formatTick(x, step), px, 4);
+      if (px > 30 && px < view.width - 80) ctx.fillText(formatTick(x, step), px, 4);
     }
     ctx.textAlign = 'left';
     ctx.textBaseline = 'middle';
