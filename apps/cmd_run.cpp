@@ -49,6 +49,9 @@ Command add_run_command(CLI::App& app) {
     std::string scenario, out;
     bool plot = false, force = false, quiet = false;
     bool html = false;
+    int threads = 1;
+    std::int64_t record_every = 1;
+    bool no_trajectory = false;
     std::vector<std::string> formats;
     LimitOptions limits;
   };
@@ -66,6 +69,12 @@ Command add_run_command(CLI::App& app) {
                   "Also export the trace: mat (trajectory.mat, MATLAB/Octave) and/or json (trajectory.json); "
                   "repeat it or give a comma list. The CSV files are always written")
       ->type_name("FORMAT[,FORMAT]");
+  run->add_option("--threads", state->threads, "Step the robots on this many threads (output is identical)")
+      ->check(CLI::Range(1, 1024));
+  run->add_option("--record-every", state->record_every,
+                  "Write trajectory.csv rows every K-th sample (and the last); counters stay exact")
+      ->check(CLI::PositiveNumber);
+  run->add_flag("--no-trajectory", state->no_trajectory, "Write no trajectory rows; counters stay exact");
   run->add_flag("--quiet,-q", state->quiet, "No progress bar and no closing line");
   state->limits.add_to(*run);
   run->footer(
@@ -85,6 +94,9 @@ Command add_run_command(CLI::App& app) {
             request.html = state->html;
             request.force = state->force;
             request.formats = state->formats;
+            request.threads = state->threads;
+            request.record_every = state->record_every;
+            request.trajectory = !state->no_trajectory;
             request.progress = [&bar](double f) { bar.update(f); };
             const auto result = run_scenario(spec, request);
             if (!state->quiet) {

@@ -2,8 +2,9 @@
 
 #include <cmath>
 
-#include "viabot/io/export_format.hpp"
 #include "viabot/io/html_replay.hpp"
+#include "viabot/io/output_reader.hpp"
+#include "viabot/io/export_format.hpp"
 #include "viabot/io/output_writer.hpp"
 #include "viabot/io/plot.hpp"
 
@@ -94,6 +95,8 @@ nlohmann::json summary_json(const io::ScenarioSpec& spec, const Simulation& sim,
   j["simulated_time"] = stats.simulated_time;
   j["run_completed"] = stats.completed;
   j["min_robot_separation"] = finite_or_null(stats.min_robot_separation);
+  j["robots_with_goal"] = stats.robots_with_goal;
+  j["robots_at_goal"] = stats.robots_at_goal;
   std::int64_t violations = 0, hard = 0, inputs = 0;
   nlohmann::json robots = nlohmann::json::array();
   for (const auto& r : stats.robots) {
@@ -113,6 +116,10 @@ nlohmann::json summary_json(const io::ScenarioSpec& spec, const Simulation& sim,
     jr["fraction_viable"] = r.samples > 0 ? static_cast<double>(r.samples_viable) / static_cast<double>(r.samples) : 0.0;
     jr["path_length"] = r.path_length;
     jr["min_robot_distance"] = finite_or_null(r.min_robot_distance);
+    if (r.has_goal) {
+      jr["time_to_goal"] = optional_number(r.time_to_goal);
+      jr["deadlock_events"] = r.deadlock_events;
+    }
     nlohmann::json clear = nlohmann::json::array();
     for (const auto& c : r.clearances) {
       clear.push_back({{"obstacle", c.obstacle},
@@ -143,6 +150,7 @@ nlohmann::json summary_json(const io::ScenarioSpec& spec, const Simulation& sim,
 
 RunResult run_scenario(const io::ScenarioSpec& spec, const RunRequest& request) {
   BuiltScenario built = build_scenario(spec);
+  built.simulation.set_execution({request.threads, request.record_every, request.trajectory});
   const std::vector<ExportFormat> formats = parse_export_formats(request.formats);
   OutputDirectory dir = OutputDirectory::create(request.out, request.force);
   TrajectoryWriter trajectory = dir.open_trajectory();
@@ -156,8 +164,12 @@ RunResult run_scenario(const io::ScenarioSpec& spec, const RunRequest& request) 
   events.close();
   sets.close(built.scene);
   if (request.plot) {
-    // The plot is drawn from the files just written, as `viabot plot` would.
-    plot_output_directory(dir.path(), {}, /*force=*/true);
+    // The plot is drawn from the files just written, as `viabot plot` would
+    // draw it, titled with the scenario's description.
+    RunOutput written = read_output_directory(dir.path());
+    PlotInput input{std::move(written.trajectory), std::move(written.sets), std::move(written.events),
+                    std::move(written.scene), spec.description.empty() ? spec.file : spec.description};
+    write_plot(dir, input);
   }
   if (request.html) {
     // The replay too, from the files just written, titled like the plot.

@@ -25,6 +25,13 @@ struct RunRequest {
   /// unknown one throws OutputError). Written from the files just written,
   /// after the plot and before summary.json.
   std::vector<std::string> formats;
+  /// Fleet execution (simulation.hpp, ExecutionOptions): robots stepped on
+  /// `threads` threads (output bit-identical for any count); trajectory.csv
+  /// rows at every `record_every`-th sample and the last; `trajectory` false
+  /// writes no rows. The summary's counters are the same either way.
+  int threads = 1;
+  std::int64_t record_every = 1;
+  bool trajectory = true;
   /// Called with the fraction done (0…1), for a progress bar; may be empty.
   std::function<void(double)> progress;
 };
