@@ -52,6 +52,8 @@ run_ctest() {
   local dir="$1" status=0
   step "ctest $dir (-j$test_jobs)"
   ctest --test-dir "$dir" --output-on-failure -j "$test_jobs" >"$dir/ctest.log" 2>&1 || status=$?
+  # The Python suite's own count (ctest hides the output of passing tests).
+  grep -h -E '^[0-9]+ passed' "$dir/Testing/Temporary/LastTest.log" 2>/dev/null | sed 's/^/pytest: /' || true
   grep -v -E '^ *[0-9]+/[0-9]+ Test +#[0-9]+: .* Passed ' "$dir/ctest.log" \
     | grep -v -E '^(Test project|Internal ctest changing| *Start +[0-9]+:)' || true
   return "$status"
