@@ -24,7 +24,8 @@ namespace {
 
 // The files a run writes; a rerun deletes them after summary.json.
 constexpr std::string_view kRunFiles[] = {"trajectory.csv", "events.csv",     "sets.json",      "scene.json",
-                                          "plot.png",       "plot.svg",       "trajectory.mat", "trajectory.json"};
+                                          "plot.png",       "plot.svg",       "trajectory.mat", "trajectory.json",
+                                          "replay.html"};
 
 void finite_or_throw(double v, const char* file, const char* field, std::uint64_t row, std::string_view robot,
                      double t) {
