@@ -21,13 +21,15 @@ trap 'rm -rf "$work"' EXIT
 sed -e "s|^scenario: .*|scenario: $root/scenarios/paper/fig4_elliptic.yaml|" -e "s|^runs: .*|runs: $runs|" \
   "$root/scenarios/sweeps/fig4_random_start.yaml" >"$work/sweep.yaml"
 
-measure() {  # measure NAME COMMAND...: prints seconds
+cpu_log="$work/cpu"
+measure() {  # measure NAME COMMAND...: prints wall seconds; appends "NAME user+sys" to $cpu_log
   local name="$1"
   shift
-  local t0 t1
+  local t0 t1 TIMEFORMAT='%U %S'
   t0="$(date +%s.%N)"
-  "$@" >/dev/null
+  { time "$@" >/dev/null; } 2>"$work/time.$name"
   t1="$(date +%s.%N)"
+  awk -v n="$name" '{ printf "%s %.3f\n", n, $1 + $2 }' "$work/time.$name" >>"$cpu_log"
   awk -v a="$t0" -v b="$t1" 'BEGIN { printf "%.3f", b - a }'
 }
 
@@ -39,6 +41,8 @@ for threads in 1 2; do
   printf 'threads=%d runs=%d seconds=%.2f runs/s=%.1f\n' "$threads" "$runs" "${secs[$threads]}" \
     "$(div "$runs" "${secs[$threads]}")"
 done
+awk '{ printf "%s: CPU (user+sys) %.2f s\n", $1, $2 }' "$cpu_log"
+echo "load average: $(cut -d' ' -f1-3 /proc/loadavg) (a loaded machine lowers the wall-clock speed-up)"
 printf 'speed-up 1 -> 2 threads: %.2fx\n' "$(div "${secs[1]}" "${secs[2]}")"
 cmp "$work/t1/runs.csv" "$work/t2/runs.csv" && cmp "$work/t1/summary.json" "$work/t2/summary.json" \
   && echo "outputs byte-identical"

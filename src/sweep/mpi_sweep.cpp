@@ -112,6 +112,7 @@ SweepResult run_sweep_mpi(const MpiSession& session, const SweepSpec& spec, cons
   };
   auto accept = [&](RunRecord r) {
     folder->record(std::move(r));
+    folder->sync();
     ++received;
     if (options.progress) options.progress(folder->done(), folder->shard_size());
   };

@@ -228,8 +228,13 @@ void SweepFolder::record(RunRecord record) {
   if (state_->records.contains(record.index)) return;
   const fs::path log_path = state_->dir / kLogName;
   write_all(state_->fd, to_log_line(record), log_path);
-  if (::fdatasync(state_->fd) != 0) throw IoFailure(log_path.string() + ": cannot sync: " + system_reason());
   state_->records.emplace(record.index, std::move(record));
+}
+
+void SweepFolder::sync() const {
+  if (::fdatasync(state_->fd) != 0) {
+    throw IoFailure((state_->dir / kLogName).string() + ": cannot sync: " + system_reason());
+  }
 }
 
 std::optional<nlohmann::json> SweepFolder::finish() {
@@ -254,7 +259,7 @@ std::optional<nlohmann::json> SweepFolder::finish() {
 }
 
 void execute_local(const SweepSpec& spec, std::span<const std::int64_t> pending, int threads,
-                   const std::function<void(RunRecord)>& sink) {
+                   const std::function<void(RunRecord)>& sink, const std::function<void()>& after) {
   std::atomic<std::size_t> next{0};
   std::atomic<bool> stop{false};
   std::mutex mutex;
@@ -264,12 +269,16 @@ void execute_local(const SweepSpec& spec, std::span<const std::int64_t> pending,
       const std::size_t i = next.fetch_add(1);
       if (i >= pending.size()) return;
       RunRecord r = evaluate_run(spec, pending[i]);
-      std::lock_guard lock(mutex);
-      if (stop.load()) return;
       try {
-        sink(std::move(r));
+        {
+          std::lock_guard lock(mutex);
+          if (stop.load()) return;
+          sink(std::move(r));
+        }
+        if (after) after();
       } catch (...) {
-        error = std::current_exception();
+        std::lock_guard lock(mutex);
+        if (!error) error = std::current_exception();
         stop = true;
       }
     }
@@ -294,11 +303,14 @@ SweepResult run_sweep(const SweepSpec& spec, const fs::path& out, const SweepOpt
   SweepResult result;
   result.runs_in_shard = folder.shard_size();
   result.runs_reused = folder.reused();
-  execute_local(spec, pending, options.threads, [&](RunRecord r) {
-    folder.record(std::move(r));
-    ++result.runs_executed;
-    if (options.progress) options.progress(folder.done(), folder.shard_size());
-  });
+  execute_local(
+      spec, pending, options.threads,
+      [&](RunRecord r) {
+        folder.record(std::move(r));
+        ++result.runs_executed;
+        if (options.progress) options.progress(folder.done(), folder.shard_size());
+      },
+      [&folder] { folder.sync(); });
   if (auto summary = folder.finish()) {
     result.complete = true;
     result.summary = std::move(*summary);
@@ -351,6 +363,7 @@ nlohmann::json merge_sweeps(std::span<const fs::path> dirs, const fs::path& out,
   }
   auto folder = SweepFolder::open(*spec, out, ShardInfo{}, force);
   for (auto& [k, r] : all) folder.record(std::move(r));
+  folder.sync();
   auto summary = folder.finish();
   VIABOT_ASSERT(summary.has_value(), "every run is recorded");
   return *summary;

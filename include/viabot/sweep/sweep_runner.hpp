@@ -71,8 +71,12 @@ class SweepFolder {
   std::int64_t shard_size() const;
   std::int64_t done() const;
   std::int64_t reused() const;
-  /// Appends and syncs the record (not thread-safe: callers serialize).
+  /// Appends the record (not thread-safe: callers serialize). It is durable
+  /// once sync() has returned.
   void record(RunRecord record);
+  /// fdatasync() of the log; thread-safe, and may run while another thread
+  /// appends (concurrent syncs coalesce in the kernel: a group commit).
+  void sync() const;
   /// When every run is done: writes runs.csv, the plots, summary.json (last)
   /// and returns the summary; otherwise returns nullopt and writes nothing.
   std::optional<nlohmann::json> finish();
@@ -85,9 +89,11 @@ class SweepFolder {
 
 /// Runs `pending` on `threads` threads (dynamic distribution: each thread
 /// takes the next index when it is free) and hands each record to `sink`,
-/// one call at a time. Rethrows the first exception of a sink.
+/// one call at a time; then calls `after` (if set) outside that lock, where
+/// a slow fdatasync does not hold up the other threads. Rethrows the first
+/// exception of either.
 void execute_local(const SweepSpec& spec, std::span<const std::int64_t> pending, int threads,
-                   const std::function<void(RunRecord)>& sink);
+                   const std::function<void(RunRecord)>& sink, const std::function<void()>& after = {});
 
 /// The whole sweep in this process.
 SweepResult run_sweep(const SweepSpec& spec, const std::filesystem::path& out, const SweepOptions& options);
