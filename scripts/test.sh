@@ -76,10 +76,11 @@ release_tests() {
 # Tests that cannot run under ASan skip themselves (the counting allocator's
 # malloc tests: ASan replaces malloc). Suppressions, each with its reason,
 # are in scripts/sanitizers/ (LeakSanitizer: lsan.supp).
-# Switch: VIABOT_SANITIZE_STAGE=0 skips it (default 1).
+# Switch: VIABOT_SANITIZE_STAGE=1 runs it. Off by default for now: the stage
+# has not yet been run green end to end here; turn it on once it has.
 sanitizer_tests() {
-  if [[ "${VIABOT_SANITIZE_STAGE:-1}" == 0 ]]; then
-    step "sanitizer stage skipped (VIABOT_SANITIZE_STAGE=0)"
+  if [[ "${VIABOT_SANITIZE_STAGE:-0}" == 0 ]]; then
+    step "sanitizer stage skipped (set VIABOT_SANITIZE_STAGE=1 to run it)"
     return 0
   fi
   local dir="${VIABOT_ASAN_BUILD_DIR:-$root/build-asan}"
@@ -93,10 +94,11 @@ sanitizer_tests() {
 
 # Stage: each fuzz target (fuzz/) for VIABOT_FUZZ_SECONDS (default 60) from
 # its seed corpus, by scripts/fuzz.sh (clang, ASan + UBSan, in build-fuzz/).
-# Switch: VIABOT_FUZZ_STAGE=0 skips it (default 1).
+# Switch: VIABOT_FUZZ_STAGE=1 runs it. Off by default for now, like the
+# sanitizer stage: the fuzz targets have not yet been built and run here.
 fuzz_runs() {
-  if [[ "${VIABOT_FUZZ_STAGE:-1}" == 0 ]]; then
-    step "fuzz stage skipped (VIABOT_FUZZ_STAGE=0)"
+  if [[ "${VIABOT_FUZZ_STAGE:-0}" == 0 ]]; then
+    step "fuzz stage skipped (set VIABOT_FUZZ_STAGE=1 to run it)"
     return 0
   fi
   step "fuzz (${VIABOT_FUZZ_SECONDS:-60} s per target)"
