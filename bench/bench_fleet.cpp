@@ -58,7 +58,9 @@ std::unique_ptr<Simulation> make_circle(int n, double duration) {
     const double a = 2 * std::numbers::pi * i / n;
     const Vector2 x(r * std::cos(a), r * std::sin(a));
     RobotSetup setup;
-    setup.name = "r" + std::to_string(i);
+    // Constructed, not assigned from "r" + …: GCC 12's -Wrestrict misfires
+    // on the inlined assignment (GCC bug 105329).
+    setup.name = std::string(1, 'r').append(std::to_string(i));
     setup.model = model;
     setup.start = StateVector(3);
     setup.start << x.x(), x.y(), a + std::numbers::pi;

@@ -86,7 +86,7 @@ void classify(const ArcModel& model, const Behavior& b, const std::vector<StateV
   for (std::size_t k = 0; k < states.size(); ++k) {
     if (steps[k].mode != Mode::kViable) continue;
     const StateVector& q = states[k];
-    const InputVector proj = model.project_velocity(q, b.profile.evaluate(k * kDt, q));
+    const InputVector proj = model.project_velocity(q, b.profile.evaluate(static_cast<double>(k) * kDt, q));
     if (interior_too && no_facet_within_reach(b.soft_set, q, reach)) out.interior.push_back(q);
     if (steps[k].u != proj) out.border.push_back(q);
   }

@@ -3,4 +3,5 @@ viabot_add_layer(behavior
     velocity_profile.cpp
     behavior.cpp
     behavior_automaton.cpp
+    planar_rows.cpp
   DEPENDS geometry models)

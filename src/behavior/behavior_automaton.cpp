@@ -11,7 +11,6 @@
 namespace viabot {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
 // Sub-intervals scanned for the first crossing before bisection.
 constexpr int kCrossingBrackets = 16;
 constexpr int kCrossingBisections = 60;
@@ -62,13 +61,9 @@ BehaviorAutomaton::BehaviorAutomaton(const RobotModel& model, Behavior behavior,
 }
 
 void BehaviorAutomaton::load_rows(const Polytope& soft, const Polytope& hard) {
-  auto fill = [](std::vector<Row>& rows, const Polytope& p) {
-    rows.clear();
-    for (int i = 0; i < p.num_facets(); ++i) rows.push_back({p.A()(i, 0), p.A()(i, 1), p.b()[i]});
-  };
-  fill(soft_rows_, soft);
-  fill(hard_rows_, hard);
-  constraints_.resize(soft_rows_.size() + hard_rows_.size());
+  soft_rows_ = PlanarRows(soft);
+  hard_rows_ = PlanarRows(hard);
+  constraints_.resize(static_cast<std::size_t>(soft_rows_.size() + hard_rows_.size()));
   set_scale_ = std::max(soft.scale(), hard.scale());
 }
 
@@ -103,21 +98,12 @@ void BehaviorAutomaton::update_profile(VelocityProfile profile) { behavior_.prof
 
 void BehaviorAutomaton::update_window(TimeWindow window) { behavior_.window = window; }
 
-double BehaviorAutomaton::violation(const std::vector<Row>& rows, const Vector2& x) const {
-  double worst = -kInf;
-  for (const Row& r : rows) worst = std::max(worst, r.a0 * x.x() + r.a1 * x.y() - r.b);
-  return worst;
-}
-
 double BehaviorAutomaton::tolerance_at(const Vector2& x) const {
   return scaled_tolerance(std::max({set_scale_, std::abs(x.x()), std::abs(x.y())}));
 }
 
-Mode BehaviorAutomaton::guard(const std::vector<Row>& rows, const Vector2& x, Mode from) const {
-  const double v = violation(rows, x);
-  const double tol_in = tolerance_at(x);
-  if (from == Mode::kNotViable) return v <= tol_in ? Mode::kViable : Mode::kNotViable;
-  return v > kExitToleranceFactor * tol_in ? Mode::kNotViable : Mode::kViable;
+Mode BehaviorAutomaton::guard(const PlanarRows& rows, const Vector2& x, Mode from) const {
+  return guard_from(rows.violation(x), tolerance_at(x), from);
 }
 
 void BehaviorAutomaton::compute_target(const Vector2& x) {
@@ -149,13 +135,13 @@ void BehaviorAutomaton::reset(double t, const StateVector& q) {
   target_valid_ = target_valid_ && soft_bounded_;
 }
 
-double BehaviorAutomaton::locate_crossing(const std::vector<Row>& rows) const {
+double BehaviorAutomaton::locate_crossing(const PlanarRows& rows) const {
   // First instant s ∈ (0, dt] at which the held motion from the previous
   // sample is inside `rows` (violation ≤ 0); the end of the interval is
   // known to be inside within tolerance.
   auto inside_at = [&](double s) {
     const StateVector qs = model_->advance(previous_q_, previous_u_, s);
-    return violation(rows, RobotModel::position(qs)) <= 0.0;
+    return rows.violation(RobotModel::position(qs)) <= 0.0;
   };
   double lo = 0.0, hi = dt_;
   for (int k = 1; k <= kCrossingBrackets; ++k) {
@@ -174,27 +160,28 @@ double BehaviorAutomaton::locate_crossing(const std::vector<Row>& rows) const {
   return previous_t_ + hi;
 }
 
-double BehaviorAutomaton::scan_rows(const std::vector<Row>& rows, const Vector2& x, double reach, int& count) {
-  // One pass per set does both jobs of the step: the largest violation (for
-  // the guards) and the facets within reach in one period, the only ones the
-  // held motion can touch (for the command).
-  double worst = -std::numeric_limits<double>::infinity();
-  for (const Row& r : rows) {
-    const double slack = r.b - (r.a0 * x.x() + r.a1 * x.y());
-    worst = std::max(worst, -slack);
-    if (slack > reach) continue;
-    // A facet already crossed by rounding may not grow further, yet motion
-    // along it or inwards stays allowed (turning inwards makes the arc's
-    // support 0), so the robot neither creeps out nor freezes on the border.
-    constraints_[count++] = {Vector2(r.a0, r.a1), std::max(slack, 0.0)};
+double BehaviorAutomaton::scan_rows(const PlanarRows& rows, const Vector2& x, double reach, int& count) {
+  // One vectorized pass per set gives the largest violation (for the
+  // guards); only when some facet is within reach in one period, the only
+  // ones the held motion can touch, a second pass gathers them for the
+  // command. Most steps have none.
+  const double least = rows.least_slack(x);
+  if (least <= reach) {
+    for (int i = 0; i < rows.size(); ++i) {
+      const double slack = rows.slack(i, x);
+      if (slack > reach) continue;
+      // A facet already crossed by rounding may not grow further, yet motion
+      // along it or inwards stays allowed (turning inwards makes the arc's
+      // support 0), so the robot neither creeps out nor freezes on the border.
+      constraints_[static_cast<std::size_t>(count++)] = {Vector2(rows.a0(i), rows.a1(i)), std::max(slack, 0.0)};
+    }
   }
-  return worst;
+  return -least;
 }
 
-Mode BehaviorAutomaton::guard_from(double violation, const Vector2& x, Mode from) const {
-  const double tol_in = tolerance_at(x);
-  if (from == Mode::kNotViable) return violation <= tol_in ? Mode::kViable : Mode::kNotViable;
-  return violation > kExitToleranceFactor * tol_in ? Mode::kNotViable : Mode::kViable;
+Mode BehaviorAutomaton::guard_from(double violation, double tolerance, Mode from) const {
+  if (from == Mode::kNotViable) return violation <= tolerance ? Mode::kViable : Mode::kNotViable;
+  return violation > kExitToleranceFactor * tolerance ? Mode::kNotViable : Mode::kViable;
 }
 
 StepResult BehaviorAutomaton::step(double t, const StateVector& q) {
@@ -204,7 +191,8 @@ StepResult BehaviorAutomaton::step(double t, const StateVector& q) {
 
   // The constraints: hard facets first, then soft ones, so that z1 (hard
   // only) and z0 (both) each read one contiguous range.
-  const double reach = model_->max_speed() * dt_ + tolerance_at(x);
+  const double tolerance = tolerance_at(x);
+  const double reach = model_->max_speed() * dt_ + tolerance;
   int hard_count = 0;
   out.hard_violation = scan_rows(hard_rows_, x, reach, hard_count);
   int all_count = hard_count;
@@ -214,10 +202,10 @@ StepResult BehaviorAutomaton::step(double t, const StateVector& q) {
 
   // Guards: first the motion over the previous interval, judged against the
   // set that was in force then; then the jump of the set, if any.
-  const std::vector<Row>& motion_rows = sets_jumped_ ? previous_soft_rows_ : soft_rows_;
+  const PlanarRows& motion_rows = sets_jumped_ ? previous_soft_rows_ : soft_rows_;
   const Mode after_motion =
-      sets_jumped_ ? guard(previous_soft_rows_, x, before) : guard_from(out.soft_violation, x, before);
-  const Mode after_jump = sets_jumped_ ? guard_from(out.soft_violation, x, after_motion) : after_motion;
+      sets_jumped_ ? guard(previous_soft_rows_, x, before) : guard_from(out.soft_violation, tolerance, before);
+  const Mode after_jump = sets_jumped_ ? guard_from(out.soft_violation, tolerance, after_motion) : after_motion;
   mode_ = after_jump;
   if (mode_ != before) {
     out.status |= mode_ == Mode::kViable ? StepStatus::kEnteredSet : StepStatus::kLeftSet;

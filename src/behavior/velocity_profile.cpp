@@ -7,6 +7,7 @@
 
 #include "viabot/core/error.hpp"
 #include "viabot/core/format.hpp"
+#include "viabot/core/heading_trig.hpp"
 
 namespace viabot {
 namespace {
@@ -180,10 +181,12 @@ StateVector VelocityProfile::evaluate(double t, const StateVector& q) const {
       case Kind::kConstant:
         for (int i = 0; i < n && i < term.constant.size(); ++i) p[i] += term.weight * term.constant[i];
         break;
-      case Kind::kForward:
-        p[0] += term.weight * std::cos(theta);
-        p[1] += term.weight * std::sin(theta);
+      case Kind::kForward: {
+        const SinCos h = heading_sincos(theta);
+        p[0] += term.weight * h.cos;
+        p[1] += term.weight * h.sin;
         break;
+      }
       case Kind::kTurnLeft:
         p[2] += term.weight;
         break;

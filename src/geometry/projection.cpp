@@ -48,7 +48,7 @@ bool solve_projection(const Polytope::Matrix& A, const Vector& b, const double* 
   const int m = static_cast<int>(A.rows());
   const double* a = A.data();
   auto row = [&](int i) { return a + static_cast<std::ptrdiff_t>(i) * n; };
-  auto dot = [n](const double* r, const Vec& v) {
+  auto dot = [&](const double* r, const Vec& v) {
     double acc = 0.0;
     for (int k = 0; k < n; ++k) acc += r[k] * v[k];
     return acc;

@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "viabot/core/error.hpp"
+#include "viabot/core/heading_trig.hpp"
 
 namespace viabot {
 namespace {
@@ -42,16 +43,10 @@ Vector2 nearest_on_segment(const Vector2& a, const Vector2& c, const Vector2& p)
   return a + t * e;
 }
 
-InputVector input_of(double v, double omega) {
-  InputVector u(2);
-  u << v, omega;
-  return u;
-}
-
 struct Candidate {
-  double omega = 0.0;
-  double v = 0.0;
-  double h = kInf;
+  double omega;
+  double v;
+  double h;  // +∞ when ω admits no speed (the car below r|ω|)
 };
 
 // Deterministic total order: smaller cost, then nearer ω*, then smaller ω.
@@ -93,9 +88,8 @@ class Search {
 
   Candidate eval(const arc::ArcStep& st) {
     ++evaluations_;
-    Candidate c;
     const double omega = st.omega;
-    c.omega = omega;
+    Candidate c{omega, 0.0, kInf};
     const double V = speed_limit(st);
     const double lo = r_ * std::abs(omega);
     if (lo > V) return c;  // infeasible for the car: h = ∞
@@ -215,6 +209,56 @@ class Search {
   int evaluations_ = 0;
 };
 
+// Step 3b of nearest_admissible_input (arc_model.hpp): a uniform grid on
+// [lo, hi] plus the special turn rates, sorted; the best node is refined by
+// Brent's method between its neighbours. Kept out of line: its buffers are
+// only paid for when the certificate fails.
+Candidate robust_search(Search& search, double lo, double hi, double wclamp, double proj_omega,
+                        std::span<const NearConstraint> near, double dt, double wstar, double W,
+                        double turn_radius) {
+  constexpr int kMaxNodes = ArcModel::kGridIntervals + 1 + 3 + 2 * ArcModel::kMaxNearConstraints;
+  constexpr int kGrid = ArcModel::kGridIntervals;
+  std::array<double, kMaxNodes> nodes;
+  int num_nodes = 0;
+  if (hi > lo) {
+    for (int k = 0; k <= kGrid; ++k)
+      nodes[num_nodes++] = k == kGrid ? hi : lo + (hi - lo) * (static_cast<double>(k) / kGrid);
+  } else {
+    nodes[num_nodes++] = lo;
+  }
+  auto add_node = [&](double w) {
+    if (w > lo && w < hi) nodes[num_nodes++] = w;
+  };
+  add_node(wclamp);
+  add_node(proj_omega);
+  if (turn_radius > 0.0) add_node(0.0);
+  if (dt > 0.0) {
+    // Tangency turn rates: heading inward, the path returns to the facet's
+    // level at s = dt after turning 2δ − 2π (δ ∈ (π, 2π)).
+    constexpr double kTwoPi = 2.0 * std::numbers::pi;
+    for (const NearConstraint& c : near) {
+      if (c.frame.delta_pos > std::numbers::pi) add_node((2.0 * c.frame.delta_pos - kTwoPi) / dt);
+      if (c.frame.delta_neg > std::numbers::pi) add_node(-(2.0 * c.frame.delta_neg - kTwoPi) / dt);
+    }
+  }
+  std::sort(nodes.begin(), nodes.begin() + num_nodes);
+
+  std::array<Candidate, kMaxNodes> values;
+  int best_node = 0;
+  for (int k = 0; k < num_nodes; ++k) {
+    values[k] = search.eval(nodes[k]);
+    if (better(values[k], values[best_node], wstar)) best_node = k;
+  }
+  Candidate best = values[best_node];
+  const double a = nodes[std::max(0, best_node - 1)];
+  const double b = nodes[std::min(num_nodes - 1, best_node + 1)];
+  if (b > a) {
+    const Candidate refined = search.refine(a, b, values[best_node], ArcModel::kOmegaTolerance * W);
+    if (better(refined, best, wstar)) best = refined;
+  }
+  return best;
+}
+
 }  // namespace
 
 ArcModel::ArcModel(double v_max, double omega_bound, double turn_radius)
@@ -239,23 +283,18 @@ ArcModel::ArcModel(double v_max, double omega_bound, double turn_radius)
 }
 
 StateVector ArcModel::velocity(const StateVector& q, const InputVector& u) const {
-  StateVector f(3);
-  f << u[0] * std::cos(q[2]), u[0] * std::sin(q[2]), u[1];
-  return f;
+  const SinCos h = heading_sincos(q[2]);
+  return planar_state(u[0] * h.cos, u[0] * h.sin, u[1]);
 }
 
 InputVector ArcModel::stop_input(const StateVector& /*q*/) const {
-  InputVector u(2);
-  u << 0.0, 0.0;
-  return u;
+  return arc_input(0.0, 0.0);
 }
 
 StateVector ArcModel::advance(const StateVector& q, const InputVector& u, double dt) const {
   const arc::ArcStep st = arc::make_step(u[1], dt);
   const Vector2 d = arc::displacement(q[2], u[0], st);
-  StateVector out(3);
-  out << q[0] + d.x(), q[1] + d.y(), wrap_angle(q[2] + u[1] * dt);
-  return out;
+  return planar_state(q[0] + d.x(), q[1] + d.y(), wrap_angle(q[2] + u[1] * dt));
 }
 
 bool ArcModel::contains_input(const InputVector& u) const {
@@ -265,9 +304,7 @@ bool ArcModel::contains_input(const InputVector& u) const {
 
 InputVector ArcModel::clamp_into_input_set(double v, double omega) const {
   const double w = std::clamp(omega, -omega_bound_, omega_bound_);
-  InputVector u(2);
-  u << std::clamp(v, turn_radius_ * std::abs(w), v_max_), w;
-  return u;
+  return arc_input(std::clamp(v, turn_radius_ * std::abs(w), v_max_), w);
 }
 
 Vector2 ArcModel::desired_velocity(const Vector2& rho, const Vector2& target_velocity, double dt) const {
@@ -279,10 +316,13 @@ Vector2 ArcModel::desired_velocity(const Vector2& rho, const Vector2& target_vel
 }
 
 Vector2 ArcModel::project_input(double v, double omega) const {
+  // The box (r = 0): the nearest point is the coordinate-wise clamp, which
+  // is also what the edge search below returns for it, to the bit.
+  if (turn_radius_ == 0.0) return {std::clamp(v, 0.0, v_max_), std::clamp(omega, -omega_bound_, omega_bound_)};
   const Vector2 p(v, omega);
   // Membership by U's own inequalities, so that projecting a projected point
   // returns it unchanged; outside, the nearest point over the edges.
-  if (contains_input(input_of(v, omega))) return p;
+  if (std::abs(omega) <= omega_bound_ && v <= v_max_ && v >= turn_radius_ * std::abs(omega)) return p;
   Vector2 best = p;
   double best_d = kInf;
   for (int i = 0; i < num_vertices_; ++i) {
@@ -299,18 +339,17 @@ Vector2 ArcModel::project_input(double v, double omega) const {
 }
 
 InputVector ArcModel::project_velocity(const StateVector& q, const StateVector& p) const {
-  const double c = std::cos(q[2]), s = std::sin(q[2]);
-  const Vector2 x = project_input(p[0] * c + p[1] * s, p[2]);
-  InputVector u(2);
-  u << x.x(), x.y();
-  return u;
+  const SinCos h = heading_sincos(q[2]);
+  const Vector2 x = project_input(p[0] * h.cos + p[1] * h.sin, p[2]);
+  return arc_input(x.x(), x.y());
 }
 
 double ArcModel::path_support(const StateVector& q, const InputVector& u, double dt,
                               const Vector2& normal) const {
   const double v = u[0];
   if (v == 0.0 || dt <= 0.0) return 0.0;
-  double c = std::cos(q[2]), s = std::sin(q[2]);
+  const SinCos h = heading_sincos(q[2]);
+  double c = h.cos, s = h.sin;
   if (v < 0.0) {  // backwards: forward motion with the heading reversed
     c = -c;
     s = -s;
@@ -330,15 +369,15 @@ AdmissibleInput ArcModel::nearest_admissible_input(const StateVector& q, const S
                                                    std::span<const PathConstraint> constraints,
                                                    AdmissibleSearchStats* stats) const {
   VIABOT_ASSERT(dt >= 0.0 && std::isfinite(dt), "dt is a finite period >= 0");
-  const double hc = std::cos(q[2]), hs = std::sin(q[2]);
+  const SinCos heading = heading_sincos(q[2]);
+  const double hc = heading.cos, hs = heading.sin;
   const double vstar = p[0] * hc + p[1] * hs;
   const double perp = -p[0] * hs + p[1] * hc;
   const double wstar = p[2];
   const double perp2 = perp * perp;
   auto result = [&](double v, double w, bool is_projection) {
     AdmissibleInput r;
-    r.u = InputVector(2);
-    r.u << v, w;
+    r.u = arc_input(v, w);
     const double dv = v - vstar, dw = w - wstar;
     r.cost = dv * dv + dw * dw + perp2;
     r.is_projection = is_projection;
@@ -482,46 +521,7 @@ AdmissibleInput ArcModel::nearest_admissible_input(const StateVector& q, const S
   }
 
   // 2b. Otherwise the robust search.
-  // Nodes: uniform grid plus the special turn rates, sorted.
-  constexpr int kMaxNodes = kGridIntervals + 1 + 3 + 2 * kMaxNearConstraints;
-  std::array<double, kMaxNodes> nodes;
-  int num_nodes = 0;
-  if (hi > lo) {
-    for (int k = 0; k <= kGridIntervals; ++k)
-      nodes[num_nodes++] = k == kGridIntervals ? hi : lo + (hi - lo) * (static_cast<double>(k) / kGridIntervals);
-  } else {
-    nodes[num_nodes++] = lo;
-  }
-  auto add_node = [&](double w) {
-    if (w > lo && w < hi) nodes[num_nodes++] = w;
-  };
-  add_node(wclamp);
-  add_node(proj.y());
-  if (turn_radius_ > 0.0) add_node(0.0);
-  if (dt > 0.0) {
-    // Tangency turn rates: heading inward, the path returns to the facet's
-    // level at s = dt after turning 2δ − 2π (δ ∈ (π, 2π)).
-    constexpr double kTwoPi = 2.0 * std::numbers::pi;
-    for (const NearConstraint& c : near) {
-      if (c.frame.delta_pos > std::numbers::pi) add_node((2.0 * c.frame.delta_pos - kTwoPi) / dt);
-      if (c.frame.delta_neg > std::numbers::pi) add_node(-(2.0 * c.frame.delta_neg - kTwoPi) / dt);
-    }
-  }
-  std::sort(nodes.begin(), nodes.begin() + num_nodes);
-
-  std::array<Candidate, kMaxNodes> values;
-  int best_node = -1;
-  if (certified) num_nodes = 0;
-  for (int k = 0; k < num_nodes; ++k) {
-    values[k] = search.eval(nodes[k]);
-    if (best_node < 0 || better(values[k], values[best_node], wstar)) best_node = k;
-  }
-  if (!certified) {
-    consider(values[best_node]);
-    const double a = nodes[std::max(0, best_node - 1)];
-    const double b = nodes[std::min(num_nodes - 1, best_node + 1)];
-    if (b > a) consider(search.refine(a, b, values[best_node], kOmegaTolerance * W));
-  }
+  if (!certified) consider(robust_search(search, lo, hi, wclamp, proj.y(), near, dt, wstar, W, turn_radius_));
 
   // 3. Exact admissibility of the chosen input.
   double v = best.v;

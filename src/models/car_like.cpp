@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "parameter_check.hpp"
+#include "viabot/core/heading_trig.hpp"
 
 namespace viabot {
 namespace {
@@ -33,7 +34,8 @@ InputVector CarLike::stabilizing_input(const StateVector& q, const Vector2& targ
   const double speed = std::min(v_max(), d.norm());
   if (dist == 0.0 || speed == 0.0) return stop_input(q);
   const double theta = heading(q);
-  const double c = std::cos(theta), s = std::sin(theta);
+  const SinCos h = heading_sincos(theta);
+  const double c = h.cos, s = h.sin;
   const double r = params_.r_min;
   // Target in the robot frame; the turning circle on its side is centred at (0, ±r).
   const double fwd = c * rho.x() + s * rho.y();

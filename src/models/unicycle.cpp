@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "parameter_check.hpp"
+#include "viabot/core/heading_trig.hpp"
 
 namespace viabot {
 namespace {
@@ -60,7 +61,8 @@ InputVector Unicycle::stabilizing_input(const StateVector& q, const Vector2& tar
   if (moving && dt > 0.0 && memory.has_bearing) w += wrap_angle(bearing - memory.bearing) / dt;
   memory.has_bearing = true;
   memory.bearing = bearing;
-  const double v = memory.driving ? d.x() * std::cos(theta) + d.y() * std::sin(theta) : 0.0;
+  const SinCos h = heading_sincos(theta);
+  const double v = memory.driving ? d.x() * h.cos + d.y() * h.sin : 0.0;
   return clamp_into_input_set(v, w);
 }
 

@@ -6,6 +6,7 @@
 
 #include "viabot/core/error.hpp"
 #include "viabot/core/format.hpp"
+#include "viabot/core/heading_trig.hpp"
 
 namespace viabot {
 namespace {
@@ -47,7 +48,8 @@ AvoidRobotsTask::Liveness AvoidRobotsTask::compute(const SupervisorView& view,
   const int self = view.self();
   const StateVector& q = robots[static_cast<std::size_t>(self)].q;
   const Vector2 x = RobotModel::position(q);
-  const Vector2 heading(std::cos(q[2]), std::sin(q[2]));
+  const SinCos h = heading_sincos(q[2]);
+  const Vector2 heading(h.cos, h.sin);
   const std::uint64_t mine = priority(self);
   double turn = 0.0, yield = 0.0;
   auto visit = [&](int j) {
@@ -81,8 +83,9 @@ TaskOutput AvoidRobotsTask::update(const SupervisorView& view) {
   if (l.turn > 0 || l.brake > 0) {
     const StateVector& q = view.robots()[static_cast<std::size_t>(view.self())].q;
     StateVector p = StateVector::Zero(q.size());
-    p[0] = -l.brake * std::cos(q[2]);
-    p[1] = -l.brake * std::sin(q[2]);
+    const SinCos h = heading_sincos(q[2]);
+    p[0] = -l.brake * h.cos;
+    p[1] = -l.brake * h.sin;
     p[2] = -l.turn;
     out.profile = VelocityProfile::constant(p);
   }

@@ -1,0 +1,5 @@
+# core/ is header-only: the tests see its headers directly.
+viabot_add_test(core_heading_trig_test SOURCES heading_trig_test.cpp)
+find_package(Threads REQUIRED)
+target_include_directories(core_heading_trig_test PRIVATE ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(core_heading_trig_test PRIVATE Threads::Threads)

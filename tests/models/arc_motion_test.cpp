@@ -26,6 +26,55 @@ TEST(ArcMotion, SincSeriesMatchesDefinition) {
   EXPECT_EQ(arc::sinc(0.0), 1.0);
 }
 
+TEST(ArcMotion, SmallAngleSincosWithinAnUlpOfLibm) {
+  // 200,000 angles over the series' range, denser near 0, and its edges:
+  // within one ulp of libm's (correctly rounded in practice) values.
+  Rng rng(10);
+  auto check = [](double a) {
+    const SinCos sc = arc::small_angle_sincos(a);
+    const double s = std::sin(a), c = std::cos(a);
+    ASSERT_LE(std::abs(sc.sin - s), std::abs(std::nextafter(s, 2.0) - s)) << "a = " << a;
+    ASSERT_LE(std::abs(sc.cos - c), std::abs(std::nextafter(c, 0.0) - c)) << "a = " << a;
+    ASSERT_EQ(arc::small_angle_sincos(-a).sin, -sc.sin) << "a = " << a;  // odd
+    ASSERT_EQ(arc::small_angle_sincos(-a).cos, sc.cos) << "a = " << a;   // even
+  };
+  for (int i = 0; i < 100000; ++i) check(rng.uniform(-arc::kSmallAngle, arc::kSmallAngle));
+  for (int i = 0; i < 100000; ++i) check(std::ldexp(rng.uniform(0.5, 1.0), -rng.below(60)));
+  for (double a : {0.0, 5e-324, 1e-300, 1e-8, arc::kSmallAngle, std::nextafter(arc::kSmallAngle, 0.0)}) check(a);
+  // Beyond the range: libm's own values.
+  for (double a : {std::nextafter(arc::kSmallAngle, 1.0), 1.0, -3.0, 100.0}) {
+    EXPECT_EQ(arc::small_angle_sincos(a).sin, std::sin(a));
+    EXPECT_EQ(arc::small_angle_sincos(a).cos, std::cos(a));
+  }
+}
+
+TEST(ArcMotion, FrameLiftsMatchTheirDefinition) {
+  // lift± = 2 sin²(δ±/2), computed without the half-angle sines.
+  Rng rng(9);
+  for (int i = 0; i < 20000; ++i) {
+    const double theta = rng.angle();
+    const Vector2 n = rng.unit_vector();
+    const arc::FacetFrame f = arc::make_frame(std::cos(theta), std::sin(theta), n);
+    const double sp = std::sin(0.5 * f.delta_pos), sn = std::sin(0.5 * f.delta_neg);
+    ASSERT_NEAR(f.lift_pos, 2.0 * sp * sp, 1e-15 * (1.0 + 2.0 * sp * sp)) << i;
+    ASSERT_NEAR(f.lift_neg, 2.0 * sn * sn, 1e-15 * (1.0 + 2.0 * sn * sn)) << i;
+    // Relative accuracy where the lift is tiny (δ near 0): no cancellation.
+    // (δ itself, from atan2, carries an absolute error of about 2e-16.)
+    if (f.delta_pos < 1e-3) {
+      ASSERT_NEAR(f.lift_pos / (2.0 * sp * sp), 1.0, 1e-14 + 1e-15 / f.delta_pos) << i;
+    }
+    if (f.delta_neg < 1e-3) {
+      ASSERT_NEAR(f.lift_neg / (2.0 * sn * sn), 1.0, 1e-14 + 1e-15 / f.delta_neg) << i;
+    }
+  }
+  // A heading a hair from the facet's tangent, turning in: δ₋ ≈ 1e-9, so the
+  // lift is about 5e-19, which 1 + sin ψ would have lost entirely.
+  const Vector2 n(0.0, 1.0);
+  const double eps = 1e-9;
+  const arc::FacetFrame f = arc::make_frame(std::cos(eps), std::sin(eps), n);
+  EXPECT_NEAR(f.lift_neg / (0.5 * eps * eps), 1.0, 1e-12);
+}
+
 TEST(ArcMotion, ChordMatchesTextbookArc) {
   Rng rng(11);
   for (int i = 0; i < 2000; ++i) {

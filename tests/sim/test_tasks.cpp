@@ -49,10 +49,8 @@ class FixedView final : public SupervisorView {
 RobotSnapshot snapshot(const StateVector& q, double v = 0.0, double w = 0.0) {
   RobotSnapshot s;
   s.q = q;
-  s.u = InputVector(2);
-  s.u << v, w;
-  s.velocity = StateVector(3);
-  s.velocity << v * std::cos(q[2]), v * std::sin(q[2]), w;
+  s.u = arc_input(v, w);
+  s.velocity = planar_state(v * std::cos(q[2]), v * std::sin(q[2]), w);
   return s;
 }
 

@@ -65,6 +65,7 @@
 #include <vector>
 
 #include "viabot/behavior/behavior.hpp"
+#include "viabot/behavior/planar_rows.hpp"
 #include "viabot/models/robot_model.hpp"
 
 namespace viabot {
@@ -144,24 +145,20 @@ class BehaviorAutomaton {
   const Vector2& target() const { return target_; }
 
  private:
-  struct Row {
-    double a0, a1, b;
-  };
   void load_rows(const Polytope& soft, const Polytope& hard);
   void compute_target(const Vector2& x);
-  double violation(const std::vector<Row>& rows, const Vector2& x) const;
-  Mode guard(const std::vector<Row>& rows, const Vector2& x, Mode from) const;
+  Mode guard(const PlanarRows& rows, const Vector2& x, Mode from) const;
   double tolerance_at(const Vector2& x) const;
-  double locate_crossing(const std::vector<Row>& rows) const;
-  double scan_rows(const std::vector<Row>& rows, const Vector2& x, double reach, int& count);
-  Mode guard_from(double violation, const Vector2& x, Mode from) const;
+  double locate_crossing(const PlanarRows& rows) const;
+  double scan_rows(const PlanarRows& rows, const Vector2& x, double reach, int& count);
+  Mode guard_from(double violation, double tolerance, Mode from) const;
 
   const RobotModel* model_;
   Behavior behavior_;
   double dt_;
   AutomatonOptions options_;
 
-  std::vector<Row> soft_rows_, previous_soft_rows_, hard_rows_;
+  PlanarRows soft_rows_, previous_soft_rows_, hard_rows_;
   std::vector<PathConstraint> constraints_;  // scratch, capacity = rows
   double set_scale_ = 1.0;
   bool viable_set_empty_ = false;

@@ -49,4 +49,21 @@ inline double wrap_angle(double a) {
 
 inline bool all_finite(const Eigen::Ref<const Eigen::MatrixXd>& m) { return m.allFinite(); }
 
+/// The state (x, y, θ) and the input (v, ω) of a planar arc robot, filled
+/// element by element (the comma initializer checks sizes on the per-step
+/// path).
+inline StateVector planar_state(double x, double y, double theta) {
+  StateVector q(3);
+  q[0] = x;
+  q[1] = y;
+  q[2] = theta;
+  return q;
+}
+inline InputVector arc_input(double v, double omega) {
+  InputVector u(2);
+  u[0] = v;
+  u[1] = omega;
+  return u;
+}
+
 }  // namespace viabot

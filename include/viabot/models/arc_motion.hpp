@@ -28,9 +28,11 @@
 //     max_s g(s) = v·M(ω),  M(ω) = unit_arc_support(...) ∈ [0, dt];
 // this is what makes the sampled-data search one-dimensional.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 
+#include "viabot/core/heading_trig.hpp"
 #include "viabot/core/numeric.hpp"
 
 namespace viabot::arc {
@@ -42,40 +44,61 @@ inline double sinc(double a) {
   return std::sin(a) / a;
 }
 
-/// The trigonometry of one held (ω, dt), shared by every facet.
+/// sin a and cos a. For |a| ≤ kSmallAngle, the half turn of one control
+/// period in practice (|ω|·dt/2), by their Taylor series in nested form
+/// (sin to a¹⁵, cos to a¹⁶: the first term left out is below 1e-19·|a|, far
+/// under half an ulp), at a fifth of libm's cost; the nesting keeps every
+/// factor near 1, so both are within about an ulp of the exact values (the
+/// tests compare with std::sin and std::cos). Beyond, libm.
+inline constexpr double kSmallAngle = 0.5;
+inline SinCos small_angle_sincos(double a) {
+  if (!(std::abs(a) <= kSmallAngle)) return {std::sin(a), std::cos(a)};
+  const double a2 = a * a;
+  // Innermost factor first: 1/((2k)(2k+1)) for the sine, 1/((2k−1)(2k)) for
+  // the cosine.
+  constexpr std::array kSine{1.0 / 210.0, 1.0 / 156.0, 1.0 / 110.0, 1.0 / 72.0, 1.0 / 42.0, 1.0 / 20.0, 1.0 / 6.0};
+  constexpr std::array kCosine{1.0 / 240.0, 1.0 / 182.0, 1.0 / 132.0, 1.0 / 90.0,
+                               1.0 / 56.0,  1.0 / 30.0,  1.0 / 12.0,  0.5};
+  double s = 1.0, c = 1.0;
+  for (double k : kSine) s = 1.0 - a2 * k * s;
+  for (double k : kCosine) c = 1.0 - a2 * k * c;
+  return {a * s, c};
+}
+
+/// The trigonometry of one held (ω, dt), shared by every facet. Built by
+/// make_step(), which sets every field (the type is left trivial so that
+/// buffers of it cost nothing to declare).
 struct ArcStep {
-  double dt = 0.0;
-  double omega = 0.0;
-  double sin_half = 0.0;  // sin(ω dt / 2)
-  double cos_half = 1.0;  // cos(ω dt / 2)
-  double chord = 0.0;     // dt·sinc(ω dt / 2): chord length per unit speed
+  double dt;
+  double omega;
+  double sin_half;  // sin(ω dt / 2)
+  double cos_half;  // cos(ω dt / 2)
+  double chord;     // dt·sinc(ω dt / 2): chord length per unit speed
 };
 
 inline ArcStep make_step(double omega, double dt) {
-  ArcStep st;
-  st.dt = dt;
-  st.omega = omega;
   const double a = 0.5 * omega * dt;
-  st.sin_half = std::sin(a);
-  st.cos_half = std::cos(a);
+  const SinCos half = small_angle_sincos(a);
   const double a2 = a * a;
-  st.chord = a2 < 1e-8 ? dt * (1.0 - a2 / 6.0 * (1.0 - a2 / 20.0)) : st.sin_half / (0.5 * omega);
-  return st;
+  const double chord = a2 < 1e-8 ? dt * (1.0 - a2 / 6.0 * (1.0 - a2 / 20.0)) : half.sin / (0.5 * omega);
+  return {dt, omega, half.sin, half.cos, chord};
 }
 
 /// A facet normal seen from the current heading, for unit forward speed.
+/// Built by make_frame(), which sets every field (trivial, as ArcStep).
 struct FacetFrame {
-  double cos_psi = 0.0;   // n·h
-  double sin_psi = 0.0;   // n × h
-  double delta_pos = 0.0; // turn (rad) to the interior maximum when ω > 0, in [0, 2π)
-  double delta_neg = 0.0; // the same when ω < 0
-  double lift_pos = 0.0;  // 2 sin²(δ₊/2) = 1 − cos δ₊
-  double lift_neg = 0.0;  // 2 sin²(δ₋/2)
+  double cos_psi;    // n·h
+  double sin_psi;    // n × h
+  double delta_pos;  // turn (rad) to the interior maximum when ω > 0, in [0, 2π)
+  double delta_neg;  // the same when ω < 0
+  double lift_pos;   // 2 sin²(δ₊/2) = 1 − cos δ₊
+  double lift_neg;   // 2 sin²(δ₋/2)
 };
 
 inline double turn_to(double a) {  // a mod 2π in [0, 2π)
   constexpr double kTwoPi = 2.0 * std::numbers::pi;
-  double r = std::fmod(a, kTwoPi);
+  // fmod is the identity on (−2π, 2π), where make_frame's angles lie.
+  double r = (a > -kTwoPi && a < kTwoPi) ? a : std::fmod(a, kTwoPi);
   if (r < 0.0) r += kTwoPi;
   if (r >= kTwoPi) r = 0.0;
   return r;
@@ -87,14 +110,23 @@ inline FacetFrame make_frame(double heading_cos, double heading_sin, const Vecto
   FacetFrame f;
   f.cos_psi = normal.x() * heading_cos + normal.y() * heading_sin;
   f.sin_psi = normal.x() * heading_sin - normal.y() * heading_cos;
+  // Both vectors are unit only to rounding (about ε each), so a |n·h| that
+  // small cannot tell outward from inward: the heading is tangent. (For θ =
+  // π/2, cos θ = 6e-17; without this the lift below would charge such a
+  // heading a 1e-25 m excursion and freeze a robot sliding along the border.)
+  constexpr double kTangentTolerance = 4.0 * kEps;
+  if (std::abs(f.cos_psi) <= kTangentTolerance) f.cos_psi = 0.0;
   const double psi = std::atan2(f.sin_psi, f.cos_psi);
   constexpr double kHalfPi = 0.5 * std::numbers::pi;
   f.delta_pos = turn_to(kHalfPi - psi);
   f.delta_neg = turn_to(kHalfPi + psi);
-  const double sp = std::sin(0.5 * f.delta_pos);
-  const double sn = std::sin(0.5 * f.delta_neg);
-  f.lift_pos = 2.0 * sp * sp;
-  f.lift_neg = 2.0 * sn * sn;
+  // δ± ≡ π/2 ∓ ψ, so cos δ± = ±sin ψ and 1 − cos δ± = 1 ∓ sin ψ. Where that
+  // difference would cancel (sin ψ near ±1), 1 − s² = c² gives the
+  // equivalent c²/(1 ± s), which does not.
+  const double s = f.sin_psi;
+  const double c2 = f.cos_psi * f.cos_psi;
+  f.lift_pos = s >= 0.0 ? c2 / (1.0 + s) : 1.0 - s;
+  f.lift_neg = s <= 0.0 ? c2 / (1.0 - s) : 1.0 + s;
   return f;
 }
 
@@ -118,8 +150,9 @@ inline double unit_arc_support(const ArcStep& st, const FacetFrame& f) {
 
 /// Displacement of the held input (v, ω) over the step: v·chord·(cos, sin)(θ + a).
 inline Vector2 displacement(double theta, double v, const ArcStep& st) {
-  const double c = std::cos(theta);
-  const double s = std::sin(theta);
+  const SinCos h = heading_sincos(theta);
+  const double c = h.cos;
+  const double s = h.sin;
   // (cos, sin)(θ + a) by the angle-sum formula, reusing the step's sincos.
   const double ca = c * st.cos_half - s * st.sin_half;
   const double sa = s * st.cos_half + c * st.sin_half;
