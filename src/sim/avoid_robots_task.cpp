@@ -22,8 +22,10 @@ std::uint64_t priority(int index) {
 
 }  // namespace
 
-AvoidRobotsTask::AvoidRobotsTask(double radius, double range, double pass_gain, double yield_gain)
-    : radius_(radius), range_(range), pass_gain_(pass_gain), yield_gain_(yield_gain), reach_(std::numeric_limits<double>::infinity()) {
+AvoidRobotsTask::AvoidRobotsTask(double radius, double range, double pass_gain, double yield_gain,
+                                 double slide_speed)
+    : radius_(radius), range_(range), pass_gain_(pass_gain), yield_gain_(yield_gain), slide_speed_(slide_speed),
+      reach_(std::numeric_limits<double>::infinity()) {
   if (!(radius > 0) || !std::isfinite(radius)) {
     throw InputError("avoid_robots: radius must be a finite number > 0 m (got " + format_value(radius) + ")");
   }
@@ -39,6 +41,10 @@ AvoidRobotsTask::AvoidRobotsTask(double radius, double range, double pass_gain, 
     throw InputError("avoid_robots: yield_gain must be a finite number >= 0 m/s (got " +
                      format_value(yield_gain) + ")");
   }
+  if (!(slide_speed >= 0) || !std::isfinite(slide_speed)) {
+    throw InputError("avoid_robots: slide_speed must be a finite number >= 0 m/s (got " +
+                     format_value(slide_speed) + ")");
+  }
 }
 
 AvoidRobotsTask::Liveness AvoidRobotsTask::compute(const SupervisorView& view,
@@ -52,6 +58,9 @@ AvoidRobotsTask::Liveness AvoidRobotsTask::compute(const SupervisorView& view,
   const Vector2 heading(h.cos, h.sin);
   const std::uint64_t mine = priority(self);
   double turn = 0.0, yield = 0.0;
+  // The most blocking neighbour: the largest close²·ahead.
+  double block = 0.0;
+  Vector2 block_normal = Vector2::Zero();
   auto visit = [&](int j) {
     if (j == self) return;
     const Vector2 gap = RobotModel::position(robots[static_cast<std::size_t>(j)].q) - x;
@@ -67,25 +76,39 @@ AvoidRobotsTask::Liveness AvoidRobotsTask::compute(const SupervisorView& view,
     const double ahead = 2.0 * along - 1.0;
     if (ahead > 0) turn = std::max(turn, close * ahead);
     if (along > 0 && priority(j) > mine) yield = std::max(yield, close);
+    if (ahead > 0 && close * close * ahead > block) {
+      block = close * close * ahead;
+      block_normal = n;
+    }
   };
   if (grid_ != nullptr) {
     grid_->for_each_within(x, range_, [&](int j, double) { visit(j); });
   } else {
     for (int j = 0; j < static_cast<int>(robots.size()); ++j) visit(j);
   }
-  return {pass_gain_ * turn, yield_gain_ * yield};
+  Liveness out{pass_gain_ * turn, yield_gain_ * yield, Vector2::Zero()};
+  if (block > 0.0 && slide_speed_ > 0.0) {
+    // Slide to the right along the blocking neighbour's row: turn towards
+    // its right tangent t and push along it.
+    const Vector2 t(block_normal.y(), -block_normal.x());
+    const double off = std::atan2(t.x() * heading.y() - t.y() * heading.x(), t.dot(heading));  // h from t, CCW
+    const double w = block;
+    if (off > 0) out.turn = std::max(out.turn, kSlideTurnGain * w * off);
+    out.slide = slide_speed_ * w * t;
+  }
+  return out;
 }
 
 TaskOutput AvoidRobotsTask::update(const SupervisorView& view) {
   const Liveness l = compute(view, rows_);
   TaskOutput out;
   if (!rows_.empty()) out.hard = Polytope::from_halfplanes(rows_);
-  if (l.turn > 0 || l.brake > 0) {
+  if (l.turn > 0 || l.brake > 0 || !l.slide.isZero()) {
     const StateVector& q = view.robots()[static_cast<std::size_t>(view.self())].q;
     StateVector p = StateVector::Zero(q.size());
     const SinCos h = heading_sincos(q[2]);
-    p[0] = -l.brake * h.cos;
-    p[1] = -l.brake * h.sin;
+    p[0] = -l.brake * h.cos + l.slide.x();
+    p[1] = -l.brake * h.sin + l.slide.y();
     p[2] = -l.turn;
     out.profile = VelocityProfile::constant(p);
   }

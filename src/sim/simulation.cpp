@@ -505,7 +505,9 @@ struct Simulation::Impl {
       r.deadlock_reported = false;
       return;
     }
-    r.best_goal_distance = std::min(r.best_goal_distance, d);
+    // best_goal_distance stays the distance at the last progress: lowering it
+    // on every small gain would make a robot slower than v_max never count
+    // as progressing.
     if (!r.deadlock_reported && t - r.last_progress >= options_.deadlock.time * (1 - 1e-12)) {
       r.deadlock_reported = true;
       ++r.stats.deadlock_events;

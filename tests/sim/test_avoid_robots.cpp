@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <numbers>
 #include <random>
 #include <string>
 
@@ -106,7 +107,7 @@ TEST(AvoidRobotsTask, RowsOutOfReachAreLeftOut) {
 
 TEST(AvoidRobotsTask, TurnsRightForRobotsAhead) {
   FakeView view({at(0, 0, 0), at(5, 0, 0)});
-  AvoidRobotsTask task(1.0, 10.0, 0.8, 0.0);
+  AvoidRobotsTask task(1.0, 10.0, 0.8, 0.0, 0.0);
   std::vector<Eigen::Vector3d> rows;
   // Straight ahead at d = 5: closeness (10 − 5)/(10 − 2) = 5/8, ahead 1.
   EXPECT_DOUBLE_EQ(task.compute(view, rows).turn, 0.8 * 5.0 / 8.0);
@@ -118,9 +119,30 @@ TEST(AvoidRobotsTask, TurnsRightForRobotsAhead) {
   view.self_ = 1;
   EXPECT_EQ(task.compute(view, rows).turn, 0.0);
   EXPECT_TRUE(task.update(view).profile.is_zero());
-  AvoidRobotsTask quiet(1.0, 10.0, 0.0, 0.0);
+  AvoidRobotsTask quiet(1.0, 10.0, 0.0, 0.0, 0.0);
   view.self_ = 0;
   EXPECT_TRUE(quiet.update(view).profile.is_zero());
+}
+
+TEST(AvoidRobotsTask, SlidesRightAlongTheBlockingRow) {
+  // Robot 1 straight ahead at d = 5: closeness 5/8, ahead 1, so c²a = 25/64.
+  // The row's right tangent is t = (0, −1); the heading (1, 0) is π/2
+  // counter-clockwise of it.
+  FakeView view({at(0, 0, 0), at(5, 0, 0)});
+  AvoidRobotsTask task(1.0, 10.0, 0.1, 0.0, 0.4);
+  std::vector<Eigen::Vector3d> rows;
+  const AvoidRobotsTask::Liveness l = task.compute(view, rows);
+  const double w = 25.0 / 64.0;
+  EXPECT_DOUBLE_EQ(l.turn, AvoidRobotsTask::kSlideTurnGain * w * std::numbers::pi / 2);
+  EXPECT_DOUBLE_EQ(l.slide.x(), 0.0);
+  EXPECT_DOUBLE_EQ(l.slide.y(), -0.4 * w);
+  // The profile: the slide velocity and the right turn.
+  const StateVector p = task.update(view).profile.evaluate(0.0, at(0, 0, 0).q);
+  EXPECT_DOUBLE_EQ(p[1], -0.4 * w);
+  EXPECT_DOUBLE_EQ(p[2], -l.turn);
+  // A neighbour beside (not within 60° of the heading) blocks nothing.
+  FakeView beside({at(0, 0, 0), at(0, 5, 0)});
+  EXPECT_TRUE(task.compute(beside, rows).slide.isZero());
 }
 
 TEST(AvoidRobotsTask, ExactlyOneOfTwoSideBySideRobotsYields) {
@@ -169,6 +191,8 @@ TEST(AvoidRobotsTask, RefusesBadParameters) {
             "avoid_robots: pass_gain must be a finite number >= 0 rad/s (got -1)");
   EXPECT_EQ(message([] { AvoidRobotsTask(1.0, 3.0, 1.0, -2.0); }),
             "avoid_robots: yield_gain must be a finite number >= 0 m/s (got -2)");
+  EXPECT_EQ(message([] { AvoidRobotsTask(1.0, 10.0, 1.0, 1.0, -0.5); }),
+            "avoid_robots: slide_speed must be a finite number >= 0 m/s (got -0.5)");
 }
 
 }  // namespace

@@ -98,9 +98,10 @@ TEST(SimulationFleet, Circle100KeepsSeparationAndNamesDeadlocks) {
   EXPECT_EQ(hard, 0);
   EXPECT_EQ(stats.robots_with_goal, n);
   // Issue 5 asks for 95 of 100; the position half-planes with the
-  // pass-on-the-right and yield terms reach fewer (docs/fleet.md): the
-  // crowd in the middle freezes. Pinned here so that a change shows.
-  EXPECT_GE(stats.robots_at_goal, 10) << "robots at their antipodes";
+  // pass-on-the-right, yield and slide terms reach fewer (57, docs/fleet.md):
+  // part of the crowd in the middle still freezes. Pinned here so that a
+  // change shows.
+  EXPECT_GE(stats.robots_at_goal, 50) << "robots at their antipodes";
   for (const auto& r : stats.robots) {
     if (!r.time_to_goal) {
       EXPECT_GE(r.deadlock_events, 1) << r.name << " missed its goal without a deadlock event";

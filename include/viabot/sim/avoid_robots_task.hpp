@@ -42,9 +42,18 @@
 // pseudo-random priority (a hash of its index), and it brakes,
 //     p = −v_y·(cos θ, sin θ, 0),  v_y = yield_gain · max_j c_j,
 // over the neighbours j of higher priority in its forward half-plane
-// (n·h > 0). The front staggers instead of jamming. Both terms are
-// heuristic (liveness), never safety: safety is the hard set alone.
-// pass_gain = yield_gain = 0 gives the null profile.
+// (n·h > 0). The front staggers instead of jamming. A third term makes a
+// blocked robot slide along the row of its most blocking neighbour j* (the
+// largest c_j²·a_j) to the right: with t = (n_y, −n_x) that row's right
+// tangent and φ ∈ (0, π] the angle from t to the heading (counter-
+// clockwise), it turns right at kSlideTurnGain·c²a·φ (when that exceeds ω_b)
+// and adds the velocity slide_speed·c²a·t, so that a robot whose heading
+// has turned along the row also has a reason to drive on. Without it, the
+// goal's pull and the right turn settle at a heading that still points into
+// the row, and the robot stays at rest. All three terms are heuristic
+// (liveness), never safety: safety is the hard set alone. pass_gain =
+// yield_gain = slide_speed = 0 gives the null profile. The defaults were
+// chosen on RVO2's Circle with 100 robots (docs/fleet.md).
 #include <vector>
 
 #include "viabot/sim/neighbor_grid.hpp"
@@ -57,15 +66,21 @@ class AvoidRobotsTask final : public SupervisorTask {
   /// radius r > 0 [m], each robot's safety radius; range > 2r [m];
   /// pass_gain ≥ 0 [rad/s], the largest right turn asked for.
   /// yield_gain ≥ 0 [m/s], the largest braking asked for.
+  /// slide_speed ≥ 0 [m/s], the largest slide along a blocking row.
   AvoidRobotsTask(double radius, double range, double pass_gain = kDefaultPassGain,
-                  double yield_gain = kDefaultYieldGain);
-  static constexpr double kDefaultPassGain = 1.0;
-  static constexpr double kDefaultYieldGain = 0.5;
+                  double yield_gain = kDefaultYieldGain, double slide_speed = kDefaultSlideSpeed);
+  static constexpr double kDefaultPassGain = 0.25;
+  static constexpr double kDefaultYieldGain = 0.3;
+  static constexpr double kDefaultSlideSpeed = 0.5;
+  /// The slide's turn rate per radian of heading left of the tangent [1/s].
+  static constexpr double kSlideTurnGain = 1.0;
 
-  /// The profile part: the right turn ω_b ≥ 0 and the braking v_y ≥ 0.
+  /// The profile part: the right turn ω_b ≥ 0, the braking v_y ≥ 0 and the
+  /// slide velocity along the blocking neighbour's row.
   struct Liveness {
     double turn = 0.0;
     double brake = 0.0;
+    Vector2 slide = Vector2::Zero();
   };
 
   std::string_view kind() const override { return "avoid_robots"; }
@@ -94,6 +109,7 @@ class AvoidRobotsTask final : public SupervisorTask {
   double range_;
   double pass_gain_;
   double yield_gain_;
+  double slide_speed_;
   double reach_;
   const NeighborGrid* grid_ = nullptr;
   std::vector<Eigen::Vector3d> rows_;
