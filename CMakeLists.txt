@@ -20,11 +20,6 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 # its own; users only ever see viabot::viabot.
 add_subdirectory(src)
 add_subdirectory(apps)
-# libFuzzer targets, clang only (fuzz/CMakeLists.txt, scripts/fuzz.sh).
-option(VIABOT_FUZZ "Build the libFuzzer targets in fuzz/ (clang only)" OFF)
-if(VIABOT_FUZZ)
-  add_subdirectory(fuzz)
-endif()
 
 if(PROJECT_IS_TOP_LEVEL)
   option(VIABOT_BUILD_TESTS "Build the tests" ON)
@@ -47,6 +42,13 @@ if(PROJECT_IS_TOP_LEVEL)
   if(VIABOT_BUILD_PYTHON)
     add_subdirectory(python)
   endif()
+endif()
+
+# libFuzzer targets, clang only (fuzz/CMakeLists.txt, scripts/fuzz.sh); after
+# the tests, so that their regression inputs can be ctest tests too.
+option(VIABOT_FUZZ "Build the libFuzzer targets in fuzz/ (clang only)" OFF)
+if(VIABOT_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 
 include(cmake/viabot_install.cmake)

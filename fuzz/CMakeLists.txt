@@ -25,3 +25,15 @@ endfunction()
 viabot_add_fuzzer(fuzz_scenario_loader)
 viabot_add_fuzzer(fuzz_polytope)
 viabot_add_fuzzer(fuzz_automaton_step)
+
+# Every finding, once fixed, is kept in regressions/TARGET/ and replayed by
+# ctest (libFuzzer runs the given files once each and fails on a crash).
+if(VIABOT_BUILD_TESTS)
+  foreach(_target fuzz_scenario_loader fuzz_polytope fuzz_automaton_step)
+    file(GLOB _inputs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${_target}/*)
+    if(_inputs)
+      add_test(NAME ${_target}.regressions COMMAND ${_target} ${_inputs})
+      set_tests_properties(${_target}.regressions PROPERTIES LABELS unit)
+    endif()
+  endforeach()
+endif()

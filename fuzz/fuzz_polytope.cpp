@@ -53,7 +53,10 @@ Polytope build(viabot::fuzz::RawInput& in) {
       return Polytope::from_halfplanes(r);
     }
     case 2: {
-      const int facets = in.integer(-4, 300);
+      // Up to 64 facets: enough for every code path (the refusals start at
+      // 2), and it keeps the LP-based queries below (O(m) LPs each for
+      // redundancy) fast enough for millions of executions.
+      const int facets = in.integer(-4, 64);
       const double radius = in.real();
       const Vector2 center(in.real(), in.real());
       return Polytope::regular_polygon(facets, radius, center, in.real());

@@ -32,17 +32,24 @@ for t in "${targets[@]}"; do
 done
 
 mkdir -p "$build"
-echo "== fuzz: configure and build $build"
-if ! CC=clang CXX=clang++ cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-      -DVIABOT_FUZZ=ON -DVIABOT_SANITIZE=ON -DVIABOT_BUILD_TESTS=OFF -DVIABOT_BUILD_BENCH=OFF \
-      -DVIABOT_BUILD_EXAMPLES=OFF -DVIABOT_BUILD_PYTHON=OFF >"$build/configure.log" 2>&1; then
-  cat "$build/configure.log" >&2
-  echo "fuzz.sh: configure failed" >&2
-  exit 1
+# A tree already configured for fuzzing (scripts/test.sh's sanitizer tree) is
+# reused as it is; otherwise a minimal one is configured here.
+if grep -q '^VIABOT_FUZZ:BOOL=ON$' "$build/CMakeCache.txt" 2>/dev/null &&
+   grep -q '^VIABOT_SANITIZE:BOOL=ON$' "$build/CMakeCache.txt"; then
+  echo "== fuzz: build $build (configured already)"
+else
+  echo "== fuzz: configure and build $build"
+  if ! CC=clang CXX=clang++ cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+        -DVIABOT_FUZZ=ON -DVIABOT_SANITIZE=ON -DVIABOT_BUILD_TESTS=OFF -DVIABOT_BUILD_BENCH=OFF \
+        -DVIABOT_BUILD_EXAMPLES=OFF -DVIABOT_BUILD_PYTHON=OFF >"$build/configure.log" 2>&1; then
+    cat "$build/configure.log" >&2
+    echo "fuzz.sh: configure failed" >&2
+    exit 1
+  fi
 fi
-if ! cmake --build "$build" -j "$jobs" --target "${targets[@]}" >"$build/build.log" 2>&1; then
-  grep -E -A3 'error:|undefined reference' "$build/build.log" >&2 || tail -n 40 "$build/build.log" >&2
-  echo "fuzz.sh: build failed (full log: $build/build.log)" >&2
+if ! cmake --build "$build" -j "$jobs" --target "${targets[@]}" >"$build/fuzz-build.log" 2>&1; then
+  grep -E -A3 'error:|undefined reference' "$build/fuzz-build.log" >&2 || tail -n 40 "$build/fuzz-build.log" >&2
+  echo "fuzz.sh: build failed (full log: $build/fuzz-build.log)" >&2
   exit 1
 fi
 

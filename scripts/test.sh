@@ -1,12 +1,16 @@
 #!/usr/bin/env bash
 # The test command of the README: installs what is missing, builds viabot in
-# Release and runs the whole test suite with ctest.
+# Release and runs the whole test suite with ctest; then builds it again with
+# clang, ASan and UBSan, runs the whole suite there, and runs each fuzz
+# target for a minute.
 #
 # Usage: scripts/test.sh
 # Environment:
 #   VIABOT_BUILD_DIR   build directory (default: build/ in the source tree)
 #   VIABOT_JOBS        parallel build jobs (default: nproc)
 #   VIABOT_TEST_JOBS   parallel ctest jobs (default: 2, the machine's cores)
+#   VIABOT_SANITIZE_STAGE=0, VIABOT_FUZZ_STAGE=0   skip those stages (below)
+#   VIABOT_FUZZ_SECONDS  seconds per fuzz target (default 60)
 # Output: one line per stage, the compiler's diagnostics, the failing tests in
 # full and ctest's summary. Full logs stay in the build directory.
 # Exit status: 0 when everything built and every test passed.
@@ -68,41 +72,44 @@ release_tests() {
 # Stage: the whole tree built with clang, AddressSanitizer and
 # UndefinedBehaviorSanitizer (-DVIABOT_SANITIZE=ON: -fno-sanitize-recover=all,
 # so every UBSan finding aborts its test) in build-asan/, and every test run
-# there. Left out, each with its reason:
+# there. The same tree carries the libFuzzer targets (-DVIABOT_FUZZ=ON), so
+# that the fuzz stage below needs no third build. Left out, each with its
+# reason:
 #   - the Python module and its tests (VIABOT_BUILD_PYTHON=OFF): an ASan
 #     module cannot be loaded into the uninstrumented python3 interpreter;
 #   - the benchmarks (VIABOT_BUILD_BENCH=OFF): they are timing tools, not
 #     tests, and ctest does not run them.
 # Tests that cannot run under ASan skip themselves (the counting allocator's
 # malloc tests: ASan replaces malloc). Suppressions, each with its reason,
-# are in scripts/sanitizers/ (LeakSanitizer: lsan.supp).
-# Switch: VIABOT_SANITIZE_STAGE=1 runs it. Off by default for now: the stage
-# has not yet been run green end to end here; turn it on once it has.
+# are in scripts/sanitizers/ (LeakSanitizer: lsan.supp; all in system
+# libraries: fontconfig, Open MPI).
+# Switch: VIABOT_SANITIZE_STAGE=0 skips it (and the fuzz stage, which uses
+# its tree).
+asan_dir="${VIABOT_ASAN_BUILD_DIR:-$root/build-asan}"
 sanitizer_tests() {
-  if [[ "${VIABOT_SANITIZE_STAGE:-0}" == 0 ]]; then
-    step "sanitizer stage skipped (set VIABOT_SANITIZE_STAGE=1 to run it)"
+  if [[ "${VIABOT_SANITIZE_STAGE:-1}" == 0 ]]; then
+    step "sanitizer stage skipped (VIABOT_SANITIZE_STAGE=0)"
     return 0
   fi
-  local dir="${VIABOT_ASAN_BUILD_DIR:-$root/build-asan}"
-  CC=clang CXX=clang++ configure_and_build "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVIABOT_SANITIZE=ON \
-    -DVIABOT_BUILD_PYTHON=OFF -DVIABOT_BUILD_BENCH=OFF
+  CC=clang CXX=clang++ configure_and_build "$asan_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVIABOT_SANITIZE=ON \
+    -DVIABOT_FUZZ=ON -DVIABOT_BUILD_PYTHON=OFF -DVIABOT_BUILD_BENCH=OFF
   ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1" \
     LSAN_OPTIONS="suppressions=$root/scripts/sanitizers/lsan.supp:print_suppressions=0" \
     UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1:suppressions=$root/scripts/sanitizers/ubsan.supp" \
-    run_ctest "$dir"
+    run_ctest "$asan_dir"
 }
 
 # Stage: each fuzz target (fuzz/) for VIABOT_FUZZ_SECONDS (default 60) from
-# its seed corpus, by scripts/fuzz.sh (clang, ASan + UBSan, in build-fuzz/).
-# Switch: VIABOT_FUZZ_STAGE=1 runs it. Off by default for now, like the
-# sanitizer stage: the fuzz targets have not yet been built and run here.
+# its seed corpus, by scripts/fuzz.sh, built in the sanitizer stage's tree
+# (clang, ASan + UBSan + libFuzzer).
+# Switch: VIABOT_FUZZ_STAGE=0 skips it.
 fuzz_runs() {
-  if [[ "${VIABOT_FUZZ_STAGE:-0}" == 0 ]]; then
-    step "fuzz stage skipped (set VIABOT_FUZZ_STAGE=1 to run it)"
+  if [[ "${VIABOT_FUZZ_STAGE:-1}" == 0 || "${VIABOT_SANITIZE_STAGE:-1}" == 0 ]]; then
+    step "fuzz stage skipped (VIABOT_FUZZ_STAGE=0 or VIABOT_SANITIZE_STAGE=0)"
     return 0
   fi
   step "fuzz (${VIABOT_FUZZ_SECONDS:-60} s per target)"
-  VIABOT_JOBS="$jobs" "$root/scripts/fuzz.sh" "${VIABOT_FUZZ_SECONDS:-60}"
+  VIABOT_JOBS="$jobs" VIABOT_FUZZ_BUILD_DIR="$asan_dir" "$root/scripts/fuzz.sh" "${VIABOT_FUZZ_SECONDS:-60}"
 }
 
 # Each stage is a function that returns non-zero on failure; later stages

@@ -116,7 +116,11 @@ void BehaviorAutomaton::compute_target(const Vector2& x) {
     const Vector p = c.project(x);
     const double r_min = model_->min_reachable_radius(dt_);
     const double half = std::max(10.0 * r_min, (p - x).norm());
-    const Vector2 lo(p[0] - half, p[1] - half), hi(p[0] + half, p[1] + half);
+    // Boxes live within the coordinate range (an absurd v_max would push a
+    // side past it, found by fuzz_automaton_step); p stays inside the box.
+    auto clamp = [](double v) { return std::clamp(v, -kMaxCoordinate, kMaxCoordinate); };
+    const Vector2 lo(clamp(std::min(p[0] - half, p[0])), clamp(std::min(p[1] - half, p[1])));
+    const Vector2 hi(clamp(std::max(p[0] + half, p[0])), clamp(std::max(p[1] + half, p[1])));
     const Polytope local = c.intersect(Polytope::box(lo, hi));
     target_ = local.chebyshev_ball().center.head<2>();
   }

@@ -69,7 +69,11 @@ Polytope Polytope::from_halfspaces(const Matrix& A, const Vector& b) {
     if (!A.row(i).allFinite() || !std::isfinite(b[i]))
       throw GeometryError("Polytope: row " + std::to_string(i) + " has a non-finite entry (" +
                           row_text(A, b, i) + "); every entry must be finite");
-    const double norm = A.row(i).norm();
+    double norm = A.row(i).norm();
+    // The plain sum of squares overflows for entries near 1e154 and beyond
+    // (norm = ∞ would turn the row into 0) and underflows below 1e-154;
+    // there, the scaled norm.
+    if (!std::isfinite(norm) || norm < 1e-150) norm = A.row(i).stableNorm();
     const double biggest = std::max(A.row(i).cwiseAbs().maxCoeff(), std::abs(b[i]));
     if (norm == 0.0 || norm < kZeroNormalRatio * biggest)
       throw GeometryError("Polytope: row " + std::to_string(i) + " has a zero normal (" +

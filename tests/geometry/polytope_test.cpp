@@ -81,6 +81,21 @@ TEST(Polytope, NegativeZeroIsStoredAsPositiveZero) {
   EXPECT_EQ(P, Polytope::from_halfspaces(rows({{0.0, 1}}), vec({0.0})));
 }
 
+TEST(Polytope, RowsOfExtremeMagnitudeNormalizeWithoutOverflow) {
+  // Found by fuzz_polytope: the sum of squares of (1e200, 1e200) overflows,
+  // and dividing by ∞ made a zero normal that later tripped the LP.
+  const Polytope big = Polytope::from_halfspaces(rows({{1e200, 1e200}}), vec({1e200}));
+  EXPECT_NEAR(big.A()(0, 0), std::sqrt(0.5), 1e-15);
+  EXPECT_NEAR(big.A()(0, 1), std::sqrt(0.5), 1e-15);
+  EXPECT_NEAR(big.b()[0], std::sqrt(0.5), 1e-15);
+  EXPECT_FALSE(big.is_bounded());
+  // And the squares of 1e-200 underflow to 0: still a nonzero normal.
+  const Polytope tiny = Polytope::from_halfspaces(rows({{3e-200, -4e-200}}), vec({5e-200}));
+  EXPECT_NEAR(tiny.A()(0, 0), 0.6, 1e-15);
+  EXPECT_NEAR(tiny.A()(0, 1), -0.8, 1e-15);
+  EXPECT_NEAR(tiny.b()[0], 1.0, 1e-15);
+}
+
 TEST(Polytope, FromHalfspacesErrors) {
   expect_error([] { Polytope::from_halfspaces(rows({{1, 0}, {0, 1}}), vec({1})); },
                {"A has 2 rows", "b has 1 entries"});

@@ -80,6 +80,8 @@ TEST(CarLike, ParameterErrors) {
   EXPECT_EQ(message(0.0, 1.0), "car: parameter v_max = 0 is not allowed; it must be a finite speed > 0 [m/s]");
   EXPECT_EQ(message(1.0, -2.0), "car: parameter r_min = -2 is not allowed; it must be a finite turning radius > 0 [m]");
   EXPECT_EQ(message(1.0, INFINITY), "car: parameter r_min = inf is not allowed; it must be a finite turning radius > 0 [m]");
+  EXPECT_EQ(message(1e300, 1e-300), "car: parameter v_max/r_min = inf is not allowed; it must be a finite positive "
+                                    "bound on |omega| [rad/s] (the quotient over- or underflowed)");
 }
 
 TEST(CarLike, StabilizerReachesStaticTargets) {

@@ -158,6 +158,12 @@ TEST(Unicycle, ParameterErrors) {
   p.v_max = std::nan("");
   EXPECT_EQ(message(p), "unicycle: parameter v_max = nan is not allowed; it must be a finite speed > 0 [m/s]");
   EXPECT_THROW(Unicycle(1.0, 1.0, 0.0), ModelError);
+  // Each factor allowed, their product not (found by fuzz_automaton_step).
+  p = {};
+  p.w_max = 1e-200;
+  p.w_scale = 1e-200;
+  EXPECT_EQ(message(p), "unicycle: parameter w_scale*w_max = 0 is not allowed; it must be a positive bound on "
+                        "|omega| (the product underflowed)");
 }
 
 TEST(Unicycle, StabilizerReachesStaticTargets) {

@@ -11,3 +11,11 @@ foreach(_mode local mpi)
             ${PROJECT_SOURCE_DIR}/scenarios ${CMAKE_CURRENT_BINARY_DIR}/cli_${_mode} ${_mode})
   set_tests_properties(sweep_cli_${_mode} PROPERTIES LABELS integration SKIP_RETURN_CODE 77 TIMEOUT 120)
 endforeach()
+
+if(VIABOT_SANITIZE)
+  # Open MPI under LeakSanitizer: keep the MCA and PMIx components loaded and
+  # unwind through libraries built without frame pointers, so that the
+  # library patterns of scripts/sanitizers/lsan.supp match their leaks.
+  set_tests_properties(sweep_cli_mpi PROPERTIES ENVIRONMENT_MODIFICATION
+    "OMPI_MCA_mca_base_component_disable_dlclose=set:1;PMIX_MCA_mca_base_component_disable_dlclose=set:1;ASAN_OPTIONS=string_append::fast_unwind_on_malloc=0")
+endif()
