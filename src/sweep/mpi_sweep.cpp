@@ -112,7 +112,7 @@ SweepResult run_sweep_mpi(const MpiSession& session, const SweepSpec& spec, cons
   };
   auto accept = [&](RunRecord r) {
     folder->record(std::move(r));
-    folder->sync();
+    folder->sync_if_due();
     ++received;
     if (options.progress) options.progress(folder->done(), folder->shard_size());
   };

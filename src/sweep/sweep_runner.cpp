@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <chrono>
 #include <cerrno>
 #include <cstring>
 #include <exception>
@@ -154,6 +155,8 @@ struct SweepFolder::State {
   ShardInfo shard;
   OutputDirectory out;
   int fd = -1;
+  std::atomic<bool> syncing{false};
+  std::atomic<std::int64_t> last_sync_ns{0};
   std::map<std::int64_t, RunRecord> records;
   std::int64_t reused = 0;
   std::int64_t shard_size = 0;
@@ -237,7 +240,23 @@ void SweepFolder::sync() const {
   }
 }
 
+void SweepFolder::sync_if_due() const {
+  using Clock = std::chrono::steady_clock;
+  const std::int64_t now =
+      std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now().time_since_epoch()).count();
+  const auto interval = static_cast<std::int64_t>(kSyncInterval * 1e9);
+  if (now - state_->last_sync_ns.load() < interval) return;
+  if (state_->syncing.exchange(true)) return;  // another thread is syncing
+  struct Release {
+    std::atomic<bool>& flag;
+    ~Release() { flag = false; }
+  } release{state_->syncing};
+  state_->last_sync_ns = now;
+  sync();
+}
+
 std::optional<nlohmann::json> SweepFolder::finish() {
+  sync();  // every record durable, finished or not (sync_if_due() may have skipped the last)
   if (done() < shard_size()) return std::nullopt;
   std::vector<RunRecord> records;
   records.reserve(state_->records.size());
@@ -310,7 +329,7 @@ SweepResult run_sweep(const SweepSpec& spec, const fs::path& out, const SweepOpt
         ++result.runs_executed;
         if (options.progress) options.progress(folder.done(), folder.shard_size());
       },
-      [&folder] { folder.sync(); });
+      [&folder] { folder.sync_if_due(); });
   if (auto summary = folder.finish()) {
     result.complete = true;
     result.summary = std::move(*summary);

@@ -6,8 +6,10 @@
 //   .viabot-run     the output marker (io/output_writer.hpp)
 //   sweep.yaml      copy of the sweep file;  scenario.yaml  copy of the scenario
 //   runs.log        append-only: a header line, then one record per finished
-//                   run (run_record.hpp), each written with one write() and
-//                   fdatasync()'d before the run counts as done
+//                   run (run_record.hpp), each written with one write(); a
+//                   killed process loses none of them (they are in the page
+//                   cache), and fdatasync() makes them survive a power cut
+//                   too: at most kSyncInterval after the write, and at the end
 //   runs.csv        the records in index order (sweep_summary.hpp)
 //   hist_*.png      histogram and CDF of each metric
 //   summary.json    aggregates; last, and only once every run of the shard is done
@@ -75,10 +77,18 @@ class SweepFolder {
   /// once sync() has returned.
   void record(RunRecord record);
   /// fdatasync() of the log; thread-safe, and may run while another thread
-  /// appends (concurrent syncs coalesce in the kernel: a group commit).
+  /// appends.
   void sync() const;
-  /// When every run is done: writes runs.csv, the plots, summary.json (last)
-  /// and returns the summary; otherwise returns nullopt and writes nothing.
+  /// sync() if none has started for kSyncInterval and no other thread is in
+  /// one; else returns at once. A group commit: with runs of a millisecond,
+  /// a sync per run would make the disk, not the CPU, set the pace (one
+  /// thread waited on 10⁴ fdatasyncs per 10⁴ runs). A power cut then costs
+  /// at most kSyncInterval of runs, which a resume does again.
+  void sync_if_due() const;
+  static constexpr double kSyncInterval = 0.2;  // [s]
+  /// Syncs the log; then, when every run is done, writes runs.csv, the
+  /// plots, summary.json (last) and returns the summary; otherwise returns
+  /// nullopt and writes nothing more.
   std::optional<nlohmann::json> finish();
 
  private:
