@@ -23,6 +23,10 @@ endif()
 message(STATUS "viabot: Python module for ${Python3_EXECUTABLE} (Python ${Python3_VERSION}, pybind11 ${pybind11_VERSION})")
 
 set(VIABOT_PYTHON_DIR ${CMAKE_CURRENT_BINARY_DIR})
+# Link-time optimization through CMake (GCC: -flto=auto, in parallel) rather
+# than pybind11's own -flto, with which GCC warns that it links serially.
+# pybind11 leaves LTO to CMake when this is defined.
+set(CMAKE_INTERPROCEDURAL_OPTIMIZATION ON)
 pybind11_add_module(viabot_python MODULE
   src/module.cpp
   src/convert.cpp
