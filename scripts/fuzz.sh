@@ -11,6 +11,10 @@
 #   VIABOT_FUZZ_BUILD_DIR  build directory (default: build-fuzz/ in the source tree)
 #   VIABOT_FUZZ_CORPUS     where the growing corpora live (default: BUILD/corpus/TARGET)
 #   VIABOT_FUZZ_RUNS       stop each target after this many executions instead
+#   VIABOT_FUZZ_SEED       libFuzzer's -seed (default 1: a given binary and
+#                          corpus explore the same inputs on every run, so the
+#                          CI stage does not turn red at random; 0 = random,
+#                          for long runs that should explore anew)
 #   VIABOT_JOBS            parallel build jobs (default: nproc)
 # Output: per target one line "fuzz: TARGET: N executions in S s, corpus C, no finding"
 # (the executions are libFuzzer's own count). A finding prints libFuzzer's
@@ -87,8 +91,8 @@ for target in "${targets[@]}"; do
   mkdir -p "$findings"
   seed_corpus "$target" "$corpus"
   log="$build/$target.log"
-  limit=(-max_total_time="$seconds")
-  [[ -n "${VIABOT_FUZZ_RUNS:-}" ]] && limit=(-runs="$VIABOT_FUZZ_RUNS")
+  limit=(-max_total_time="$seconds" -seed="${VIABOT_FUZZ_SEED:-1}")
+  [[ -n "${VIABOT_FUZZ_RUNS:-}" ]] && limit=(-runs="$VIABOT_FUZZ_RUNS" -seed="${VIABOT_FUZZ_SEED:-1}")
   # One slow input (a hang) is a finding too: -timeout per execution.
   # -rss_limit_mb: the limits promise no runaway memory.
   rc=0

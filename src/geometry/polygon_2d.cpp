@@ -172,11 +172,18 @@ std::vector<Vector2> Polytope::vertices_2d() const {
     if (!std::isfinite(t_lo) || !std::isfinite(t_hi))
       throw GeometryError("Polytope::vertices_2d: the set " + to_string() +
                           " is unbounded; use vertices_2d(clip)");
-    // The vertex as the exact intersection of lines i and j_lo (Cramer), not
-    // p0 + t·d, which loses digits when p0 is far from the vertex.
+    // The vertex as the exact intersection of lines i and j_lo (Cramer):
+    // p0 + t·d loses digits when p0 is far from the vertex. But where the
+    // two lines are nearly parallel, Cramer's point is ill-determined along
+    // them (an error of ε/det) and may leave a third facet by far more than
+    // tol; p0 + t_lo·d satisfies every facet to rounding by construction
+    // (t_lo ≤ t_hi). Keep whichever violates the set less (found by
+    // fuzz_polytope: a needle between facets 6e-10 rad apart).
     const Vector2 aj(A_(j_lo, 0), A_(j_lo, 1));
     const double det = a.x() * aj.y() - a.y() * aj.x();
     Vector2 v((b_[i] * aj.y() - a.y() * b_[j_lo]) / det, (a.x() * b_[j_lo] - b_[i] * aj.x()) / det);
+    const Vector2 along = p0 + t_lo * d;
+    if (max_violation(along) < max_violation(v)) v = along;
     const double dedupe = 16.0 * tol;
     if (out.empty() || (v - out.back()).lpNorm<Eigen::Infinity>() > dedupe) out.push_back(v);
   }

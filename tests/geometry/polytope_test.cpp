@@ -96,6 +96,20 @@ TEST(Polytope, RowsOfExtremeMagnitudeNormalizeWithoutOverflow) {
   EXPECT_NEAR(tiny.b()[0], 1.0, 1e-15);
 }
 
+TEST(Polytope, VerticesOfANeedleStayInTheSet) {
+  // Found by fuzz_polytope: facets 0 and 2 are 6e-10 rad from antiparallel,
+  // so where they cross is ill-determined along them; Cramer's point left
+  // facet 1 by 6e-8.
+  const Polytope P = Polytope::from_halfspaces(
+      rows({{-0.70710678118653636, -0.70710678118655879},
+            {-0.0062254653316199246, -0.99998062160294121},
+            {0.70710678073377675, 0.70710678163931828}}),
+      vec({-0.70710678118655879, 2.1124168536739584e-201, 0.70710678073737798}));
+  const std::vector<Vector2> vs = P.vertices_2d();
+  ASSERT_FALSE(vs.empty());
+  for (const Vector2& v : vs) EXPECT_LE(P.max_violation(v), 1024 * scaled_tolerance(P.scale())) << v.transpose();
+}
+
 TEST(Polytope, FromHalfspacesErrors) {
   expect_error([] { Polytope::from_halfspaces(rows({{1, 0}, {0, 1}}), vec({1})); },
                {"A has 2 rows", "b has 1 entries"});
