@@ -14,6 +14,15 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 Polytope make_input_set(const std::array<Vector2, 4>& verts, int n) {
+  if (n == 4) {
+    // The box [0, v_max] × [−W, W]: its rows exactly, not from edge vectors
+    // (products of small bounds would lose digits).
+    Polytope::Matrix A(4, 2);
+    A << 0, -1, 1, 0, 0, 1, -1, 0;  // the edges' order, from the vertex (0, −W)
+    Vector b(4);
+    b << verts[2].y(), verts[1].x(), verts[2].y(), 0.0;
+    return Polytope::from_halfspaces(A, b);
+  }
   // Half-planes of the counter-clockwise polygon: outward normal (e_y, −e_x).
   Polytope::Matrix A(n, 2);
   Vector b(n);

@@ -13,11 +13,15 @@ namespace {
 
 const Unicycle::Parameters& validated(const Unicycle::Parameters& p) {
   constexpr double kInf = std::numeric_limits<double>::infinity();
-  detail::check_parameter("unicycle", "v_max", p.v_max, 0.0, kInf, false, "a finite speed > 0 [m/s]");
+  // Speeds and turn-rate bounds below the smallest normal double (subnormal)
+  // are refused: U's facets could not be computed exactly from them (found by
+  // fuzz_automaton_step).
+  constexpr double kTiny = std::numeric_limits<double>::min();
+  detail::check_parameter("unicycle", "v_max", p.v_max, kTiny, kInf, false, "a finite speed > 0 [m/s]");
   detail::check_parameter("unicycle", "w_max", p.w_max, 0.0, kInf, false, "a finite turn rate > 0 [rad/s]");
   detail::check_parameter("unicycle", "w_scale", p.w_scale, 0.0, 1.0, true, "in (0, 1]");
   // Both positive, yet their product may underflow to 0 (found by fuzzing).
-  detail::check_parameter("unicycle", "w_scale*w_max", p.w_scale * p.w_max, 0.0, kInf, false,
+  detail::check_parameter("unicycle", "w_scale*w_max", p.w_scale * p.w_max, kTiny, kInf, false,
                           "a positive bound on |omega| (the product underflowed)");
   detail::check_parameter("unicycle", "align_off", p.align_off, 0.0, std::numbers::pi, false,
                           "an angle in (0, pi) [rad]");
