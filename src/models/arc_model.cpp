@@ -465,8 +465,11 @@ AdmissibleInput ArcModel::nearest_admissible_input(const StateVector& q, const S
   if (turn_radius_ > 0.0) consider(search.eval(0.0));
   const double vlo = std::clamp(vstar, 0.0, v_max_) - vstar;
   const double R = std::sqrt(std::max(0.0, best.h - vlo * vlo));
-  const double lo = std::max(-W, wstar - R);
-  const double hi = std::min(W, wstar + R);
+  // Clamped into [−W, W] at both ends: with ω* beyond W and R = 0 (a
+  // profile so large that the costs overflow and R rounds to 0), the bracket
+  // would otherwise start at ω* itself, outside U (found by fuzzing).
+  const double lo = std::clamp(wstar - R, -W, W);
+  const double hi = std::clamp(wstar + R, -W, W);
 
   // 2a. Certified candidates. The global minimizer is often at a point
   // known in closed form: ω* clamped, the projection's ω, a tangency turn
