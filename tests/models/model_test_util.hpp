@@ -27,16 +27,8 @@ class Rng {
   std::mt19937_64 engine_;
 };
 
-inline StateVector pose(double x, double y, double theta) {
-  StateVector q(3);
-  q << x, y, theta;
-  return q;
-}
+inline StateVector pose(double x, double y, double theta) { return planar_state(x, y, theta); }
 
-inline InputVector input(double v, double w) {
-  InputVector u(2);
-  u << v, w;
-  return u;
-}
+inline InputVector input(double v, double w) { return arc_input(v, w); }
 
 }  // namespace viabot::test
