@@ -120,6 +120,23 @@ bool solve_projection(const Polytope::Matrix& A, const Vector& b, const double* 
           independent ? viol / dot(row(p), z) : std::numeric_limits<double>::infinity();
 
       if (!independent && drop < 0) {
+        // n_p = N r. Before concluding r ≤ 0 (the rows are inconsistent),
+        // admit any positive r_c, however small: the threshold kPositiveR
+        // guards the ordinary step against noise, but a genuine tiny rate
+        // (an active row almost orthogonal to a pair of almost opposite
+        // ones: a sliver, found by fuzz_automaton_step) would otherwise make
+        // a non-empty set look empty. Dropping it is a legal dual step.
+        for (int c = 0; c < s.q; ++c) {
+          if (r[c] > 0.0) {
+            const double t = s.u[c] / r[c];
+            if (drop < 0 || t < t_dual) {
+              t_dual = t;
+              drop = c;
+            }
+          }
+        }
+      }
+      if (!independent && drop < 0) {
         // n_p = N r with r ≤ 0: a nonpositive combination of the active
         // normals, so the rows are inconsistent unless the gap is rounding.
         if (viol <= accept) {

@@ -242,6 +242,56 @@ TEST(Projection, UnboundedSets) {
   }
 }
 
+// A sliver: two almost opposite facets (δy ≤ x ≤ 0, a wedge of angle δ
+// opening downwards from the origin) capped by a third row at 45°. Found by
+// fuzz_automaton_step: at the vertex of the cap and one side, the other
+// side's rate on the cap's multiplier is ~δ, below the ordinary noise
+// threshold, and the set was reported empty.
+TEST(Projection, SliverWedgeIsNotEmpty) {
+  const Polytope S = Polytope::from_halfplanes(std::vector<Eigen::Vector3d>{
+      {-1, 5.5334083076983351e-14, 0},
+      {0.70712293483169142, 0.70709062717237003, 0.70709060977774751},
+      {1, 0, 0},
+      {1.0000000000000002, -1.0538178931821565e-162, -1.0537670858347874e-162}});
+  ASSERT_FALSE(S.is_empty());
+  const Vector x = S.project(Vector2(-15.22979736328125, 43.999997363370994));
+  EXPECT_LE(S.max_violation(x), tol_of(S, x));
+  EXPECT_LE(x.norm(), 1e-12) << x.transpose();  // the wedge's apex
+  Rng g(31);
+  for (int k = 0; k < 2000; ++k) {
+    SCOPED_TRACE("seed 31, case " + std::to_string(k));
+    // A random wedge of angle δ ∈ [1e-16, 1e-8] with apex a, rotated by φ,
+    // capped by a row through a random point that leaves the apex inside.
+    const double delta = std::pow(10.0, uniform(g, -16, -8));
+    const double phi = uniform(g, -3.14, 3.14);
+    const Vector2 apex = test::random_point(g, Vector::Zero(2), 10.0);
+    const auto R = [&](const Vector2& v) {
+      return Vector2(std::cos(phi) * v[0] - std::sin(phi) * v[1], std::sin(phi) * v[0] + std::cos(phi) * v[1]);
+    };
+    const Vector2 n1 = R(Vector2(-1, delta).normalized()), n2 = R(Vector2(1, 0));
+    const double cap_angle = uniform(g, 0.2, 1.4);
+    const Vector2 n3 = R(Vector2(std::cos(cap_angle), std::sin(cap_angle)));
+    const Polytope W = Polytope::from_halfplanes(std::vector<Eigen::Vector3d>{
+        {n1[0], n1[1], n1.dot(apex)}, {n2[0], n2[1], n2.dot(apex)},
+        {n3[0], n3[1], n3.dot(apex) + uniform(g, 0, 2)}});
+    const Vector2 y = test::random_point(g, Vector(apex), 50.0);
+    Vector2 p;
+    ASSERT_NO_THROW(p = W.project_2d(y)) << W.to_string();
+    EXPECT_LE(W.max_violation(p), tol_of(W, p));
+    // Optimality (the variational inequality (y − p)·(z − p) ≤ 0) against
+    // points z known to be in W: the apex and points down the wedge's axis.
+    // The rows fix the apex only to within ~ε·|apex|/δ along the axis (two
+    // lines at angle δ), so that is the slack allowed.
+    const Vector2 axis = R(Vector2(-0.5 * delta, -1).normalized());
+    const double along = scaled_tolerance(std::max(apex.cwiseAbs().maxCoeff(), y.cwiseAbs().maxCoeff())) / delta;
+    for (double t : {0.0, 1.0, 10.0, 100.0}) {
+      const Vector2 z = apex + t * axis;
+      EXPECT_LE((y - p).dot(z - p), (y - p).norm() * (1e-9 + along))
+          << "t = " << t << ", δ = " << delta << ", p − apex = " << (p - apex).transpose();
+    }
+  }
+}
+
 TEST(Projection, EmptySetThrows) {
   const Polytope E = Polytope::from_halfplanes(
       std::vector<Eigen::Vector3d>{{1, 0, 0}, {-1, 0, -1}, {0, 1, 1}});
