@@ -7,7 +7,8 @@
 //  - On a built set, project / distance / contains / max_violation /
 //    chebyshev_ball / is_empty / is_bounded / vertices_2d / intersect /
 //    without_redundant either answer or throw GeometryError (an empty set's
-//    projection, an unbounded set's vertices).
+//    projection, an unbounded set's vertices). A projection refuses only a
+//    set that is_empty() calls empty too.
 //  - A projection of a finite point is finite and lies in the set within the
 //    documented tolerance, scaled_tolerance(max(scale(), ‖π(y)‖∞)), up to a
 //    factor 16 of slack for points far beyond the set's own scale.
@@ -84,7 +85,9 @@ void check_projection(const Polytope& P, const Vector& y) {
   try {
     x = P.project(y);
   } catch (const viabot::GeometryError&) {
-    return;  // only an empty set may refuse; is_empty() is exercised separately
+    // Only an empty set may refuse, and the emptiness LP must agree.
+    if (!P.is_empty()) finding("projection refused a set that is_empty() calls non-empty", y[0], y[1]);
+    return;
   }
   if (!x.allFinite()) finding("projection of a finite point is not finite", y[0], x[0]);
   const double scale = std::max(P.scale(), x.cwiseAbs().maxCoeff());

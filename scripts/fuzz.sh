@@ -10,7 +10,11 @@
 # Environment:
 #   VIABOT_FUZZ_BUILD_DIR  build directory (default: build-fuzz/ in the source tree)
 #   VIABOT_FUZZ_CORPUS     where the growing corpora live (default: BUILD/corpus/TARGET)
-#   VIABOT_FUZZ_RUNS       stop each target after this many executions instead
+#   VIABOT_FUZZ_RUNS       stop each target after this many executions, or
+#                          at SECONDS_PER_TARGET, whichever comes first. With
+#                          a fixed seed and a fresh corpus a run count fixes
+#                          the sequence of inputs: a run that passes here
+#                          passes on any machine (a slower one runs a prefix)
 #   VIABOT_FUZZ_SEED       libFuzzer's -seed (default 1: a given binary and
 #                          corpus explore the same inputs on every run, so the
 #                          CI stage does not turn red at random; 0 = random,
@@ -31,6 +35,7 @@ all_targets=(fuzz_scenario_loader fuzz_polytope fuzz_automaton_step)
 targets=("$@")
 ((${#targets[@]})) || targets=("${all_targets[@]}")
 [[ "$seconds" =~ ^[0-9]+$ ]] || { echo "fuzz.sh: SECONDS_PER_TARGET must be a whole number (got '$seconds')" >&2; exit 2; }
+[[ "${VIABOT_FUZZ_RUNS:-1}" =~ ^[1-9][0-9]*$ ]] || { echo "fuzz.sh: VIABOT_FUZZ_RUNS must be a whole number > 0 (got '$VIABOT_FUZZ_RUNS')" >&2; exit 2; }
 for t in "${targets[@]}"; do
   [[ " ${all_targets[*]} " == *" $t "* ]] || { echo "fuzz.sh: unknown target '$t' (allowed: ${all_targets[*]})" >&2; exit 2; }
 done
@@ -92,7 +97,7 @@ for target in "${targets[@]}"; do
   seed_corpus "$target" "$corpus"
   log="$build/$target.log"
   limit=(-max_total_time="$seconds" -seed="${VIABOT_FUZZ_SEED:-1}")
-  [[ -n "${VIABOT_FUZZ_RUNS:-}" ]] && limit=(-runs="$VIABOT_FUZZ_RUNS" -seed="${VIABOT_FUZZ_SEED:-1}")
+  [[ -n "${VIABOT_FUZZ_RUNS:-}" ]] && limit+=(-runs="$VIABOT_FUZZ_RUNS")
   # One slow input (a hang) is a finding too: -timeout per execution.
   # -rss_limit_mb: the limits promise no runaway memory.
   rc=0

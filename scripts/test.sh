@@ -2,7 +2,7 @@
 # The test command of the README: installs what is missing, builds viabot in
 # Release and runs the whole test suite with ctest; then builds it again with
 # clang, ASan and UBSan, runs the whole suite there, and runs each fuzz
-# target for a minute.
+# target for about a minute.
 #
 # Usage: scripts/test.sh
 # Environment:
@@ -10,7 +10,8 @@
 #   VIABOT_JOBS        parallel build jobs (default: nproc)
 #   VIABOT_TEST_JOBS   parallel ctest jobs (default: 2, the machine's cores)
 #   VIABOT_SANITIZE_STAGE=0, VIABOT_FUZZ_STAGE=0   skip those stages (below)
-#   VIABOT_FUZZ_SECONDS  seconds per fuzz target (default 60)
+#   VIABOT_FUZZ_RUNS     executions per fuzz target (default 150000)
+#   VIABOT_FUZZ_SECONDS  time cap per fuzz target (default 150 s)
 # Output: one line per stage, the compiler's diagnostics, the failing tests in
 # full and ctest's summary. Full logs stay in the build directory.
 # Exit status: 0 when everything built and every test passed.
@@ -99,17 +100,23 @@ sanitizer_tests() {
     run_ctest "$asan_dir"
 }
 
-# Stage: each fuzz target (fuzz/) for VIABOT_FUZZ_SECONDS (default 60) from
-# its seed corpus, by scripts/fuzz.sh, built in the sanitizer stage's tree
-# (clang, ASan + UBSan + libFuzzer).
+# Stage: each fuzz target (fuzz/) from its seed corpus, by scripts/fuzz.sh,
+# built in the sanitizer stage's tree (clang, ASan + UBSan + libFuzzer).
+# Each runs a fixed number of executions (VIABOT_FUZZ_RUNS, default 150000:
+# about a minute here) with libFuzzer's fixed seed, so the stage explores
+# the same inputs on every machine and cannot turn red at random; a time cap
+# (VIABOT_FUZZ_SECONDS, default 150 s) bounds a slow machine, which then runs
+# a prefix of the same sequence. Longer, fresh exploration is scripts/fuzz.sh's
+# job (docs/reliability.md).
 # Switch: VIABOT_FUZZ_STAGE=0 skips it.
 fuzz_runs() {
   if [[ "${VIABOT_FUZZ_STAGE:-1}" == 0 || "${VIABOT_SANITIZE_STAGE:-1}" == 0 ]]; then
     step "fuzz stage skipped (VIABOT_FUZZ_STAGE=0 or VIABOT_SANITIZE_STAGE=0)"
     return 0
   fi
-  step "fuzz (${VIABOT_FUZZ_SECONDS:-60} s per target)"
-  VIABOT_JOBS="$jobs" VIABOT_FUZZ_BUILD_DIR="$asan_dir" "$root/scripts/fuzz.sh" "${VIABOT_FUZZ_SECONDS:-60}"
+  local runs="${VIABOT_FUZZ_RUNS:-150000}" cap="${VIABOT_FUZZ_SECONDS:-150}"
+  step "fuzz ($runs executions per target, at most $cap s each)"
+  VIABOT_FUZZ_RUNS="$runs" VIABOT_JOBS="$jobs" VIABOT_FUZZ_BUILD_DIR="$asan_dir" "$root/scripts/fuzz.sh" "$cap"
 }
 
 # Each stage is a function that returns non-zero on failure; later stages

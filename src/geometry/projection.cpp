@@ -187,13 +187,37 @@ void check_point(const Polytope& P, Eigen::Index size, const char* who) {
                         ", the set has dimension " + std::to_string(P.dim()));
 }
 
+// solve_projection, with a fallback for the sets where the active-set
+// method and the emptiness LP disagree. Facets within ~1e-13 rad of parallel
+// (a sliver, or a zero-width strip bounded by almost opposite facets) make
+// its dependence and sign tests meet rounding, and it can stop on a
+// "contradiction" that the LP (is_empty()) does not see: found by
+// fuzz_automaton_step. Then the rows are relaxed by the LP's own emptiness
+// tolerance (1×, then 4×), which gives the sliver a width the method
+// resolves; the result violates P by at most that much more. The last
+// resort is the LP's Chebyshev center: a point of P within its tolerance,
+// not the nearest one. Throws only when the LP finds P empty too.
+template <int N>
+void solve_or_fall_back(const Polytope& P, const double* y, DualState<N>& s) {
+  if (solve_projection<N>(P.A(), P.b(), y, P.scale(), s)) return;
+  if (P.is_empty()) throw_empty(P);
+  const double relax = scaled_tolerance(P.scale());
+  for (double k : {1.0, 4.0}) {
+    const Vector relaxed = P.b().array() + k * relax;
+    if (solve_projection<N>(P.A(), relaxed, y, P.scale(), s)) return;
+  }
+  const Vector center = P.chebyshev_ball().center;
+  for (int k = 0; k < P.dim(); ++k) s.x[k] = center[k];
+  s.q = 0;
+}
+
 }  // namespace
 
 Vector2 Polytope::project_2d(const Vector2& y) const {
   VIABOT_ASSERT(dim() == 2, "project_2d on a set that is not planar");
   if (max_violation(y) <= 0.0) return y;
   DualState<2> s(2);
-  if (!solve_projection<2>(A_, b_, y.data(), scale_, s)) throw_empty(*this);
+  solve_or_fall_back<2>(*this, y.data(), s);
   return s.x;
 }
 
@@ -203,7 +227,7 @@ Vector Polytope::project(const Eigen::Ref<const Vector>& y) const {
   if (max_violation(y) <= 0.0) return y;
   DualState<Eigen::Dynamic> s(dim());
   const Vector yc = y;
-  if (!solve_projection<Eigen::Dynamic>(A_, b_, yc.data(), scale_, s)) throw_empty(*this);
+  solve_or_fall_back<Eigen::Dynamic>(*this, yc.data(), s);
   return s.x;
 }
 
@@ -211,7 +235,7 @@ Polytope::Projection Polytope::project_with_multipliers(const Eigen::Ref<const V
   check_point(*this, y.size(), "Polytope::project_with_multipliers");
   DualState<Eigen::Dynamic> s(dim());
   const Vector yc = y;
-  if (!solve_projection<Eigen::Dynamic>(A_, b_, yc.data(), scale_, s)) throw_empty(*this);
+  solve_or_fall_back<Eigen::Dynamic>(*this, yc.data(), s);
   Projection out;
   out.point = s.x;
   for (int c = 0; c < s.q; ++c) {

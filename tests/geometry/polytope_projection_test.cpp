@@ -292,6 +292,30 @@ TEST(Projection, SliverWedgeIsNotEmpty) {
   }
 }
 
+// A zero-width strip along x + y = 1 (y ≥ 0) bounded by two pairs of almost
+// opposite facets, one of them 1.4e-14 rad off: found by
+// fuzz_automaton_step. The active-set method met a "contradiction" the LP
+// does not see; the relaxed rerun answers.
+TEST(Projection, AlmostOppositeFacetsStripIsNotEmpty) {
+  const Polytope S = Polytope::from_halfplanes(std::vector<Eigen::Vector3d>{
+      {-0.70710678118654757, -0.70710678118654757, -0.70710678118654757},
+      {-0.7071067811865378, -0.70710678118655723, -0.70710678118655723},
+      {0, -1, 2.3402958260486569e-232},
+      {0.70710678118654746, 0.70710678118654746, 0.70710678118654746},
+      {0.70710678120888626, 0.70710678116420866, 0.70710678120906145}});
+  ASSERT_FALSE(S.is_empty());
+  const Vector2 y(-57.176470588235304, -59.538574218530471);
+  const Vector x = S.project(y);
+  EXPECT_LE(S.max_violation(x), 4.0 * scaled_tolerance(S.scale()) + tol_of(S, x));
+  // Within rounding the set is the ray {(1 − t, t) : t ≥ 0} (where it starts
+  // along the line is ill-determined by the rows), and y projects near
+  // (1.68, −0.68), outside it: the answer lies on the line, past t = 0.
+  EXPECT_NEAR(x[0] + x[1], 1.0, 1e-12);
+  EXPECT_GE(x[1], -1e-12);
+  EXPECT_EQ(Vector(S.project_2d(y)), x);
+  EXPECT_LE(S.max_violation(S.project_with_multipliers(y).point), 4.0 * scaled_tolerance(S.scale()) + tol_of(S, x));
+}
+
 TEST(Projection, EmptySetThrows) {
   const Polytope E = Polytope::from_halfplanes(
       std::vector<Eigen::Vector3d>{{1, 0, 0}, {-1, 0, -1}, {0, 1, 1}});

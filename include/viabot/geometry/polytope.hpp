@@ -80,7 +80,7 @@ class Polytope {
   bool contains(const Polytope& other, double tol) const;
 
   /// Exact Euclidean projection π(y, P) = argmin_{x ∈ P} ‖x − y‖.
-  /// Throws GeometryError if P is empty.
+  /// Throws GeometryError if P is empty, and only when is_empty() agrees.
   ///
   /// Algorithm: the dual active-set method of Goldfarb and Idnani (1983) with
   /// Hessian I, started at the unconstrained minimum x = y with no active
@@ -102,6 +102,14 @@ class Polytope {
   /// Result: max_violation(π(y)) ≤ scaled_tolerance(max(scale(), ‖π(y)‖∞))
   /// (aᵢ·x carries rounding ε‖x‖ even when the bᵢ are small: an unbounded
   /// set far from the origin). Inside P (max_violation(y) ≤ 0) it returns y.
+  ///
+  /// Slivers: facets within ~1e-13 rad of parallel put the method's sign and
+  /// dependence tests at rounding level, and it may stop on a contradiction
+  /// that is_empty() does not see. Then the facets are relaxed by
+  /// scaled_tolerance(scale()) (once, then four times that) and the method
+  /// reruns: the result violates P by at most that much more. Should that
+  /// fail too, the result is the Chebyshev center: a point of P within
+  /// is_empty()'s tolerance, not the nearest one.
   /// dim() == 2 goes through project_2d(), which allocates nothing.
   Vector project(const Eigen::Ref<const Vector>& y) const;
   /// Euclidean distance from y to P (0 inside).
