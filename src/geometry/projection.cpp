@@ -168,6 +168,25 @@ bool solve_projection(const Polytope::Matrix& A, const Vector& b, const double* 
     }
   }
 
+  // One more snap, with the residual evaluated at the final x: the active
+  // rows were last snapped when x was possibly much farther out (y far from
+  // P), and a partial step moves x without a snap, so their residual can
+  // still carry rounding of that larger |x| (found by fuzz_polytope). Kept
+  // only if it lowers the largest violation over all rows: with almost
+  // parallel active normals R is nearly singular, and the snap can move x
+  // far along the direction they leave ill-determined (found too).
+  if (s.q > 0) {
+    auto worst_violation = [&] {
+      double worst = -std::numeric_limits<double>::infinity();
+      for (int i = 0; i < m; ++i) worst = std::max(worst, dot(row(i), s.x) - b[i]);
+      return worst;
+    };
+    const Vec before = s.x;
+    const double before_violation = worst_violation();
+    snap();
+    if (!(worst_violation() < before_violation)) s.x = before;
+  }
+
   // Multipliers of the final point, recomputed from y − x = N u.
   for (int k = 0; k < n; ++k) r[k] = y[k] - s.x[k];
   basis.decompose(r.data(), w, z);

@@ -316,6 +316,29 @@ TEST(Projection, AlmostOppositeFacetsStripIsNotEmpty) {
   EXPECT_LE(S.max_violation(S.project_with_multipliers(y).point), 4.0 * scaled_tolerance(S.scale()) + tol_of(S, x));
 }
 
+// A 3-D sliver (two facets 1e-11 rad apart among eight) projected from
+// 2.3e6 m away: found by fuzz_polytope. The active rows must hold at the
+// rounding of the final point, not of the far start.
+TEST(Projection, FarPointOntoThreeDimensionalSliver) {
+  Polytope::Matrix A(8, 3);
+  Vector b(8);
+  A << -1, -3.0706791491381824e-238, 0, -0.57735026918280719, -0.577350269193035, -0.577350269193035,
+      -1.1531921312172998e-05, 0, 0.9999999999335073, 0, -0.99999999979050458, -2.0469265546524534e-05,
+      -0.57735026918961774, -0.57735026918962129, -0.57735026918963817, 2.7385842678284511e-121,
+      0.70710678118654746, 0.70710678118654746, 0, -1, 0, 0.79533865250596869, 0.42862362734104492,
+      0.42862362734104492;
+  b << 2.9895600326690945e-106, -0.577350269193035, 0, 0, -0.57735026918963817, 0.70710678118654746, 0,
+      0.42862362734104492;
+  const Polytope S = Polytope::from_halfspaces(A, b);
+  ASSERT_FALSE(S.is_empty());
+  for (const Vector& y : {Vector(Eigen::Vector3d(2261634.5108337402, 2261634.5098039214, 0)),
+                          Vector(Eigen::Vector3d(2261634.5098649566, 2261634.5098039214, 0)),
+                          Vector(Eigen::Vector3d(-3e6, 1e6, 2e6))}) {
+    const Vector x = S.project(y);
+    EXPECT_LE(S.max_violation(x), 4.0 * scaled_tolerance(S.scale()) + tol_of(S, x)) << x.transpose();
+  }
+}
+
 TEST(Projection, EmptySetThrows) {
   const Polytope E = Polytope::from_halfplanes(
       std::vector<Eigen::Vector3d>{{1, 0, 0}, {-1, 0, -1}, {0, 1, 1}});
