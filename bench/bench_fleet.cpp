@@ -1,6 +1,6 @@
 // Fleets (issue 5): RVO2's Circle for unicycles, N robots 5 m apart on a
 // circle heading for their antipodes (scenarios/bench/circle_N.yaml, built
-// here in code with the same numbers), with robot avoidance through the
+// in code by make_circle_fleet, sim/circle_fleet.hpp), with robot avoidance through the
 // neighbour grid. Each iteration is one whole step of the simulator (the
 // supervisor's robot avoidance for every robot, every automaton's step and
 // motion, the interval counters and the grid separation check), so the
@@ -16,16 +16,12 @@
 #include <benchmark/benchmark.h>
 
 #include <chrono>
-#include <cmath>
 #include <cstdio>
 #include <memory>
-#include <numbers>
-#include <string>
 #include <unistd.h>
 
 #include "bench_support.hpp"
-#include "viabot/models/unicycle.hpp"
-#include "viabot/sim/avoid_robots_task.hpp"
+#include "viabot/sim/circle_fleet.hpp"
 #include "viabot/sim/simulation.hpp"
 
 namespace viabot {
@@ -48,28 +44,10 @@ class Stepper final : public RunObserver {
 };
 
 std::unique_ptr<Simulation> make_circle(int n, double duration) {
-  SimulationOptions options;
-  options.dt = 0.25;
-  options.duration = duration;
-  auto sim = std::make_unique<Simulation>(World{}, options);
-  const double r = 5.0 * n / (2 * std::numbers::pi);
-  auto model = std::make_shared<Unicycle>(2.0, 2.0);
-  for (int i = 0; i < n; ++i) {
-    const double a = 2 * std::numbers::pi * i / n;
-    const Vector2 x(r * std::cos(a), r * std::sin(a));
-    RobotSetup setup;
-    // Constructed, not assigned from "r" + …: GCC 12's -Wrestrict misfires
-    // on the inlined assignment (GCC bug 105329).
-    setup.name = std::string(1, 'r').append(std::to_string(i));
-    setup.model = model;
-    setup.start = StateVector(3);
-    setup.start << x.x(), x.y(), a + std::numbers::pi;
-    setup.behavior.name = "circle";
-    setup.behavior.profile = VelocityProfile::go_to(-x, 1.0, 1.0, 1.0);
-    setup.tasks.push_back(std::make_unique<AvoidRobotsTask>(1.5, 15.0));
-    sim->add_robot(std::move(setup));
-  }
-  return sim;
+  CircleFleet fleet;
+  fleet.robots = n;
+  fleet.duration = duration;
+  return std::make_unique<Simulation>(make_circle_fleet(fleet));
 }
 
 void BM_FleetCircle(benchmark::State& state) {

@@ -22,8 +22,9 @@ py::object json_to_python(const nlohmann::json& j) {
   return py::module_::import("json").attr("loads")(j.dump());
 }
 
-py::object optional_number(const std::optional<double>& v) { return v ? py::cast(*v) : py::none(); }
 
+// The run's counters: robots by name, each with the fields of its
+// summary.json entry (robot_stats_json), so that the two never drift apart.
 py::dict stats_dict(const RunStats& s) {
   py::dict d;
   d["completed"] = s.completed;
@@ -31,44 +32,10 @@ py::dict stats_dict(const RunStats& s) {
   d["steps"] = s.steps;
   d["min_robot_separation"] = s.min_robot_separation;
   py::dict robots;
-  for (const RobotStats& r : s.robots) {
-    py::dict jr;
-    jr["time_to_enter"] = optional_number(r.time_to_enter);
-    jr["entries"] = r.entries;
-    jr["exits"] = r.exits;
-    jr["viability_violations"] = r.viability_violations;
-    jr["max_viability_exit"] = r.max_viability_exit;
-    jr["hard_violations"] = r.hard_violations;
-    jr["max_hard_exit"] = r.max_hard_exit;
-    jr["input_violations"] = r.input_violations;
-    jr["stuck_events"] = r.stuck_events;
-    jr["remedies"] = r.remedies;
-    jr["samples"] = r.samples;
-    jr["samples_viable"] = r.samples_viable;
-    jr["min_robot_distance"] = r.min_robot_distance;
-    jr["path_length"] = r.path_length;
-    py::list clear;
-    for (const auto& c : r.clearances) {
-      py::dict jc;
-      jc["obstacle"] = c.obstacle;
-      jc["min_clearance"] = c.min_clearance;
-      jc["min_distance"] = c.min_distance;
-      clear.append(jc);
-    }
-    jr["obstacle_clearances"] = clear;
-    robots[py::str(r.name)] = jr;
-  }
+  for (const RobotStats& r : s.robots) robots[py::str(r.name)] = json_to_python(robot_stats_json(r));
   d["robots"] = robots;
   py::list intruders;
-  for (const IntruderStats& i : s.intruders) {
-    py::dict ji;
-    ji["name"] = i.name;
-    ji["interceptors"] = i.interceptors;
-    ji["time_reached"] = optional_number(i.time_reached);
-    ji["time_surrounded"] = i.time_surrounded;
-    ji["fraction_surrounded_after_reached"] = i.fraction_surrounded_after_reached;
-    intruders.append(ji);
-  }
+  for (const IntruderStats& i : s.intruders) intruders.append(json_to_python(intruder_stats_json(i)));
   d["intruders"] = intruders;
   return d;
 }

@@ -76,8 +76,11 @@ class RunResult:
              columns (t a numpy array).
     sets     [{"t", "robot", "behavior", "role", "set"}]: every set each robot
              used ("soft" or "hard"), as a Polytope, with the time it was set.
-    stats    the run's counters (RunStats): completed, steps, and per robot
-             viability and hard-set violations, entries, time_to_enter, ...
+    stats    the run's counters (RunStats): completed, steps,
+             min_robot_separation, intruders, and robots {name: entry}, each
+             entry with the fields of that robot's entry in summary.json
+             (viability and hard-set violations, entries, time_to_enter,
+             fraction_viable, ...; None for a distance never measured).
     summary  for scenario runs, the content of summary.json; else None.
     warnings the scenario's warnings.
     folder   the output folder, for runs written to one; else None.

@@ -83,6 +83,45 @@ nlohmann::json finite_or_null(double v) { return std::isfinite(v) ? nlohmann::js
 
 }  // namespace
 
+nlohmann::json robot_stats_json(const RobotStats& r) {
+  nlohmann::json jr;
+  jr["name"] = r.name;
+  jr["time_to_enter"] = optional_number(r.time_to_enter);
+  jr["entries"] = r.entries;
+  jr["exits"] = r.exits;
+  jr["viability_violations"] = r.viability_violations;
+  jr["max_viability_exit"] = r.max_viability_exit;
+  jr["hard_violations"] = r.hard_violations;
+  jr["max_hard_exit"] = r.max_hard_exit;
+  jr["input_violations"] = r.input_violations;
+  jr["stuck_events"] = r.stuck_events;
+  jr["remedies"] = r.remedies;
+  jr["samples"] = r.samples;
+  jr["fraction_viable"] = r.samples > 0 ? static_cast<double>(r.samples_viable) / static_cast<double>(r.samples) : 0.0;
+  jr["path_length"] = r.path_length;
+  jr["min_robot_distance"] = finite_or_null(r.min_robot_distance);
+  if (r.has_goal) {
+    jr["time_to_goal"] = optional_number(r.time_to_goal);
+    jr["deadlock_events"] = r.deadlock_events;
+  }
+  nlohmann::json clear = nlohmann::json::array();
+  for (const auto& c : r.clearances) {
+    clear.push_back({{"obstacle", c.obstacle},
+                     {"min_clearance", finite_or_null(c.min_clearance)},
+                     {"min_distance", finite_or_null(c.min_distance)}});
+  }
+  jr["obstacle_clearances"] = std::move(clear);
+  return jr;
+}
+
+nlohmann::json intruder_stats_json(const IntruderStats& i) {
+  return {{"name", i.name},
+          {"interceptors", i.interceptors},
+          {"time_reached", optional_number(i.time_reached)},
+          {"time_surrounded", i.time_surrounded},
+          {"fraction_surrounded_after_reached", i.fraction_surrounded_after_reached}};
+}
+
 nlohmann::json summary_json(const io::ScenarioSpec& spec, const Simulation& sim, const RunStats& stats) {
   nlohmann::json j;
   j["scenario"] = spec.file;
@@ -100,50 +139,17 @@ nlohmann::json summary_json(const io::ScenarioSpec& spec, const Simulation& sim,
   std::int64_t violations = 0, hard = 0, inputs = 0;
   nlohmann::json robots = nlohmann::json::array();
   for (const auto& r : stats.robots) {
-    nlohmann::json jr;
-    jr["name"] = r.name;
-    jr["time_to_enter"] = optional_number(r.time_to_enter);
-    jr["entries"] = r.entries;
-    jr["exits"] = r.exits;
-    jr["viability_violations"] = r.viability_violations;
-    jr["max_viability_exit"] = r.max_viability_exit;
-    jr["hard_violations"] = r.hard_violations;
-    jr["max_hard_exit"] = r.max_hard_exit;
-    jr["input_violations"] = r.input_violations;
-    jr["stuck_events"] = r.stuck_events;
-    jr["remedies"] = r.remedies;
-    jr["samples"] = r.samples;
-    jr["fraction_viable"] = r.samples > 0 ? static_cast<double>(r.samples_viable) / static_cast<double>(r.samples) : 0.0;
-    jr["path_length"] = r.path_length;
-    jr["min_robot_distance"] = finite_or_null(r.min_robot_distance);
-    if (r.has_goal) {
-      jr["time_to_goal"] = optional_number(r.time_to_goal);
-      jr["deadlock_events"] = r.deadlock_events;
-    }
-    nlohmann::json clear = nlohmann::json::array();
-    for (const auto& c : r.clearances) {
-      clear.push_back({{"obstacle", c.obstacle},
-                       {"min_clearance", finite_or_null(c.min_clearance)},
-                       {"min_distance", finite_or_null(c.min_distance)}});
-    }
-    jr["obstacle_clearances"] = clear;
     violations += r.viability_violations;
     hard += r.hard_violations;
     inputs += r.input_violations;
-    robots.push_back(std::move(jr));
+    robots.push_back(robot_stats_json(r));
   }
   j["robots"] = std::move(robots);
   j["viability_violations"] = violations;
   j["hard_violations"] = hard;
   j["input_violations"] = inputs;
   nlohmann::json intruders = nlohmann::json::array();
-  for (const auto& i : stats.intruders) {
-    intruders.push_back({{"name", i.name},
-                         {"interceptors", i.interceptors},
-                         {"time_reached", optional_number(i.time_reached)},
-                         {"time_surrounded", i.time_surrounded},
-                         {"fraction_surrounded_after_reached", i.fraction_surrounded_after_reached}});
-  }
+  for (const auto& i : stats.intruders) intruders.push_back(intruder_stats_json(i));
   j["intruders"] = std::move(intruders);
   return j;
 }

@@ -7,6 +7,7 @@ viabot_add_layer(sim
     patrol_task.cpp
     intercept_task.cpp
     avoid_robots_task.cpp
+    circle_fleet.cpp
     neighbor_grid.cpp
     simulation.cpp
   DEPENDS geometry models behavior)

@@ -29,6 +29,8 @@ def test_fig4_in_memory(fig4_path):
     assert result.summary["robots"][0]["name"] == "robot"
     assert result.summary["viability_violations"] == 0
     assert stats["time_to_enter"] == result.summary["robots"][0]["time_to_enter"]
+    # One shape for a robot's counters, in Python and in summary.json.
+    assert stats == result.summary["robots"][0]
     assert "enter" in result.events["kind"]
     assert result.sets and result.sets[0]["role"] == "soft" and isinstance(result.sets[0]["set"], Polytope)
     # Once inside, the robot stays in the arena at every sample.

@@ -13,35 +13,22 @@
 #include "viabot/core/error.hpp"
 #include "viabot/models/unicycle.hpp"
 #include "viabot/sim/avoid_robots_task.hpp"
+#include "viabot/sim/circle_fleet.hpp"
 
 namespace viabot {
 namespace {
 
 constexpr double kRadius = 1.5;
 
-// RVO2's Circle: n robots spaced 5 m apart on a circle, each heading for its
-// antipode at the preferred speed 1 m/s, v_max 2 m/s, range 15 m, dt 0.25 s.
+// RVO2's Circle (circle_fleet.hpp): n robots 5 m apart, preferred speed
+// 1 m/s, v_max 2 m/s, range 15 m, dt 0.25 s.
 Simulation make_circle(int n, double duration, double pass_gain = AvoidRobotsTask::kDefaultPassGain) {
-  SimulationOptions options;
-  options.dt = 0.25;
-  options.duration = duration;
-  Simulation sim(World{}, options);
-  const double r = 5.0 * n / (2 * std::numbers::pi);
-  auto model = std::make_shared<Unicycle>(2.0, 2.0);
-  for (int i = 0; i < n; ++i) {
-    const double a = 2 * std::numbers::pi * i / n;
-    const Vector2 x(r * std::cos(a), r * std::sin(a));
-    RobotSetup setup;
-    setup.name = "r" + std::to_string(i);
-    setup.model = model;
-    setup.start = StateVector(3);
-    setup.start << x.x(), x.y(), a + std::numbers::pi;
-    setup.behavior.name = "circle";
-    setup.behavior.profile = VelocityProfile::go_to(-x, 1.0, 1.0, 1.0);
-    setup.tasks.push_back(std::make_unique<AvoidRobotsTask>(kRadius, 15.0, pass_gain));
-    sim.add_robot(std::move(setup));
-  }
-  return sim;
+  CircleFleet fleet;
+  fleet.robots = n;
+  fleet.safety_radius = kRadius;
+  fleet.duration = duration;
+  fleet.pass_gain = pass_gain;
+  return make_circle_fleet(fleet);
 }
 
 // Writes every call, numbers at full precision, so that two runs can be
@@ -106,6 +93,23 @@ TEST(SimulationFleet, Circle100KeepsSeparationAndNamesDeadlocks) {
     if (!r.time_to_goal) {
       EXPECT_GE(r.deadlock_events, 1) << r.name << " missed its goal without a deadlock event";
     }
+  }
+}
+
+TEST(SimulationFleet, CircleFleetBuilder) {
+  CircleFleet fleet;
+  fleet.robots = 4;
+  Simulation sim = make_circle_fleet(fleet);
+  ASSERT_EQ(sim.robot_count(), 4);
+  // Three times the straight-line time 2R / 1 m/s, R = 4·5 m / 2π (19.1 s),
+  // rounded up to whole samples of 0.25 s.
+  EXPECT_EQ(sim.options().duration, 19.25);
+  fleet.robots = 0;
+  try {
+    make_circle_fleet(fleet);
+    ADD_FAILURE() << "no throw";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("robots must be at least 1 (got 0)"), std::string::npos) << e.what();
   }
 }
 

@@ -47,4 +47,12 @@ RunResult run_scenario(const io::ScenarioSpec& spec, const RunRequest& request);
 /// size, and every counter of RunStats per robot and per intruder.
 nlohmann::json summary_json(const io::ScenarioSpec& spec, const Simulation& sim, const RunStats& stats);
 
+/// One robot's entry of summary.json's "robots" (and of the Python
+/// RunResult.stats): its counters, with distances never measured as null
+/// (JSON has no infinity) and time_to_goal / deadlock_events only for a
+/// robot with a goal.
+nlohmann::json robot_stats_json(const RobotStats& r);
+/// One intruder's entry of summary.json's "intruders".
+nlohmann::json intruder_stats_json(const IntruderStats& i);
+
 }  // namespace viabot
