@@ -32,8 +32,12 @@ struct DualState {
 // Solves min ½‖x − y‖² s.t. A x ≤ b. On return (true) the state satisfies, to
 // rounding: x − y + Σ u_c a_{active[c]} = 0, u ≥ 0, a_{active}·x = b_active,
 // max_i (aᵢ·x − bᵢ) ≤ accept = scaled_tolerance(max(scale, ‖x‖∞)). Returns
-// false iff the constraints are inconsistent by more than `accept` (the set
-// is empty).
+// false when the constraints are inconsistent by more than `accept` (the set
+// is empty), and when the method has not finished after max_steps rounds:
+// with almost opposite active facets (multipliers ~1e6) it can trade two
+// rows in and out while the dual objective creeps up by rounding-level
+// amounts (found by fuzz_polytope). The caller tells the two apart with the
+// emptiness LP (solve_or_fall_back).
 //
 // A row is added only if violated by more than tau = accept/4, so that
 // rounding-level violations at a degenerate vertex cannot make it cycle.
@@ -94,7 +98,7 @@ bool solve_projection(const Polytope::Matrix& A, const Vector& b, const double* 
 
     double u_p = 0.0;  // multiplier of p while it is being added
     for (;;) {
-      VIABOT_ASSERT(++steps < max_steps, "projection active-set method did not terminate");
+      if (++steps >= max_steps) return false;
       // z: the primal step direction (n_p projected off the active normals);
       // r: how the active multipliers must change as u_p grows.
       basis.decompose(row(p), w, z);
@@ -210,8 +214,8 @@ void check_point(const Polytope& P, Eigen::Index size, const char* who) {
 // method and the emptiness LP disagree. Facets within ~1e-13 rad of parallel
 // (a sliver, or a zero-width strip bounded by almost opposite facets) make
 // its dependence and sign tests meet rounding, and it can stop on a
-// "contradiction" that the LP (is_empty()) does not see: found by
-// fuzz_automaton_step. Then the rows are relaxed by the LP's own emptiness
+// "contradiction" that the LP (is_empty()) does not see, found by
+// fuzz_automaton_step, or run out of rounds. Then the rows are relaxed by the LP's own emptiness
 // tolerance (1×, then 4×), which gives the sliver a width the method
 // resolves; the result violates P by at most that much more. The last
 // resort is the LP's Chebyshev center: a point of P within its tolerance,

@@ -339,6 +339,23 @@ TEST(Projection, FarPointOntoThreeDimensionalSliver) {
   }
 }
 
+// Two almost opposite facets (1.2e-6 rad) active together, with multipliers
+// ~1e6, and two more rows the method traded in and out without end: found
+// by fuzz_polytope (it aborted on its step limit). The relaxed rerun answers.
+TEST(Projection, CyclingOnAlmostOppositeFacetsEnds) {
+  Polytope::Matrix A(8, 3);
+  Vector b(8);
+  A << -1, -3.0706791491381824e-238, 6.6017478996615771e-15, -0.57723585441741421, -0.57740746807388899,
+      -0.57740746807388899, -1, 0, 0, 0, -0.70710637071329063, -0.70710719165956626, -0.99999999989237554,
+      -1.4671380967482367e-05, 0, 4.2386775956838542e-157, 0.70710678112184588, 0.70710678125124915,
+      -0.70710668101417651, -0.70710688135890443, 3.3640378754667297e-169, 1, 0, 0;
+  b << 0, -0.57740746807388899, 0, -0.70710719165956626, 0, 0.70710678125124915, 3.1085977940278667e-153, 0;
+  const Polytope S = Polytope::from_halfspaces(A, b);
+  ASSERT_FALSE(S.is_empty());
+  const Vector x = S.project(Vector::Zero(3));
+  EXPECT_LE(S.max_violation(x), 4.0 * scaled_tolerance(S.scale()) + tol_of(S, x)) << x.transpose();
+}
+
 TEST(Projection, EmptySetThrows) {
   const Polytope E = Polytope::from_halfplanes(
       std::vector<Eigen::Vector3d>{{1, 0, 0}, {-1, 0, -1}, {0, 1, 1}});
