@@ -103,6 +103,15 @@ class Polytope {
   /// (aᵢ·x carries rounding ε‖x‖ even when the bᵢ are small: an unbounded
   /// set far from the origin). Inside P (max_violation(y) ≤ 0) it returns y.
   ///
+  /// Conditioning: the bound above is what the method delivers when the
+  /// facets active at π(y) are well separated. At a vertex whose active
+  /// normals lie within ~1e-13 of a lower-dimensional span (three normals of
+  /// a 3-D set almost coplanar), the vertex itself is fixed by the rows only
+  /// to ~ε‖x‖/σ_min of those normals, and the result can be that much
+  /// outside: fuzz_polytope has seen 6.4e-13 (20× the bound) at such a
+  /// vertex, projected from 2e6 m away (every such finding so far was 3-D;
+  /// the automaton projects onto planar sets).
+  ///
   /// Slivers: facets within ~1e-13 rad of parallel put the method's sign and
   /// dependence tests at rounding level, and it may stop on a contradiction
   /// that is_empty() does not see. Then the facets are relaxed by
