@@ -11,14 +11,14 @@
 #   VIABOT_FUZZ_BUILD_DIR  build directory (default: build-fuzz/ in the source tree)
 #   VIABOT_FUZZ_CORPUS     where the growing corpora live (default: BUILD/corpus/TARGET)
 #   VIABOT_FUZZ_RUNS       stop each target after this many executions, or
-#                          at SECONDS_PER_TARGET, whichever comes first. With
-#                          a fixed seed and a fresh corpus a run count fixes
-#                          the sequence of inputs: a run that passes here
-#                          passes on any machine (a slower one runs a prefix)
-#   VIABOT_FUZZ_SEED       libFuzzer's -seed (default 1: a given binary and
-#                          corpus explore the same inputs on every run, so the
-#                          CI stage does not turn red at random; 0 = random,
-#                          for long runs that should explore anew)
+#                          at SECONDS_PER_TARGET, whichever comes first: the
+#                          same amount of exploration on a fast machine as on
+#                          a slow one
+#   VIABOT_FUZZ_SEED       libFuzzer's -seed (default 1: runs from a fresh
+#                          corpus start with the same inputs, though they
+#                          drift apart after some hundreds, as libFuzzer is
+#                          not exactly reproducible; 0 = random, for long runs
+#                          that should explore anew)
 #   VIABOT_JOBS            parallel build jobs (default: nproc)
 # Output: per target one line "fuzz: TARGET: N executions in S s, corpus C, no finding"
 # (the executions are libFuzzer's own count). A finding prints libFuzzer's

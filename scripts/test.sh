@@ -103,11 +103,13 @@ sanitizer_tests() {
 # Stage: each fuzz target (fuzz/) from its seed corpus, by scripts/fuzz.sh,
 # built in the sanitizer stage's tree (clang, ASan + UBSan + libFuzzer).
 # Each runs a fixed number of executions (VIABOT_FUZZ_RUNS, default 150000:
-# about a minute here) with libFuzzer's fixed seed, so the stage explores
-# the same inputs on every machine and cannot turn red at random; a time cap
-# (VIABOT_FUZZ_SECONDS, default 150 s) bounds a slow machine, which then runs
-# a prefix of the same sequence. Longer, fresh exploration is scripts/fuzz.sh's
-# job (docs/reliability.md).
+# about a minute here) with libFuzzer's seed fixed, so that a faster machine
+# does not explore further than the one the stage was checked on (a 60 s
+# limit let CI's machine go past inputs this one had not reached). libFuzzer
+# is not exactly reproducible even so: two runs agree for some hundreds of
+# inputs, then drift apart. A time cap (VIABOT_FUZZ_SECONDS, default 150 s)
+# bounds a slow machine. Longer, fresh exploration is scripts/fuzz.sh's job
+# (docs/reliability.md).
 # Switch: VIABOT_FUZZ_STAGE=0 skips it.
 fuzz_runs() {
   if [[ "${VIABOT_FUZZ_STAGE:-1}" == 0 || "${VIABOT_SANITIZE_STAGE:-1}" == 0 ]]; then
