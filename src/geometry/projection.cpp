@@ -214,12 +214,13 @@ void check_point(const Polytope& P, Eigen::Index size, const char* who) {
 // method and the emptiness LP disagree. Facets within ~1e-13 rad of parallel
 // (a sliver, or a zero-width strip bounded by almost opposite facets) make
 // its dependence and sign tests meet rounding, and it can stop on a
-// "contradiction" that the LP (is_empty()) does not see, found by
-// fuzz_automaton_step, or run out of rounds. Then the rows are relaxed by the LP's own emptiness
-// tolerance (1×, then 4×), which gives the sliver a width the method
-// resolves; the result violates P by at most that much more. The last
-// resort is the LP's Chebyshev center: a point of P within its tolerance,
-// not the nearest one. Throws only when the LP finds P empty too.
+// "contradiction" that the LP (is_empty()) does not see (found by
+// fuzz_automaton_step) or run out of rounds. Then the rows are relaxed by
+// the LP's own emptiness tolerance (1×, then 4×), which gives the sliver a
+// width the method resolves; the result violates P by at most that much
+// more. The last resort is the LP's Chebyshev center: a point of P within
+// its tolerance, not the nearest one. Throws only when the LP finds P empty
+// too. Only this fallback allocates.
 template <int N>
 void solve_or_fall_back(const Polytope& P, const double* y, DualState<N>& s) {
   if (solve_projection<N>(P.A(), P.b(), y, P.scale(), s)) return;

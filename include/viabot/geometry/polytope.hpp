@@ -127,7 +127,8 @@ class Polytope {
   /// The allocation-free path of project() for dim() == 2 (the per-step
   /// path): returns y itself when y ∈ P (max_violation(y) ≤ 0), otherwise the
   /// dual active-set solution with at most two active facets. Same result as
-  /// project(). Throws GeometryError only if P is empty.
+  /// project(). Throws GeometryError only if P is empty. The sliver fallback
+  /// (project(), "Slivers") allocates; the ordinary path does not.
   Vector2 project_2d(const Vector2& y) const;
 
   /// The projection together with its KKT certificate:
