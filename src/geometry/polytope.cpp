@@ -74,13 +74,21 @@ Polytope Polytope::from_halfspaces(const Matrix& A, const Vector& b) {
     // (norm = ∞ would turn the row into 0) and underflows below 1e-154;
     // there, the scaled norm.
     if (!std::isfinite(norm) || norm < 1e-150) norm = A.row(i).stableNorm();
-    const double biggest = std::max(A.row(i).cwiseAbs().maxCoeff(), std::abs(b[i]));
+    // Entries near the largest double can make the norm itself exceed it
+    // (found by fuzz_automaton_step: (2.7e306, 1.8e308) became the row 0).
+    // The row is then scaled by 2⁻⁸ first, which is exact at that magnitude.
+    double row_scale = 1.0;
+    if (!std::isfinite(norm)) {
+      row_scale = 0x1p-8;
+      norm = (A.row(i) * row_scale).stableNorm();
+    }
+    const double biggest = std::max(A.row(i).cwiseAbs().maxCoeff(), std::abs(b[i])) * row_scale;
     if (norm == 0.0 || norm < kZeroNormalRatio * biggest)
       throw GeometryError("Polytope: row " + std::to_string(i) + " has a zero normal (" +
                           row_text(A, b, i) + "); a half-space needs a nonzero normal a");
     // +0.0 turns -0.0 into +0.0, so equal rows are bit-identical.
-    for (int k = 0; k < A.cols(); ++k) An(i, k) = A(i, k) / norm + 0.0;
-    bn[i] = b[i] / norm + 0.0;
+    for (int k = 0; k < A.cols(); ++k) An(i, k) = A(i, k) * row_scale / norm + 0.0;
+    bn[i] = b[i] * row_scale / norm + 0.0;
     if (std::abs(bn[i]) > kMaxCoordinate)
       throw GeometryError("Polytope: row " + std::to_string(i) + " (" + row_text(A, b, i) +
                           ") lies at distance " + detail::fmt(std::abs(bn[i])) +

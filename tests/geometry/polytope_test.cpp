@@ -94,6 +94,17 @@ TEST(Polytope, RowsOfExtremeMagnitudeNormalizeWithoutOverflow) {
   EXPECT_NEAR(tiny.A()(0, 0), 0.6, 1e-15);
   EXPECT_NEAR(tiny.A()(0, 1), -0.8, 1e-15);
   EXPECT_NEAR(tiny.b()[0], 1.0, 1e-15);
+  // Found by fuzz_automaton_step: entries near the largest double, whose
+  // norm itself (even the scaled one) exceeds it, became the row 0.
+  const Polytope huge = Polytope::from_halfspaces(rows({{2.72077465536737e306, 1.7976931348614982e308},
+                                                        {-1.7976931348614982e308, -1.7976931348614982e308}}),
+                                                  vec({1.3665903566668509e306, 1.7976931348614982e308}));
+  EXPECT_NEAR(huge.A().row(0).norm(), 1.0, 1e-15);
+  EXPECT_NEAR(huge.A()(0, 0), 2.72077465536737e306 / std::hypot(2.72077465536737e306 / 4, 1.7976931348614982e308 / 4) / 4,
+              1e-15);
+  EXPECT_NEAR(huge.A()(1, 0), -std::sqrt(0.5), 1e-15);
+  EXPECT_NEAR(huge.b()[1], std::sqrt(0.5), 1e-15);
+  EXPECT_FALSE(huge.is_bounded());
 }
 
 TEST(Polytope, VerticesOfANeedleStayInTheSet) {
