@@ -29,6 +29,12 @@ LpSolution chebyshev_lp(const Polytope::Matrix& A, const Vector& b, double cap) 
   return maximize_linear(M, rhs, c, x0);
 }
 
+// Emptiness from a Chebyshev ball of P: its radius below minus the
+// rounding-level tolerance at the size of P's numbers and of the center.
+bool ball_says_empty(const Polytope::Ball& ball, double scale) {
+  return ball.radius < -scaled_tolerance(std::max(scale, ball.center.cwiseAbs().maxCoeff()));
+}
+
 }  // namespace
 
 Polytope::Ball Polytope::chebyshev_ball() const {
@@ -53,13 +59,18 @@ Polytope::Ball Polytope::chebyshev_ball() const {
     return ball;
   }
   ball.center = sol.x.head(n);
-  ball.radius = sol.x[n];
+  // The radius the center really has: its least slack (rows are unit), when
+  // that is below the LP's own value. With almost parallel rows the LP can
+  // end on a point whose slacks disagree with its r by far more than
+  // rounding (found by fuzz_polytope: r = −1e-14 claimed, the center 2e-12
+  // outside two rows), and emptiness is decided from this radius.
+  ball.radius = std::min(sol.x[n], (b_ - A_ * ball.center).minCoeff());
   return ball;
 }
 
 bool Polytope::is_empty() const {
   if (is_whole_space()) return false;
-  return chebyshev_ball().radius < -scaled_tolerance(scale_);
+  return ball_says_empty(chebyshev_ball(), scale_);
 }
 
 bool Polytope::contains(const Polytope& other, double tol) const {
@@ -68,7 +79,7 @@ bool Polytope::contains(const Polytope& other, double tol) const {
                         std::to_string(other.dim()) + "); both sets must have the same");
   if (is_whole_space()) return true;
   const Ball ball = other.chebyshev_ball();
-  if (ball.radius < -scaled_tolerance(other.scale_)) return true;  // other is empty
+  if (ball_says_empty(ball, other.scale_)) return true;  // other is empty
   if (other.is_whole_space()) return false;
   for (int i = 0; i < num_facets(); ++i) {
     const Vector c = A_.row(i).transpose();
@@ -82,7 +93,7 @@ Polytope Polytope::without_redundant() const {
   if (num_facets() == 0) return *this;
   const Ball ball = chebyshev_ball();
   // An empty set keeps its rows: there is no set for them to be redundant to.
-  if (ball.radius < -scaled_tolerance(scale_)) return *this;
+  if (ball_says_empty(ball, scale_)) return *this;
   const double tol = scaled_tolerance(scale_);
   const int m = num_facets();
   std::vector<char> enabled(m, 1);

@@ -3,9 +3,11 @@
 // independent brute-force active-set enumeration, and degenerate cases.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "random_sets.hpp"
 #include "viabot/core/error.hpp"
@@ -314,6 +316,44 @@ TEST(Projection, AlmostOppositeFacetsStripIsNotEmpty) {
   EXPECT_GE(x[1], -1e-12);
   EXPECT_EQ(Vector(S.project_2d(y)), x);
   EXPECT_LE(S.max_violation(S.project_with_multipliers(y).point), 4.0 * scaled_tolerance(S.scale()) + tol_of(S, x));
+}
+
+// A 3-D set inconsistent by ~2e-12 at 4.6 m from the origin: the plane
+// x + y + z = 1, bounded from both sides, cut by rows 4e-13 rad apart (found
+// by fuzz_polytope, with these raw rows, subnormals and all). The Chebyshev
+// LP claimed a radius of −1e-14 at a center 2e-12 outside two rows, so the
+// set looked non-empty and its projection fell back to that center, 30× the
+// tolerance outside. The radius is the center's least slack at most.
+TEST(Projection, LpRadiusIsCheckedAgainstTheCenter) {
+  const std::vector<std::array<double, 4>> rows{
+      {5.7082516048366007e-312, 5.4109224957350947e-312, 1.3567714576727055e-312, 3.9525251667299724e-323},
+      {-2.6403823994768443e-40, -2.7226523566839745e-40, -2.7226523566839745e-40, -2.7226523566839745e-40},
+      {-2.7226523566839745e-40, -2.7226523566839745e-40, 2.9043552100789517e-144, 2.9043552100789517e-144},
+      {2.9043552100789517e-144, 2.9043552100789517e-144, 2.9043552100789517e-144, 2.9043552100789517e-144},
+      {2.9043552100789517e-144, 2.9043552100789517e-144, 2.9043552100789517e-144, 2.9043552100812824e-144},
+      {2.9043552100789517e-144, -2.7226523566839137e-40, -2.7226523566839745e-40, -2.7226523566839745e-40},
+      {-2.7226523566839745e-40, -2.7226523566839745e-40, -2.7226523579401739e-40, -2.7226523566839745e-40},
+      {-2.7226523566839745e-40, -2.722652356682304e-40, 1.4016007661378414e-309, 1.7765824089049297e-307},
+      {1.7731060596586025e-307, 0, 2.0722615146145237e-317, 8.1046528543798083e-320},
+      {-2.7226523566848395e-40, -2.7226523566839745e-40, -2.7226523566839745e-40, -2.7226523566839745e-40},
+      {-2.7226523566839745e-40, -2.7226523566839745e-40, -2.7226523566839745e-40, -2.7226523566839745e-40}};
+  Polytope::Matrix A(static_cast<Eigen::Index>(rows.size()), 3);
+  Vector b(A.rows());
+  for (Eigen::Index i = 0; i < A.rows(); ++i) {
+    const auto& r = rows[static_cast<std::size_t>(i)];
+    A.row(i) << r[0], r[1], r[2];
+    b[i] = r[3];
+  }
+  const Polytope S = Polytope::from_halfspaces(A, b);
+  const Polytope::Ball ball = S.chebyshev_ball();
+  EXPECT_LE(ball.radius, (S.b() - S.A() * ball.center).minCoeff());
+  EXPECT_LT(ball.radius, -1e-13);
+  EXPECT_TRUE(S.is_empty());
+  EXPECT_THROW((void)S.project(Vector(Eigen::Vector3d(0.0, 3.0522925012251905e-05, 0.0))), GeometryError);
+  // The radius of an ordinary set is the LP's, to rounding.
+  const Polytope box = Polytope::box(Vector(Eigen::Vector3d(-1, -2, -3)), Vector(Eigen::Vector3d(1, 2, 3)));
+  EXPECT_NEAR(box.chebyshev_ball().radius, 1.0, 1e-15);
+  EXPECT_FALSE(box.is_empty());
 }
 
 // A 3-D sliver (two facets 1e-11 rad apart among eight) projected from

@@ -154,13 +154,15 @@ class Polytope {
   Polytope intersect(const Polytope& other) const;
 
   /// Exact emptiness test: true iff no x satisfies A x ≤ b + tol, with tol a
-  /// rounding-level tolerance (scaled_tolerance(scale())). A set of zero
-  /// width (a segment, a point) is not empty. Decided by the Chebyshev LP:
-  /// empty iff chebyshev_ball().radius < −tol.
+  /// rounding-level tolerance (scaled_tolerance(max(scale(), ‖c‖∞)), c the
+  /// Chebyshev center). A set of zero width (a segment, a point) is not
+  /// empty. Decided by the Chebyshev LP: empty iff chebyshev_ball().radius
+  /// < −tol, where the radius is checked against the center's own slacks.
   bool is_empty() const;
 
   /// The largest ball { x : ‖x − c‖ ≤ r } ⊂ P (Chebyshev center), found by a
-  /// linear program. radius < 0 when P is empty (−radius is then the least
+  /// linear program; the radius is never more than the least slack of the
+  /// returned center, computed from the rows. radius < 0 when P is empty (−radius is then the least
   /// amount by which all b must grow to make P non-empty), 0 for sets with
   /// empty interior, +∞ if P contains arbitrarily large balls (a half-plane,
   /// the whole space); center is then a point of P at distance ≥ 1 m from
