@@ -99,7 +99,7 @@ void BehaviorAutomaton::update_profile(VelocityProfile profile) { behavior_.prof
 void BehaviorAutomaton::update_window(TimeWindow window) { behavior_.window = window; }
 
 double BehaviorAutomaton::tolerance_at(const Vector2& x) const {
-  return scaled_tolerance(std::max({set_scale_, std::abs(x.x()), std::abs(x.y())}));
+  return scaled_tolerance(std::max(set_scale_, std::max(std::abs(x.x()), std::abs(x.y()))));
 }
 
 Mode BehaviorAutomaton::guard(const PlanarRows& rows, const Vector2& x, Mode from) const {
@@ -169,6 +169,7 @@ double BehaviorAutomaton::scan_rows(const PlanarRows& rows, const Vector2& x, do
   // guards); only when some facet is within reach in one period, the only
   // ones the held motion can touch, a second pass gathers them for the
   // command. Most steps have none.
+  if (rows.size() == 0) return -std::numeric_limits<double>::infinity();  // the whole plane
   const double least = rows.least_slack(x);
   if (least <= reach) {
     for (int i = 0; i < rows.size(); ++i) {
@@ -236,9 +237,12 @@ StepResult BehaviorAutomaton::step(double t, const StateVector& q) {
     }
   } else if (mode_ == Mode::kViable) {
     const StateVector p = behavior_.profile.evaluate(t, q);
-    out.u = model_->nearest_admissible_input(q, p, dt_, all_constraints).u;
+    // No facet within reach (most steps): the projection itself, which
+    // nearest_admissible_input() would return too, without its set-up.
+    out.u = all_constraints.empty() ? model_->project_velocity(q, p)
+                                    : model_->nearest_admissible_input(q, p, dt_, all_constraints).u;
     // DESIGN point 5: at rest in z0 while the profile asks for motion.
-    if (p.norm() > options_.rest_speed && model_->velocity(q, out.u).norm() <= options_.rest_speed) {
+    if (p.norm() > options_.rest_speed && model_->speed(q, out.u) <= options_.rest_speed) {
       rest_time_ += dt_;
       if (rest_time_ >= options_.stuck_time * (1.0 - 1e-12) && !stuck_reported_) {
         stuck_reported_ = true;

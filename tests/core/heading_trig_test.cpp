@@ -1,4 +1,6 @@
-// heading_sincos (core/heading_trig.hpp): exactly libm's values, per thread.
+// heading_sincos (core/heading_trig.hpp): reduced_sincos within 0.8 ulp of
+// the exact values, odd and even to the bit, libm beyond its range; the
+// memo returns the same bits, per thread.
 #include "viabot/core/heading_trig.hpp"
 
 #include <gtest/gtest.h>
@@ -7,6 +9,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <numbers>
 #include <random>
 #include <thread>
 #include <vector>
@@ -16,15 +19,80 @@ namespace {
 
 std::uint64_t bits(double x) { return std::bit_cast<std::uint64_t>(x); }
 
-TEST(HeadingSincos, BitIdenticalToLibm) {
+// |v − exact| in units of the last place of exact (rounded to double).
+double ulps(double v, long double exact) {
+  const double e = static_cast<double>(exact);
+  const double ulp = std::nextafter(std::abs(e), std::numeric_limits<double>::infinity()) - std::abs(e);
+  return static_cast<double>(std::abs(static_cast<long double>(v) - exact) / ulp);
+}
+
+double uniform(std::mt19937_64& engine, double lo, double hi) {
+  return lo + (hi - lo) * (static_cast<double>(engine() >> 11) * 0x1.0p-53);
+}
+
+TEST(HeadingSincos, WithinEightTenthsOfAnUlp) {
+  if (std::numeric_limits<long double>::digits < 64) GTEST_SKIP() << "needs an extended long double reference";
   std::mt19937_64 engine(31);
+  double worst_sin = 0.0, worst_cos = 0.0;
+  auto check = [&](double theta) {
+    const SinCos h = reduced_sincos(theta);
+    const long double t = theta;
+    worst_sin = std::max(worst_sin, ulps(h.sin, std::sin(t)));
+    worst_cos = std::max(worst_cos, ulps(h.cos, std::cos(t)));
+  };
+  for (int i = 0; i < 1000000; ++i) check(uniform(engine, -kReducedRange, kReducedRange));
+  // Around every multiple of π/4 (the reduction's and the quadrants' edges)
+  // and near 0.
+  for (int j = -5; j <= 5; ++j) {
+    const double edge = j * (std::numbers::pi / 4.0);
+    double x = edge;
+    for (int k = 0; k < 64; ++k) {
+      check(x);
+      check(-x);
+      x = std::nextafter(x, 10.0);
+    }
+  }
+  for (int e = -1074; e < 0; e += 7) check(std::ldexp(1.0, e));
+  // Measured 0.78 and 0.79 ulp over 2·10⁷ angles; long double adds ~0.015.
+  EXPECT_LE(worst_sin, 0.81);
+  EXPECT_LE(worst_cos, 0.81);
+  RecordProperty("worst_sin_ulp", std::to_string(worst_sin));
+  RecordProperty("worst_cos_ulp", std::to_string(worst_cos));
+}
+
+TEST(HeadingSincos, OddEvenAndExactAtZero) {
+  std::mt19937_64 engine(32);
   for (int i = 0; i < 100000; ++i) {
-    const double theta = (static_cast<double>(engine() >> 11) * 0x1.0p-53 - 0.5) * 8.0;
+    const double theta = uniform(engine, -kReducedRange, kReducedRange);
+    ASSERT_EQ(bits(reduced_sincos(-theta).sin), bits(-reduced_sincos(theta).sin)) << theta;
+    ASSERT_EQ(bits(reduced_sincos(-theta).cos), bits(reduced_sincos(theta).cos)) << theta;
+  }
+  EXPECT_EQ(reduced_sincos(0.0).cos, 1.0);
+  EXPECT_EQ(bits(reduced_sincos(0.0).sin), bits(0.0));
+  EXPECT_EQ(bits(reduced_sincos(-0.0).sin), bits(-0.0));
+  EXPECT_EQ(reduced_sincos(5e-324).sin, 5e-324);
+  EXPECT_EQ(reduced_sincos(1e-9).cos, 1.0);
+}
+
+TEST(HeadingSincos, LibmBeyondTheRange) {
+  for (double theta : {std::nextafter(kReducedRange, 5.0), -4.5, 7.0, 1e6, -1e300}) {
+    EXPECT_EQ(bits(reduced_sincos(theta).sin), bits(std::sin(theta))) << theta;
+    EXPECT_EQ(bits(reduced_sincos(theta).cos), bits(std::cos(theta))) << theta;
+  }
+  const double inf = std::numeric_limits<double>::infinity();
+  EXPECT_TRUE(std::isnan(reduced_sincos(inf).sin));
+  EXPECT_TRUE(std::isnan(reduced_sincos(-inf).cos));
+}
+
+TEST(HeadingSincos, MemoReturnsTheSameBits) {
+  std::mt19937_64 engine(33);
+  for (int i = 0; i < 100000; ++i) {
+    const double theta = uniform(engine, -8.0, 8.0);
     // Twice: the first call fills the memo, the second reads it.
     for (int k = 0; k < 2; ++k) {
       const SinCos h = heading_sincos(theta);
-      ASSERT_EQ(bits(h.sin), bits(std::sin(theta))) << "theta " << theta << " call " << k;
-      ASSERT_EQ(bits(h.cos), bits(std::cos(theta))) << "theta " << theta << " call " << k;
+      ASSERT_EQ(bits(h.sin), bits(reduced_sincos(theta).sin)) << "theta " << theta << " call " << k;
+      ASSERT_EQ(bits(h.cos), bits(reduced_sincos(theta).cos)) << "theta " << theta << " call " << k;
     }
   }
 }
@@ -34,7 +102,7 @@ TEST(HeadingSincos, SignedZerosAndNaNAreNotConfused) {
   EXPECT_EQ(bits(heading_sincos(-0.0).sin), bits(-0.0));
   EXPECT_EQ(bits(heading_sincos(0.0).sin), bits(0.0));
   EXPECT_TRUE(std::isnan(heading_sincos(std::numeric_limits<double>::quiet_NaN()).sin));
-  EXPECT_EQ(heading_sincos(1.0).cos, std::cos(1.0));  // after a NaN: recomputed
+  EXPECT_EQ(heading_sincos(1.0).cos, reduced_sincos(1.0).cos);  // after a NaN: recomputed
 }
 
 TEST(HeadingSincos, EachThreadHasItsOwnMemo) {
@@ -48,7 +116,7 @@ TEST(HeadingSincos, EachThreadHasItsOwnMemo) {
       const double mine = 0.1 + t;
       for (int i = 0; i < 20000; ++i) {
         const double theta = (i % 2 == 0) ? mine : -mine;
-        if (heading_sincos(theta).sin != std::sin(theta)) ++wrong[static_cast<std::size_t>(t)];
+        if (heading_sincos(theta).sin != reduced_sincos(theta).sin) ++wrong[static_cast<std::size_t>(t)];
       }
     });
   }

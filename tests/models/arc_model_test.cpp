@@ -103,6 +103,23 @@ TEST_P(ArcModelProperties, ProjectionIsNearestPointOfU) {
   }
 }
 
+// The automaton calls project_velocity() instead of nearest_admissible_input()
+// when no facet is within reach (robot_model.hpp): the two must agree to the
+// bit there, and so must speed() with the norm of velocity() to rounding.
+TEST_P(ArcModelProperties, WithoutConstraintsTheCommandIsTheProjection) {
+  Rng rng(GetParam() ? 23 : 24);
+  for (int i = 0; i < 20000; ++i) {
+    const auto m = random_model(rng, GetParam());
+    const Case c = random_case(rng, *m);
+    const AdmissibleInput a = m->nearest_admissible_input(c.q, c.p, c.dt, {});
+    const InputVector u = m->project_velocity(c.q, c.p);
+    ASSERT_EQ(a.u, u) << describe(c);
+    ASSERT_TRUE(a.is_projection) << describe(c);
+    const double norm = m->velocity(c.q, u).norm();
+    ASSERT_NEAR(m->speed(c.q, u), norm, 4.0 * kEps * norm) << describe(c);
+  }
+}
+
 TEST_P(ArcModelProperties, NearestAdmissibleInput) {
   // (a) admissible, analytically and on a sub-grid of advance() positions;
   // (b) the projection when that is admissible; (d) bit-identical on repeat;

@@ -27,7 +27,8 @@ TEST(ArcMotion, SincSeriesMatchesDefinition) {
 }
 
 TEST(ArcMotion, SmallAngleSincosWithinAnUlpOfLibm) {
-  // 200,000 angles over the series' range, denser near 0, and its edges:
+  // 300,000 angles over the series' range, denser near 0 and around the
+  // tiny-angle bound, and the edges:
   // within one ulp of libm's (correctly rounded in practice) values.
   Rng rng(10);
   auto check = [](double a) {
@@ -40,7 +41,10 @@ TEST(ArcMotion, SmallAngleSincosWithinAnUlpOfLibm) {
   };
   for (int i = 0; i < 100000; ++i) check(rng.uniform(-arc::kSmallAngle, arc::kSmallAngle));
   for (int i = 0; i < 100000; ++i) check(std::ldexp(rng.uniform(0.5, 1.0), -rng.below(60)));
-  for (double a : {0.0, 5e-324, 1e-300, 1e-8, arc::kSmallAngle, std::nextafter(arc::kSmallAngle, 0.0)}) check(a);
+  for (int i = 0; i < 100000; ++i) check(rng.uniform(-2.0 * arc::kTinyAngle, 2.0 * arc::kTinyAngle));
+  for (double a : {0.0, 5e-324, 1e-300, 1e-8, arc::kSmallAngle, std::nextafter(arc::kSmallAngle, 0.0),
+                   arc::kTinyAngle, std::nextafter(arc::kTinyAngle, 0.0), std::nextafter(arc::kTinyAngle, 1.0)})
+    check(a);
   // Beyond the range: libm's own values.
   for (double a : {std::nextafter(arc::kSmallAngle, 1.0), 1.0, -3.0, 100.0}) {
     EXPECT_EQ(arc::small_angle_sincos(a).sin, std::sin(a));

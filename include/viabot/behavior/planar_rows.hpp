@@ -5,8 +5,17 @@
 // is then one vectorized pass, and the largest violation is −min sᵢ exactly
 // (IEEE subtraction is sign-symmetric: fl(c − b) = −fl(b − c)), so the
 // guards and the facet gathering read the same numbers.
-#include <Eigen/Core>
+//
+// The columns are padded to a multiple of kLanes with copies of the last
+// row, so that least_slack() runs kLanes independent minima without a
+// remainder loop; a copy changes no minimum. For finite x the result is
+// the minimum of the real rows' slacks, bit for bit, whatever the order.
+#include <algorithm>
 #include <limits>
+#include <vector>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "viabot/core/numeric.hpp"
 #include "viabot/geometry/polytope.hpp"
@@ -19,17 +28,42 @@ class PlanarRows {
   /// The rows of a planar polytope (dim() == 2), in its own order.
   explicit PlanarRows(const Polytope& p);
 
-  int size() const { return static_cast<int>(b_.size()); }
-  double a0(int i) const { return a0_[i]; }
-  double a1(int i) const { return a1_[i]; }
-  double b(int i) const { return b_[i]; }
+  int size() const { return size_; }
+  double a0(int i) const { return a0_[static_cast<std::size_t>(i)]; }
+  double a1(int i) const { return a1_[static_cast<std::size_t>(i)]; }
+  double b(int i) const { return b_[static_cast<std::size_t>(i)]; }
   /// sᵢ(x), with the same expression as least_slack().
-  double slack(int i, const Vector2& x) const { return b_[i] - (a0_[i] * x.x() + a1_[i] * x.y()); }
+  double slack(int i, const Vector2& x) const { return b(i) - (a0(i) * x.x() + a1(i) * x.y()); }
 
   /// minᵢ sᵢ(x): the slack of the nearest facet; +∞ without rows.
   double least_slack(const Vector2& x) const {
-    if (b_.size() == 0) return std::numeric_limits<double>::infinity();
-    return (b_ - (a0_ * x.x() + a1_ * x.y())).minCoeff();
+    constexpr double kInf = std::numeric_limits<double>::infinity();
+    const double* a0 = a0_.data();
+    const double* a1 = a1_.data();
+    const double* b = b_.data();
+    const std::size_t n = b_.size();  // a multiple of kLanes
+#if defined(__SSE2__)
+    // Two rows per register, two registers per round: the compiler does not
+    // vectorize the minimum by itself (measured: 4 rows cost 38 instructions
+    // as scalar code, 16 here).
+    const __m128d x0 = _mm_set1_pd(x.x()), x1 = _mm_set1_pd(x.y());
+    __m128d lo = _mm_set1_pd(kInf), hi = lo;
+    for (std::size_t i = 0; i < n; i += kLanes) {
+      const __m128d s_lo = _mm_sub_pd(_mm_loadu_pd(b + i), _mm_add_pd(_mm_mul_pd(_mm_loadu_pd(a0 + i), x0),
+                                                                      _mm_mul_pd(_mm_loadu_pd(a1 + i), x1)));
+      const __m128d s_hi = _mm_sub_pd(_mm_loadu_pd(b + i + 2), _mm_add_pd(_mm_mul_pd(_mm_loadu_pd(a0 + i + 2), x0),
+                                                                          _mm_mul_pd(_mm_loadu_pd(a1 + i + 2), x1)));
+      lo = _mm_min_pd(s_lo, lo);
+      hi = _mm_min_pd(s_hi, hi);
+    }
+    const __m128d m = _mm_min_pd(lo, hi);
+    return std::min(_mm_cvtsd_f64(m), _mm_cvtsd_f64(_mm_unpackhi_pd(m, m)));
+#else
+    double m[kLanes] = {kInf, kInf, kInf, kInf};
+    for (std::size_t i = 0; i < n; i += kLanes)
+      for (std::size_t k = 0; k < kLanes; ++k) m[k] = std::min(m[k], b[i + k] - (a0[i + k] * x.x() + a1[i + k] * x.y()));
+    return std::min(std::min(m[0], m[1]), std::min(m[2], m[3]));
+#endif
   }
   /// maxᵢ aᵢ·x − bᵢ, the largest violation; −∞ without rows.
   double violation(const Vector2& x) const { return -least_slack(x); }
@@ -38,10 +72,13 @@ class PlanarRows {
     a0_.swap(other.a0_);
     a1_.swap(other.a1_);
     b_.swap(other.b_);
+    std::swap(size_, other.size_);
   }
 
  private:
-  Eigen::ArrayXd a0_, a1_, b_;
+  static constexpr std::size_t kLanes = 4;  // least_slack() keeps four minima
+  std::vector<double> a0_, a1_, b_;  // padded to a multiple of kLanes
+  int size_ = 0;                     // the real rows
 };
 
 }  // namespace viabot

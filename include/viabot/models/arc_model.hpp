@@ -67,6 +67,7 @@
 // preprocessed once per call; any beyond are handled too, at extra cost.
 // Negative allowed_growth is treated as 0.
 #include <array>
+#include <cmath>
 #include <span>
 
 #include "viabot/geometry/polytope.hpp"
@@ -98,6 +99,10 @@ class ArcModel : public RobotModel {
   const Polytope& input_set() const override { return input_set_; }
 
   StateVector velocity(const StateVector& q, const InputVector& u) const override;
+  /// √(v² + ω²): the norm of (v cos θ, v sin θ, ω) without the heading.
+  double speed(const StateVector& /*q*/, const InputVector& u) const override {
+    return std::sqrt(u[0] * u[0] + u[1] * u[1]);
+  }
   InputVector stop_input(const StateVector& q) const override;
   StateVector advance(const StateVector& q, const InputVector& u, double dt) const override;
   InputVector project_velocity(const StateVector& q, const StateVector& p) const override;

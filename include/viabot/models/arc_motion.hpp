@@ -45,23 +45,36 @@ inline double sinc(double a) {
 }
 
 /// sin a and cos a. For |a| ≤ kSmallAngle, the half turn of one control
-/// period in practice (|ω|·dt/2), by their Taylor series in nested form
-/// (sin to a¹⁵, cos to a¹⁶: the first term left out is below 1e-19·|a|, far
-/// under half an ulp), at a fifth of libm's cost; the nesting keeps every
-/// factor near 1, so both are within about an ulp of the exact values (the
-/// tests compare with std::sin and std::cos). Beyond, libm.
+/// period in practice (|ω|·dt/2), by their Taylor series in nested form, at
+/// a fifth of libm's cost or less: to a¹⁵ and a¹⁶ for |a| ≤ 1/2, and to a⁹
+/// and a⁸ for |a| ≤ kTinyAngle = 1/32 (a typical turn: 0.25 rad/s over
+/// 10 ms is 1/800). In both, the first term left out is below 1e-18 of the
+/// result, far under half an ulp; the nesting keeps every factor near 1, so
+/// both are within about an ulp of the exact values (the tests compare with
+/// std::sin and std::cos on both sides of each bound). Beyond, libm.
 inline constexpr double kSmallAngle = 0.5;
+inline constexpr double kTinyAngle = 1.0 / 32.0;
 inline SinCos small_angle_sincos(double a) {
-  if (!(std::abs(a) <= kSmallAngle)) return {std::sin(a), std::cos(a)};
+  const double abs_a = std::abs(a);
+  if (!(abs_a <= kSmallAngle)) return {std::sin(a), std::cos(a)};
   const double a2 = a * a;
   // Innermost factor first: 1/((2k)(2k+1)) for the sine, 1/((2k−1)(2k)) for
-  // the cosine.
+  // the cosine. The tiny-angle tables are the tails of the full ones.
   constexpr std::array kSine{1.0 / 210.0, 1.0 / 156.0, 1.0 / 110.0, 1.0 / 72.0, 1.0 / 42.0, 1.0 / 20.0, 1.0 / 6.0};
   constexpr std::array kCosine{1.0 / 240.0, 1.0 / 182.0, 1.0 / 132.0, 1.0 / 90.0,
                                1.0 / 56.0,  1.0 / 30.0,  1.0 / 12.0,  0.5};
+  // Tiny angles: the tails from 1/72 (sine, to a⁹; left out a¹¹/11! ≤
+  // 2e-23·|a|) and from 1/56 (cosine, to a⁸; left out a¹⁰/10! ≤ 3e-22).
+  constexpr std::size_t kTinyFrom = 3;
+  static_assert(kSine[kTinyFrom] == 1.0 / 72.0 && kCosine[kTinyFrom + 1] == 1.0 / 56.0);
   double s = 1.0, c = 1.0;
-  for (double k : kSine) s = 1.0 - a2 * k * s;
-  for (double k : kCosine) c = 1.0 - a2 * k * c;
+  if (abs_a <= kTinyAngle) {
+    for (std::size_t k = kTinyFrom; k < kSine.size(); ++k) s = 1.0 - a2 * kSine[k] * s;
+    for (std::size_t k = kTinyFrom + 1; k < kCosine.size(); ++k) c = 1.0 - a2 * kCosine[k] * c;
+  } else {
+    for (double k : kSine) s = 1.0 - a2 * k * s;
+    for (double k : kCosine) c = 1.0 - a2 * k * c;
+  }
   return {a * s, c};
 }
 

@@ -75,6 +75,10 @@ class RobotModel {
 
   /// f(q, u) of Eq. (1), an n-vector.
   virtual StateVector velocity(const StateVector& q, const InputVector& u) const = 0;
+  /// ‖f(q, u)‖, for the at-rest test of every z0 step (DESIGN point 5). The
+  /// default takes the norm of velocity(); a model may give the same value
+  /// (to rounding) without building the vector.
+  virtual double speed(const StateVector& q, const InputVector& u) const { return velocity(q, u).norm(); }
   /// u* of Eq. (2): f(q, u*) = 0, u* ∈ U.
   virtual InputVector stop_input(const StateVector& q) const = 0;
   /// The state after holding u for dt ≥ 0 from q (exact for the unicycle and
@@ -93,7 +97,9 @@ class RobotModel {
   /// argmin ‖f(q, u) − p‖ over u ∈ U such that, holding u for dt, every
   /// constraint holds (sampled-data viability, DESIGN point 3). The stop
   /// input is always admissible, so a result always exists. Ties are broken
-  /// deterministically as each model documents.
+  /// deterministically as each model documents. With no constraints the
+  /// input must be project_velocity(q, p), bit for bit: the automaton calls
+  /// that instead when no facet is within reach (the tests check it).
   virtual AdmissibleInput nearest_admissible_input(const StateVector& q, const StateVector& p,
                                                    double dt,
                                                    std::span<const PathConstraint> constraints) const = 0;
