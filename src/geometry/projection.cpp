@@ -36,8 +36,10 @@ struct DualState {
 // is empty), and when the method has not finished after max_steps rounds:
 // with almost opposite active facets (multipliers ~1e6) it can trade two
 // rows in and out while the dual objective creeps up by rounding-level
-// amounts (found by fuzz_polytope). The caller tells the two apart with the
-// emptiness LP (solve_or_fall_back).
+// amounts (found by fuzz_polytope), and when the final x, checked against
+// every row, breaks the bound on max_i above (ill-conditioned active rows).
+// The caller tells emptiness from the others with the emptiness LP
+// (solve_or_fall_back).
 //
 // A row is added only if violated by more than tau = accept/4, so that
 // rounding-level violations at a degenerate vertex cannot make it cycle.
@@ -179,17 +181,31 @@ bool solve_projection(const Polytope::Matrix& A, const Vector& b, const double* 
   // only if it lowers the largest violation over all rows: with almost
   // parallel active normals R is nearly singular, and the snap can move x
   // far along the direction they leave ill-determined (found too).
+  auto worst_violation = [&] {
+    double worst = -std::numeric_limits<double>::infinity();
+    for (int i = 0; i < m; ++i) worst = std::max(worst, dot(row(i), s.x) - b[i]);
+    return worst;
+  };
+  double violation = worst_violation();
   if (s.q > 0) {
-    auto worst_violation = [&] {
-      double worst = -std::numeric_limits<double>::infinity();
-      for (int i = 0; i < m; ++i) worst = std::max(worst, dot(row(i), s.x) - b[i]);
-      return worst;
-    };
     const Vec before = s.x;
-    const double before_violation = worst_violation();
     snap();
-    if (!(worst_violation() < before_violation)) s.x = before;
+    const double after = worst_violation();
+    if (after < violation) {
+      violation = after;
+    } else {
+      s.x = before;
+    }
   }
+  // The promise above, checked over every row, the active ones included: a
+  // pair of almost opposite active rows (a zero-width slab) leaves R so
+  // ill-conditioned that a snap cannot make both hold, and a partial step
+  // may have moved x 1e12 m out and back (found by fuzz_polytope: a result
+  // 4e-12 outside an active row). Such a solve has failed; the caller's
+  // fallback answers it.
+  double xmag = scale;
+  for (int k = 0; k < n; ++k) xmag = std::max(xmag, std::abs(s.x[k]));
+  if (!(violation <= scaled_tolerance(xmag))) return false;
 
   // Multipliers of the final point, recomputed from y − x = N u.
   for (int k = 0; k < n; ++k) r[k] = y[k] - s.x[k];

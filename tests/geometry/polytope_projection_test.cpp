@@ -318,6 +318,18 @@ TEST(Projection, AlmostOppositeFacetsStripIsNotEmpty) {
   EXPECT_LE(S.max_violation(S.project_with_multipliers(y).point), 4.0 * scaled_tolerance(S.scale()) + tol_of(S, x));
 }
 
+// A 3-D set from raw rows (a, b) as a fuzz input gave them.
+Polytope from_raw_rows(const std::vector<std::array<double, 4>>& rows) {
+  Polytope::Matrix A(static_cast<Eigen::Index>(rows.size()), 3);
+  Vector b(A.rows());
+  for (Eigen::Index i = 0; i < A.rows(); ++i) {
+    const auto& r = rows[static_cast<std::size_t>(i)];
+    A.row(i) << r[0], r[1], r[2];
+    b[i] = r[3];
+  }
+  return Polytope::from_halfspaces(A, b);
+}
+
 // A 3-D set inconsistent by ~2e-12 at 4.6 m from the origin: the plane
 // x + y + z = 1, bounded from both sides, cut by rows 4e-13 rad apart (found
 // by fuzz_polytope, with these raw rows, subnormals and all). The Chebyshev
@@ -325,7 +337,7 @@ TEST(Projection, AlmostOppositeFacetsStripIsNotEmpty) {
 // set looked non-empty and its projection fell back to that center, 30× the
 // tolerance outside. The radius is the center's least slack at most.
 TEST(Projection, LpRadiusIsCheckedAgainstTheCenter) {
-  const std::vector<std::array<double, 4>> rows{
+  const Polytope S = from_raw_rows({
       {5.7082516048366007e-312, 5.4109224957350947e-312, 1.3567714576727055e-312, 3.9525251667299724e-323},
       {-2.6403823994768443e-40, -2.7226523566839745e-40, -2.7226523566839745e-40, -2.7226523566839745e-40},
       {-2.7226523566839745e-40, -2.7226523566839745e-40, 2.9043552100789517e-144, 2.9043552100789517e-144},
@@ -336,15 +348,7 @@ TEST(Projection, LpRadiusIsCheckedAgainstTheCenter) {
       {-2.7226523566839745e-40, -2.722652356682304e-40, 1.4016007661378414e-309, 1.7765824089049297e-307},
       {1.7731060596586025e-307, 0, 2.0722615146145237e-317, 8.1046528543798083e-320},
       {-2.7226523566848395e-40, -2.7226523566839745e-40, -2.7226523566839745e-40, -2.7226523566839745e-40},
-      {-2.7226523566839745e-40, -2.7226523566839745e-40, -2.7226523566839745e-40, -2.7226523566839745e-40}};
-  Polytope::Matrix A(static_cast<Eigen::Index>(rows.size()), 3);
-  Vector b(A.rows());
-  for (Eigen::Index i = 0; i < A.rows(); ++i) {
-    const auto& r = rows[static_cast<std::size_t>(i)];
-    A.row(i) << r[0], r[1], r[2];
-    b[i] = r[3];
-  }
-  const Polytope S = Polytope::from_halfspaces(A, b);
+      {-2.7226523566839745e-40, -2.7226523566839745e-40, -2.7226523566839745e-40, -2.7226523566839745e-40}});
   const Polytope::Ball ball = S.chebyshev_ball();
   EXPECT_LE(ball.radius, (S.b() - S.A() * ball.center).minCoeff());
   EXPECT_LT(ball.radius, -1e-13);
@@ -354,6 +358,33 @@ TEST(Projection, LpRadiusIsCheckedAgainstTheCenter) {
   const Polytope box = Polytope::box(Vector(Eigen::Vector3d(-1, -2, -3)), Vector(Eigen::Vector3d(1, 2, 3)));
   EXPECT_NEAR(box.chebyshev_ball().radius, 1.0, 1e-15);
   EXPECT_FALSE(box.is_empty());
+}
+
+// The same family, non-empty: a zero-width slab x + y + z = 1 whose two
+// almost opposite rows (2e-13 apart) end up active together (found by
+// fuzz_polytope). The method moved x 1.5e12 m out and back, and the snap
+// could not make both rows hold: 4e-12 outside an active row. Its final
+// point is now checked against every row.
+TEST(Projection, SlabOfAlmostOppositeActiveRowsIsChecked) {
+  const Polytope S = from_raw_rows({
+      {5.7082516048366007e-312, 2.1386730479860966e-314, 1.3567714576727055e-312, 3.9525251667299724e-323},
+      {-2.6403823994768443e-40, -2.7226523566839745e-40, -2.7226523566839745e-40, -2.7226523566839745e-40},
+      {-2.7226523566839745e-40, -2.7226523566839745e-40, 2.9043552100789517e-144, 2.9043552100789517e-144},
+      {2.9043552100789517e-144, 2.9043552100789517e-144, 2.9043552100789517e-144, 2.9043552100789517e-144},
+      {2.9043552100789517e-144, 2.9043552100789517e-144, 2.9043552100789517e-144, 2.9043552100789517e-144},
+      {2.9043552100789517e-144, -2.7226523566839137e-40, -2.7226523566839745e-40, -2.7226523566839745e-40},
+      {-2.7226523566839745e-40, -2.7226523566839745e-40, -2.7226523579401739e-40, -2.7226523566839745e-40},
+      {-2.7226523566839745e-40, -2.7226523566839745e-40, 1.4016007661378414e-309, 1.7765824089049297e-307},
+      {1.7731060596586023e-307, 3.9826275983997878e-317, 2.0722615146145237e-317, 8.1046528543798083e-320},
+      {-2.7226523566848395e-40, -2.7226523566839745e-40, -2.7226523566839745e-40, -2.7226523566839745e-40},
+      {-2.7226523566839745e-40, -2.7226523566839745e-40, 1.9449733215842213e-141, 2.9043552100789517e-144}});
+  ASSERT_FALSE(S.is_empty());
+  for (const Vector& y : {Vector(Eigen::Vector3d(-2.7225963047454015e-40, 9.980110688892559e-310, 1.5987225213641839e-14)),
+                          Vector(Eigen::Vector3d(0.0, 0.0, 0.0)), Vector(Eigen::Vector3d(3.0, -2.0, 1.0))}) {
+    const Vector x = S.project(y);
+    EXPECT_LE(S.max_violation(x), 4.0 * scaled_tolerance(S.scale()) + tol_of(S, x)) << x.transpose();
+    EXPECT_NEAR(x.sum(), 1.0, 1e-12) << x.transpose();  // on the slab
+  }
 }
 
 // A 3-D sliver (two facets 1e-11 rad apart among eight) projected from
