@@ -103,14 +103,15 @@ class Polytope {
   /// (aᵢ·x carries rounding ε‖x‖ even when the bᵢ are small: an unbounded
   /// set far from the origin). Inside P (max_violation(y) ≤ 0) it returns y.
   ///
-  /// Conditioning: the bound above is what the method delivers when the
-  /// facets active at π(y) are well separated. At a vertex whose active
-  /// normals lie within ~1e-13 of a lower-dimensional span (three normals of
-  /// a 3-D set almost coplanar), the vertex itself is fixed by the rows only
-  /// to ~ε‖x‖/σ_min of those normals, and the result can be that much
-  /// outside: fuzz_polytope has seen 6.4e-13 (20× the bound) at such a
-  /// vertex, projected from 2e6 m away (every such finding so far was 3-D;
-  /// the automaton projects onto planar sets).
+  /// Conditioning: the method checks its final point against every facet,
+  /// the active ones included, and a point that breaks the bound above is a
+  /// failed solve, answered by the fallback below. That happens where the
+  /// active normals are almost dependent (two almost opposite facets of a
+  /// zero-width slab, three almost coplanar normals of a 3-D vertex): the
+  /// active point is then fixed by the rows only to ~ε‖x‖/σ_min of those
+  /// normals, and fuzz_polytope found results 4e-12 outside before the check.
+  /// So in every case max_violation(π(y)) ≤ 5·scaled_tolerance(max(scale(),
+  /// ‖π(y)‖∞)); only the method's own answers are also the nearest point.
   ///
   /// Slivers: facets within ~1e-13 rad of parallel put the method's sign and
   /// dependence tests at rounding level, and it may stop on a contradiction
