@@ -44,8 +44,8 @@ class PlanarRows {
     const std::size_t n = b_.size();  // a multiple of kLanes
 #if defined(__SSE2__)
     // Two rows per register, two registers per round: the compiler does not
-    // vectorize the minimum by itself (measured: 4 rows cost 38 instructions
-    // as scalar code, 16 here).
+    // vectorize the minimum by itself (measured: four rows cost 38
+    // instructions as scalar code, about 20 here with the loop).
     const __m128d x0 = _mm_set1_pd(x.x()), x1 = _mm_set1_pd(x.y());
     __m128d lo = _mm_set1_pd(kInf), hi = lo;
     for (std::size_t i = 0; i < n; i += kLanes) {
