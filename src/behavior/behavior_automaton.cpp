@@ -38,6 +38,18 @@ BehaviorAutomaton::BehaviorAutomaton(const RobotModel& model, Behavior behavior,
     throw BehaviorError(who + ": control period dt must be a finite number > 0 s (got " + format_value(dt) +
                         ")");
   }
+  // One held period may not carry the robot past the coordinate range: the
+  // scaled tolerances, and with them the sampled-data guarantee, hold only
+  // within it (a dt of 1e160 s moved a unicycle 1e160 m in one step, where
+  // rounding alone is 1e144 m: found by fuzz_automaton_step).
+  if (!(model.max_speed() * dt <= kMaxCoordinate)) {
+    std::ostringstream msg;
+    msg << who << ": control period dt = " << dt << " s lets the " << model.type_name() << " move up to "
+        << model.max_speed() * dt << " m in one period, beyond the coordinate range of " << kMaxCoordinate
+        << " m (max speed " << model.max_speed() << " m/s: dt must be at most " << kMaxCoordinate / model.max_speed()
+        << " s)";
+    throw BehaviorError(msg.str());
+  }
   options_.validate();
   behavior_.validate();
   if (behavior_.viable_set().is_empty()) {

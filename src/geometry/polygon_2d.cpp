@@ -184,6 +184,13 @@ std::vector<Vector2> Polytope::vertices_2d() const {
     Vector2 v((b_[i] * aj.y() - a.y() * b_[j_lo]) / det, (a.x() * b_[j_lo] - b_[i] * aj.x()) / det);
     const Vector2 along = p0 + t_lo * d;
     if (max_violation(along) < max_violation(v)) v = along;
+    // Both can still be outside where three facets almost meet and two of
+    // them are almost parallel: t_lo itself is then ill-determined (found by
+    // fuzz_polytope: facets 4.6e-8 rad apart, the vertex 1.5e-8 outside a
+    // third facet). The exact projection puts such a point into P, within
+    // its bound (project()), at the nearest point, which is the vertex as
+    // well as the rows determine it.
+    if (max_violation(v) > tol) v = project_2d(v);
     const double dedupe = 16.0 * tol;
     if (out.empty() || (v - out.back()).lpNorm<Eigen::Infinity>() > dedupe) out.push_back(v);
   }

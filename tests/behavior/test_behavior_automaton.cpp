@@ -501,6 +501,17 @@ TEST(Automaton, RefusesBadArguments) {
   } catch (const BehaviorError& e) {
     EXPECT_STREQ(e.what(), "behavior 'box': control period dt must be a finite number > 0 s (got 0)");
   }
+  // A period in which the robot could leave the coordinate range (found by
+  // fuzz_automaton_step: dt = 1e160 s).
+  try {
+    BehaviorAutomaton(model, b, 1e160);
+    FAIL();
+  } catch (const BehaviorError& e) {
+    EXPECT_STREQ(e.what(),
+                 "behavior 'box': control period dt = 1e+160 s lets the unicycle move up to 5e+159 m in one "
+                 "period, beyond the coordinate range of 1e+06 m (max speed 0.5 m/s: dt must be at most 2e+06 s)");
+  }
+  EXPECT_NO_THROW(BehaviorAutomaton(model, behavior_in(Polytope(2), {}, "plane"), 2e6));
   AutomatonOptions bad;
   bad.stuck_time = -1;
   EXPECT_THROW(BehaviorAutomaton(model, b, 0.1, bad), BehaviorError);

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <vector>
 
 #include "viabot/core/error.hpp"
 #include "viabot/geometry/polytope.hpp"
@@ -119,6 +120,21 @@ TEST(Polytope, VerticesOfANeedleStayInTheSet) {
   const std::vector<Vector2> vs = P.vertices_2d();
   ASSERT_FALSE(vs.empty());
   for (const Vector2& v : vs) EXPECT_LE(P.max_violation(v), 1024 * scaled_tolerance(P.scale())) << v.transpose();
+}
+
+TEST(Polytope, VerticesWhereThreeFacetsAlmostMeetAreProjectedIn) {
+  // Found by fuzz_polytope (from_halfplanes of raw rows): facets 0 and 2 are
+  // 4.6e-8 rad apart and cross near facet 4; the start of facet 2's piece
+  // is ill-determined, and the vertex came out 1.5e-8 outside facet 0.
+  const Polytope P = Polytope::from_halfplanes(std::vector<Eigen::Vector3d>{
+      {1.2746893662704161e-321, 8.3791082969072041e-317, 5.2998088236266445e-315},
+      {8.6917477060754538e-310, 5.3049894774131808e-315, 1.7800590868077848e-307},
+      {3.2730860905690901e-319, 2.1450517240082443e-314, 1.356751058848421e-312},
+      {1.1393072133060348e-305, 1.3580773062177743e-312, 9.4860604001519336e-322},
+      {-3.3808430639537701e+221, -3.3808430639782139e+221, -3.3808430639782139e+221}});
+  const std::vector<Vector2> vs = P.vertices_2d();
+  ASSERT_EQ(vs.size(), 4u);
+  for (const Vector2& v : vs) EXPECT_LE(P.max_violation(v), scaled_tolerance(P.scale())) << v.transpose();
 }
 
 TEST(Polytope, FromHalfspacesErrors) {

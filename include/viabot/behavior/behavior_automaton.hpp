@@ -110,8 +110,10 @@ struct StepResult {
 class BehaviorAutomaton {
  public:
   /// `model` must outlive the automaton. dt > 0 is the control period.
-  /// Throws BehaviorError if the behavior is invalid, its set is empty, or
-  /// its soft set (if bounded) is thinner than model.min_reachable_radius(dt).
+  /// Throws BehaviorError if the behavior is invalid, its set is empty, its
+  /// soft set (if bounded) is thinner than model.min_reachable_radius(dt), or
+  /// one period could carry the robot past the coordinate range
+  /// (model.max_speed()·dt > kMaxCoordinate).
   BehaviorAutomaton(const RobotModel& model, Behavior behavior, double dt,
                     AutomatonOptions options = {});
 

@@ -184,7 +184,9 @@ class Polytope {
 
   /// For dim() == 2 and a bounded set: its vertices in counter-clockwise
   /// order, without repeats (within 16·scaled_tolerance(scale())), each the
-  /// intersection of two facet lines. A segment gives 2 vertices, a point 1,
+  /// intersection of two facet lines, within scaled_tolerance(scale()) of P
+  /// (one that rounding left farther out, at a vertex of almost parallel
+  /// facets, is projected into P). A segment gives 2 vertices, a point 1,
   /// an empty set none. Throws GeometryError for an unbounded set or
   /// dim() != 2; use the clipped form.
   std::vector<Vector2> vertices_2d() const;
