@@ -183,17 +183,18 @@ double BehaviorAutomaton::scan_rows(const PlanarRows& rows, const Vector2& x, do
   // command. Most steps have none.
   if (rows.size() == 0) return -std::numeric_limits<double>::infinity();  // the whole plane
   const double least = rows.least_slack(x);
-  if (least <= reach) {
-    for (int i = 0; i < rows.size(); ++i) {
-      const double slack = rows.slack(i, x);
-      if (slack > reach) continue;
-      // A facet already crossed by rounding may not grow further, yet motion
-      // along it or inwards stays allowed (turning inwards makes the arc's
-      // support 0), so the robot neither creeps out nor freezes on the border.
-      constraints_[static_cast<std::size_t>(count++)] = {Vector2(rows.a0(i), rows.a1(i)), std::max(slack, 0.0)};
-    }
-  }
+  if (least <= reach) gather_within_reach(rows, x, reach, count);
   return -least;
+}
+
+[[gnu::noinline]] void BehaviorAutomaton::gather_within_reach(const PlanarRows& rows, const Vector2& x, double reach,
+                                                              int& count) {
+  rows.for_each_within(x, reach, [&](int i, double slack) {
+    // A facet already crossed by rounding may not grow further, yet motion
+    // along it or inwards stays allowed (turning inwards makes the arc's
+    // support 0), so the robot neither creeps out nor freezes on the border.
+    constraints_[static_cast<std::size_t>(count++)] = {Vector2(rows.a0(i), rows.a1(i)), std::max(slack, 0.0)};
+  });
 }
 
 Mode BehaviorAutomaton::guard_from(double violation, double tolerance, Mode from) const {
@@ -253,8 +254,9 @@ StepResult BehaviorAutomaton::step(double t, const StateVector& q) {
     // nearest_admissible_input() would return too, without its set-up.
     out.u = all_constraints.empty() ? model_->project_velocity(q, p)
                                     : model_->nearest_admissible_input(q, p, dt_, all_constraints).u;
-    // DESIGN point 5: at rest in z0 while the profile asks for motion.
-    if (p.norm() > options_.rest_speed && model_->speed(q, out.u) <= options_.rest_speed) {
+    // DESIGN point 5: at rest in z0 while the profile asks for motion. The
+    // robot's own speed first: it is cheaper, and almost always decides.
+    if (model_->speed(q, out.u) <= options_.rest_speed && p.norm() > options_.rest_speed) {
       rest_time_ += dt_;
       if (rest_time_ >= options_.stuck_time * (1.0 - 1e-12) && !stuck_reported_) {
         stuck_reported_ = true;

@@ -324,10 +324,9 @@ Vector2 ArcModel::desired_velocity(const Vector2& rho, const Vector2& target_vel
   return target_velocity + (s / dist) * rho;
 }
 
-Vector2 ArcModel::project_input(double v, double omega) const {
-  // The box (r = 0): the nearest point is the coordinate-wise clamp, which
-  // is also what the edge search below returns for it, to the bit.
-  if (turn_radius_ == 0.0) return {std::clamp(v, 0.0, v_max_), std::clamp(omega, -omega_bound_, omega_bound_)};
+Vector2 ArcModel::project_input_sloped(double v, double omega) const {
+  // (The box's clamp, in the header, is also what the edge search below
+  // returns for r = 0, to the bit.)
   const Vector2 p(v, omega);
   // Membership by U's own inequalities, so that projecting a projected point
   // returns it unchanged; outside, the nearest point over the edges.
@@ -457,11 +456,16 @@ AdmissibleInput ArcModel::nearest_admissible_input(const StateVector& q, const S
   // 2. Bracket, grid, refine.
   const double W = omega_bound_;
   const double wclamp = std::clamp(wstar, -W, W);
-  Candidate best = search.eval(wclamp);
+  // Kept with their steps: both are nodes of the certificate below too.
+  const arc::ArcStep wclamp_step = arc::make_step(wclamp, dt);
+  const arc::ArcStep proj_step = arc::make_step(proj.y(), dt);
+  const Candidate at_wclamp = search.eval(wclamp_step);
+  const Candidate at_proj = search.eval(proj_step);
+  Candidate best = at_wclamp;
   auto consider = [&](const Candidate& c) {
     if (better(c, best, wstar)) best = c;
   };
-  consider(search.eval(proj.y()));
+  consider(at_proj);
   if (turn_radius_ > 0.0) consider(search.eval(0.0));
   const double vlo = std::clamp(vstar, 0.0, v_max_) - vstar;
   const double R = std::sqrt(std::max(0.0, best.h - vlo * vlo));
@@ -489,19 +493,26 @@ AdmissibleInput ArcModel::nearest_admissible_input(const StateVector& q, const S
     };
     std::array<Node, kMaxCertifyNodes> cn;
     int count = 0;
-    auto push_node = [&](double w) {
-      if (!(w >= lo && w <= hi) || count == kMaxCertifyNodes) return;
+    auto is_new_node = [&](double w) {
+      if (!(w >= lo && w <= hi) || count == kMaxCertifyNodes) return false;
       for (int k = 0; k < count; ++k)
-        if (cn[k].step.omega == w) return;
+        if (cn[k].step.omega == w) return false;
+      return true;
+    };
+    auto push_node = [&](double w) {
+      if (!is_new_node(w)) return;
       cn[count].step = arc::make_step(w, dt);
       cn[count].value = search.eval(cn[count].step);
       consider(cn[count].value);
       ++count;
     };
+    auto push_evaluated = [&](const arc::ArcStep& step, const Candidate& value) {
+      if (is_new_node(step.omega)) cn[count++] = {step, value};
+    };
     push_node(lo);
     push_node(hi);
-    push_node(wclamp);
-    push_node(proj.y());
+    push_evaluated(wclamp_step, at_wclamp);
+    push_evaluated(proj_step, at_proj);
     if (turn_radius_ > 0.0) push_node(0.0);
     constexpr double kTwoPiT = 2.0 * std::numbers::pi;
     for (const NearConstraint& c : near) {

@@ -3,3 +3,4 @@ viabot_add_test(test_behavior SOURCES test_behavior.cpp LAYERS geometry models b
 viabot_add_test(test_behavior_automaton SOURCES test_behavior_automaton.cpp LAYERS geometry models behavior)
 viabot_add_test(test_step_allocations SOURCES test_step_allocations.cpp LAYERS geometry models behavior)
 target_link_libraries(test_step_allocations PRIVATE viabot_counting_allocator)
+viabot_add_test(test_planar_rows SOURCES test_planar_rows.cpp LAYERS geometry models behavior)

@@ -153,6 +153,8 @@ class BehaviorAutomaton {
   double tolerance_at(const Vector2& x) const;
   double locate_crossing(const PlanarRows& rows) const;
   double scan_rows(const PlanarRows& rows, const Vector2& x, double reach, int& count);
+  // scan_rows()' second pass, out of line: most steps do not need it.
+  void gather_within_reach(const PlanarRows& rows, const Vector2& x, double reach, int& count);
   Mode guard_from(double violation, double tolerance, Mode from) const;
 
   const RobotModel* model_;

@@ -65,6 +65,41 @@ class PlanarRows {
     return std::min(std::min(m[0], m[1]), std::min(m[2], m[3]));
 #endif
   }
+  /// Calls visit(i, sᵢ(x)) for each row i, in order, whose slack is not
+  /// greater than `reach` (a NaN slack is visited, as in the scalar test
+  /// !(s > reach)). The slacks are the same expression as slack(i, x), four
+  /// rows at a time: a robot near the border has one or two such rows among
+  /// many, and a scalar pass costs about ten instructions per row.
+  template <class Visit>
+  void for_each_within(const Vector2& x, double reach, Visit&& visit) const {
+    const double* a0 = a0_.data();
+    const double* a1 = a1_.data();
+    const double* b = b_.data();
+    const std::size_t n = b_.size();
+    const std::size_t real = static_cast<std::size_t>(size_);
+#if defined(__SSE2__)
+    const __m128d x0 = _mm_set1_pd(x.x()), x1 = _mm_set1_pd(x.y()), r = _mm_set1_pd(reach);
+    alignas(16) double s[kLanes];
+    for (std::size_t i = 0; i < n; i += kLanes) {
+      const __m128d s_lo = _mm_sub_pd(_mm_loadu_pd(b + i), _mm_add_pd(_mm_mul_pd(_mm_loadu_pd(a0 + i), x0),
+                                                                      _mm_mul_pd(_mm_loadu_pd(a1 + i), x1)));
+      const __m128d s_hi = _mm_sub_pd(_mm_loadu_pd(b + i + 2), _mm_add_pd(_mm_mul_pd(_mm_loadu_pd(a0 + i + 2), x0),
+                                                                          _mm_mul_pd(_mm_loadu_pd(a1 + i + 2), x1)));
+      int mask = _mm_movemask_pd(_mm_cmpngt_pd(s_lo, r)) | (_mm_movemask_pd(_mm_cmpngt_pd(s_hi, r)) << 2);
+      if (mask == 0) continue;
+      _mm_store_pd(s, s_lo);
+      _mm_store_pd(s + 2, s_hi);
+      for (std::size_t k = 0; mask != 0; ++k, mask >>= 1)
+        if ((mask & 1) != 0 && i + k < real) visit(static_cast<int>(i + k), s[k]);
+    }
+#else
+    for (std::size_t i = 0; i < real; ++i) {
+      const double s = b[i] - (a0[i] * x.x() + a1[i] * x.y());
+      if (!(s > reach)) visit(static_cast<int>(i), s);
+    }
+    (void)n;
+#endif
+  }
   /// maxᵢ aᵢ·x − bᵢ, the largest violation; −∞ without rows.
   double violation(const Vector2& x) const { return -least_slack(x); }
 

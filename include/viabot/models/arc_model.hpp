@@ -66,6 +66,7 @@
 // Capacity: up to kMaxNearConstraints constraints within reach are
 // preprocessed once per call; any beyond are handled too, at extra cost.
 // Negative allowed_growth is treated as 0.
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <span>
@@ -131,7 +132,12 @@ class ArcModel : public RobotModel {
   /// Exact membership in U, with the same expressions the model enforces.
   bool contains_input(const InputVector& u) const;
   /// The point of U nearest to (v, ω) (Euclidean in the (v, ω) plane).
-  Vector2 project_input(double v, double omega) const;
+  /// Inline for the box (r = 0): there it is the coordinate-wise clamp, the
+  /// whole command of an interior step.
+  Vector2 project_input(double v, double omega) const {
+    if (turn_radius_ == 0.0) return {std::clamp(v, 0.0, v_max_), std::clamp(omega, -omega_bound_, omega_bound_)};
+    return project_input_sloped(v, omega);
+  }
 
  protected:
   /// Parameters already validated by the concrete model: v_max > 0, W > 0, r ≥ 0,
@@ -144,6 +150,8 @@ class ArcModel : public RobotModel {
   Vector2 desired_velocity(const Vector2& rho, const Vector2& target_velocity, double dt) const;
 
  private:
+  /// project_input() for r > 0, where U's lower edges are slanted.
+  Vector2 project_input_sloped(double v, double omega) const;
   double v_max_;
   double omega_bound_;
   double turn_radius_;
