@@ -1,8 +1,10 @@
 #include "viabot/sim/avoid_robots_task.hpp"
 
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <numbers>
 
 #include "viabot/core/error.hpp"
 #include "viabot/core/format.hpp"
@@ -19,6 +21,61 @@ std::uint64_t priority(int index) {
   z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
   return z ^ (z >> 31);
 }
+
+
+// The headings that would close in on near neighbours: per neighbour j, the
+// cone of half-width asin((2r + margin)/d) about its bearing (relative to
+// the robot's heading), with its urgency. A fixed capacity keeps compute()
+// allocation-free; beyond it, the least urgent cone gives way.
+struct Cone {
+  double bearing;     // of the neighbour, from the heading, counter-clockwise [rad]
+  double half_width;  // [rad], in (0, π/2]
+  double urgency;     // in (0, 1]
+};
+
+class ConeSet {
+ public:
+  void add(const Cone& c) {
+    if (count_ < kCapacity) {
+      cones_[count_++] = c;
+      return;
+    }
+    int weakest = 0;
+    for (int k = 1; k < count_; ++k)
+      if (cones_[k].urgency < cones_[weakest].urgency) weakest = k;
+    if (c.urgency > cones_[weakest].urgency) cones_[weakest] = c;
+  }
+  /// The largest urgency of the cones that contain the relative heading a.
+  double urgency_at(double a) const {
+    double u = 0.0;
+    for (int k = 0; k < count_; ++k)
+      if (contains(cones_[k], a)) u = std::max(u, cones_[k].urgency);
+    return u;
+  }
+  /// How far [rad] the heading must turn to the side (−1 right, +1 left)
+  /// to leave every cone, past each edge by `margin`: from cone to
+  /// overlapping cone. 2π when they close the circle (or the walk is long).
+  double exit(double side, double margin) const {
+    double a = 0.0;
+    for (int step = 0; step <= kCapacity; ++step) {
+      double move = 0.0;
+      for (int k = 0; k < count_; ++k) {
+        const Cone& c = cones_[k];
+        if (contains(c, a)) move = std::max(move, c.half_width - side * wrap_angle(a - c.bearing) + margin);
+      }
+      if (move == 0.0) return std::abs(a);
+      a += side * move;
+      if (std::abs(a) >= 2 * std::numbers::pi) break;
+    }
+    return 2 * std::numbers::pi;
+  }
+
+ private:
+  static constexpr int kCapacity = 32;
+  static bool contains(const Cone& c, double a) { return std::abs(wrap_angle(a - c.bearing)) < c.half_width; }
+  std::array<Cone, kCapacity> cones_;
+  int count_ = 0;
+};
 
 }  // namespace
 
@@ -47,8 +104,8 @@ AvoidRobotsTask::AvoidRobotsTask(double radius, double range, double pass_gain, 
   }
 }
 
-AvoidRobotsTask::Liveness AvoidRobotsTask::compute(const SupervisorView& view,
-                                                   std::vector<Eigen::Vector3d>& rows) const {
+AvoidRobotsTask::Liveness AvoidRobotsTask::compute(const SupervisorView& view, std::vector<Eigen::Vector3d>& rows,
+                                                   int side) const {
   rows.clear();
   const auto robots = view.robots();
   const int self = view.self();
@@ -57,10 +114,9 @@ AvoidRobotsTask::Liveness AvoidRobotsTask::compute(const SupervisorView& view,
   const SinCos h = heading_sincos(q[2]);
   const Vector2 heading(h.cos, h.sin);
   const std::uint64_t mine = priority(self);
-  double turn = 0.0, yield = 0.0;
-  // The most blocking neighbour: the largest close²·ahead.
-  double block = 0.0;
-  Vector2 block_normal = Vector2::Zero();
+  const double lookahead = kLookaheadRadii * radius_;
+  double yield = 0.0;
+  ConeSet cones;
   auto visit = [&](int j) {
     if (j == self) return;
     const Vector2 gap = RobotModel::position(robots[static_cast<std::size_t>(j)].q) - x;
@@ -73,12 +129,12 @@ AvoidRobotsTask::Liveness AvoidRobotsTask::compute(const SupervisorView& view,
     if (slack <= reach_) rows.emplace_back(n.x(), n.y(), n.dot(x) + slack);
     const double along = n.dot(heading);
     const double close = std::min(1.0, (range_ - d) / (range_ - 2.0 * radius_));
-    const double ahead = 2.0 * along - 1.0;
-    if (ahead > 0) turn = std::max(turn, close * ahead);
     if (along > 0 && priority(j) > mine) yield = std::max(yield, close);
-    if (ahead > 0 && close * close * ahead > block) {
-      block = close * close * ahead;
-      block_normal = n;
+    const double urgency = 1.0 - (d - 2.0 * radius_) / lookahead;
+    if (d > 0 && urgency > 0) {
+      const double bearing = std::atan2(heading.x() * n.y() - heading.y() * n.x(), along);  // n from h, CCW
+      const double half_width = std::asin(std::min(1.0, (2.0 + kConeMarginRadii) * radius_ / d));
+      cones.add({bearing, half_width, std::min(1.0, urgency)});
     }
   };
   if (grid_ != nullptr) {
@@ -86,30 +142,49 @@ AvoidRobotsTask::Liveness AvoidRobotsTask::compute(const SupervisorView& view,
   } else {
     for (int j = 0; j < static_cast<int>(robots.size()); ++j) visit(j);
   }
-  Liveness out{pass_gain_ * turn, yield_gain_ * yield, Vector2::Zero()};
-  if (block > 0.0 && slide_speed_ > 0.0) {
-    // Slide to the right along the blocking neighbour's row: turn towards
-    // its right tangent t and push along it.
-    const Vector2 t(block_normal.y(), -block_normal.x());
-    const double off = std::atan2(t.x() * heading.y() - t.y() * heading.x(), t.dot(heading));  // h from t, CCW
-    const double w = block;
-    if (off > 0) out.turn = std::max(out.turn, kSlideTurnGain * w * off);
-    out.slide = slide_speed_ * w * t;
+  Liveness out;
+  out.brake = yield_gain_ * yield;
+  const double blocking = cones.urgency_at(0.0);
+  if (blocking > 0.0) {
+    const double right = cones.exit(-1.0, kEscapeMargin), left = cones.exit(+1.0, kEscapeMargin);
+    if (side == 0) side = right <= kRightBias * left ? -1 : +1;
+    out.side = side;
+    const double escape = side < 0 ? -right : left;
+    out.turn = pass_gain_ * blocking * std::tanh(escape / kTurnSaturation);
+    const SinCos e = heading_sincos(q[2] + escape);
+    out.drive = slide_speed_ * blocking * Vector2(e.cos, e.sin);
   }
   return out;
 }
 
 TaskOutput AvoidRobotsTask::update(const SupervisorView& view) {
-  const Liveness l = compute(view, rows_);
+  Liveness l = compute(view, rows_, side_);
+  const StateVector& velocity = view.robots()[static_cast<std::size_t>(view.self())].velocity;
+  const double elapsed = view.time() - last_time_;
+  last_time_ = view.time();
+  if (l.side == 0) {
+    side_ = 0;
+    rest_time_ = 0.0;
+  } else {
+    // A snapshot without a velocity (none known yet) counts as moving.
+    const bool at_rest = velocity.size() >= 2 && Vector2(velocity[0], velocity[1]).norm() < kRestSpeed;
+    rest_time_ = at_rest ? rest_time_ + elapsed : 0.0;
+    side_ = l.side;
+    if (rest_time_ >= kFlipTime) {
+      side_ = -l.side;
+      rest_time_ = 0.0;
+      l = compute(view, rows_, side_);  // rare: the switch takes effect now
+    }
+  }
   TaskOutput out;
   if (!rows_.empty()) out.hard = Polytope::from_halfplanes(rows_);
-  if (l.turn > 0 || l.brake > 0 || !l.slide.isZero()) {
+  if (l.turn != 0 || l.brake > 0 || !l.drive.isZero()) {
     const StateVector& q = view.robots()[static_cast<std::size_t>(view.self())].q;
     StateVector p = StateVector::Zero(q.size());
     const SinCos h = heading_sincos(q[2]);
-    p[0] = -l.brake * h.cos + l.slide.x();
-    p[1] = -l.brake * h.sin + l.slide.y();
-    p[2] = -l.turn;
+    p[0] = -l.brake * h.cos + l.drive.x();
+    p[1] = -l.brake * h.sin + l.drive.y();
+    p[2] = l.turn;
     out.profile = VelocityProfile::constant(p);
   }
   return out;

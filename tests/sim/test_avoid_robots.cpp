@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <numbers>
 #include <random>
 #include <string>
@@ -17,7 +18,7 @@ double unit(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x
 class FakeView final : public SupervisorView {
  public:
   explicit FakeView(std::vector<RobotSnapshot> robots) : robots_(std::move(robots)) {}
-  double time() const override { return 0.0; }
+  double time() const override { return time_; }
   int self() const override { return self_; }
   const World& world() const override { return world_; }
   std::span<const RobotSnapshot> robots() const override { return robots_; }
@@ -25,6 +26,7 @@ class FakeView final : public SupervisorView {
   std::uint64_t seed() const override { return 1; }
   void event(std::string_view, std::string) const override {}
   int self_ = 0;
+  double time_ = 0.0;
 
  private:
   std::vector<RobotSnapshot> robots_;
@@ -87,6 +89,8 @@ TEST(AvoidRobotsTask, GridGivesTheRowsOfTheFullScan) {
       const auto lb = fast.compute(view, b);
       EXPECT_EQ(la.turn, lb.turn);
       EXPECT_EQ(la.brake, lb.brake);
+      EXPECT_EQ(la.drive, lb.drive);
+      EXPECT_EQ(la.side, lb.side);
       EXPECT_EQ(sorted(a), sorted(b)) << "robot " << i;
     }
   }
@@ -105,44 +109,94 @@ TEST(AvoidRobotsTask, RowsOutOfReachAreLeftOut) {
   EXPECT_TRUE(task.update(view).hard.num_facets() == 1);
 }
 
-TEST(AvoidRobotsTask, TurnsRightForRobotsAhead) {
-  FakeView view({at(0, 0, 0), at(5, 0, 0)});
-  AvoidRobotsTask task(1.0, 10.0, 0.8, 0.0, 0.0);
+// r = 1, so the lookahead is L = 2 m past contact and a neighbour at d = 3
+// has urgency 1 − (3 − 2)/2 = 1/2 and blocks the headings within
+// asin(2.3/3) of its bearing.
+const double kHalfWidthAt3 = std::asin(2.3 / 3.0);
+
+TEST(AvoidRobotsTask, TurnsRightForARobotStraightAhead) {
+  FakeView view({at(0, 0, 0), at(3, 0, 0)});
+  AvoidRobotsTask task(1.0, 10.0, 4.0, 0.0, 1.5);
   std::vector<Eigen::Vector3d> rows;
-  // Straight ahead at d = 5: closeness (10 − 5)/(10 − 2) = 5/8, ahead 1.
-  EXPECT_DOUBLE_EQ(task.compute(view, rows).turn, 0.8 * 5.0 / 8.0);
-  const TaskOutput out = task.update(view);
-  StateVector q(3);
-  q << 0, 0, 0;
-  EXPECT_DOUBLE_EQ(out.profile.evaluate(0.0, q)[2], -0.5);
-  // Behind: no turn, null profile.
+  const AvoidRobotsTask::Liveness l = task.compute(view, rows);
+  // Both exits are as far: the right-hand rule takes the right one.
+  const double escape = -(kHalfWidthAt3 + AvoidRobotsTask::kEscapeMargin);
+  EXPECT_EQ(l.side, -1);
+  EXPECT_DOUBLE_EQ(l.turn, 4.0 * 0.5 * std::tanh(escape / AvoidRobotsTask::kTurnSaturation));
+  EXPECT_DOUBLE_EQ(l.drive.x(), 1.5 * 0.5 * std::cos(escape));
+  EXPECT_DOUBLE_EQ(l.drive.y(), 1.5 * 0.5 * std::sin(escape));
+  // The profile: the drive velocity and the turn.
+  const StateVector p = task.update(view).profile.evaluate(0.0, at(0, 0, 0).q);
+  EXPECT_DOUBLE_EQ(p[0], l.drive.x());
+  EXPECT_DOUBLE_EQ(p[2], l.turn);
+  // Behind: the heading is free, no turn, null profile.
   view.self_ = 1;
   EXPECT_EQ(task.compute(view, rows).turn, 0.0);
+  EXPECT_EQ(task.compute(view, rows).side, 0);
   EXPECT_TRUE(task.update(view).profile.is_zero());
+  // Zero gains: the null profile.
   AvoidRobotsTask quiet(1.0, 10.0, 0.0, 0.0, 0.0);
   view.self_ = 0;
   EXPECT_TRUE(quiet.update(view).profile.is_zero());
+  // Beyond the lookahead nothing blocks.
+  FakeView far({at(0, 0, 0), at(4.5, 0, 0)});
+  EXPECT_EQ(task.compute(far, rows).side, 0);
 }
 
-TEST(AvoidRobotsTask, SlidesRightAlongTheBlockingRow) {
-  // Robot 1 straight ahead at d = 5: closeness 5/8, ahead 1, so c²a = 25/64.
-  // The row's right tangent is t = (0, −1); the heading (1, 0) is π/2
-  // counter-clockwise of it.
-  FakeView view({at(0, 0, 0), at(5, 0, 0)});
-  AvoidRobotsTask task(1.0, 10.0, 0.1, 0.0, 0.4);
+TEST(AvoidRobotsTask, TakesTheLeftExitWhenTheRightIsMuchLonger) {
+  AvoidRobotsTask task(1.0, 10.0, 4.0, 0.0, 1.5);
   std::vector<Eigen::Vector3d> rows;
-  const AvoidRobotsTask::Liveness l = task.compute(view, rows);
-  const double w = 25.0 / 64.0;
-  EXPECT_DOUBLE_EQ(l.turn, AvoidRobotsTask::kSlideTurnGain * w * std::numbers::pi / 2);
-  EXPECT_DOUBLE_EQ(l.slide.x(), 0.0);
-  EXPECT_DOUBLE_EQ(l.slide.y(), -0.4 * w);
-  // The profile: the slide velocity and the right turn.
-  const StateVector p = task.update(view).profile.evaluate(0.0, at(0, 0, 0).q);
-  EXPECT_DOUBLE_EQ(p[1], -0.4 * w);
-  EXPECT_DOUBLE_EQ(p[2], -l.turn);
-  // A neighbour beside (not within 60° of the heading) blocks nothing.
-  FakeView beside({at(0, 0, 0), at(0, 5, 0)});
-  EXPECT_TRUE(task.compute(beside, rows).slide.isZero());
+  // A neighbour 0.6 rad right of the heading: the left exit is
+  // hw − 0.6 + margin, the right one hw + 0.6 + margin, over 1.5 times it.
+  FakeView right_of({at(0, 0, 0), at(3 * std::cos(-0.6), 3 * std::sin(-0.6), 0)});
+  const AvoidRobotsTask::Liveness l = task.compute(right_of, rows);
+  EXPECT_EQ(l.side, +1);
+  EXPECT_GT(l.turn, 0.0);
+  EXPECT_NEAR(std::atan2(l.drive.y(), l.drive.x()), kHalfWidthAt3 - 0.6 + AvoidRobotsTask::kEscapeMargin, 1e-12);
+  // 0.2 rad right: the right exit is within 1.5 times the left one.
+  FakeView nearly_ahead({at(0, 0, 0), at(3 * std::cos(-0.2), 3 * std::sin(-0.2), 0)});
+  EXPECT_EQ(task.compute(nearly_ahead, rows).side, -1);
+}
+
+TEST(AvoidRobotsTask, TheExitClearsOverlappingCones) {
+  // Neighbours straight ahead and 60° to the right, both at d = 3: leaving
+  // the first cone to the right lands in the second, so the right exit is
+  // past the second cone's far edge.
+  const double a = -std::numbers::pi / 3;
+  FakeView view({at(0, 0, 0), at(3, 0, 0), at(3 * std::cos(a), 3 * std::sin(a), 0)});
+  AvoidRobotsTask task(1.0, 10.0, 4.0, 0.0, 1.5);
+  std::vector<Eigen::Vector3d> rows;
+  const AvoidRobotsTask::Liveness right = task.compute(view, rows, -1);
+  EXPECT_NEAR(std::atan2(right.drive.y(), right.drive.x()),
+              a - kHalfWidthAt3 - AvoidRobotsTask::kEscapeMargin, 1e-12);
+  // Left is the single cone's edge, much shorter: the rule takes it.
+  EXPECT_EQ(task.compute(view, rows).side, +1);
+}
+
+TEST(AvoidRobotsTask, KeepsItsSideAndSwitchesAfterRestingBlocked) {
+  std::vector<RobotSnapshot> robots{at(0, 0, 0), at(3, 0, 0)};
+  robots[0].velocity = StateVector::Zero(3);
+  FakeView view(robots);
+  AvoidRobotsTask task(1.0, 10.0);
+  const StateVector q = at(0, 0, 0).q;
+  EXPECT_LT(task.update(view).profile.evaluate(0.0, q)[2], 0.0);  // right
+  for (int k = 1; view.time_ < AvoidRobotsTask::kFlipTime - 0.3; ++k) {
+    view.time_ = 0.25 * k;
+    EXPECT_LT(task.update(view).profile.evaluate(0.0, q)[2], 0.0) << view.time_;
+  }
+  view.time_ += 0.5;  // at rest for longer than kFlipTime: the left
+  EXPECT_GT(task.update(view).profile.evaluate(0.0, q)[2], 0.0);
+  view.time_ += 0.25;  // and it keeps the left while blocked
+  EXPECT_GT(task.update(view).profile.evaluate(0.0, q)[2], 0.0);
+
+  // A robot that moves does not switch.
+  robots[0].velocity << 0.5, 0.0, 0.0;
+  FakeView moving(robots);
+  AvoidRobotsTask other(1.0, 10.0);
+  for (int k = 0; k < 40; ++k) {
+    moving.time_ = 0.25 * k;
+    EXPECT_LT(other.update(moving).profile.evaluate(0.0, q)[2], 0.0) << moving.time_;
+  }
 }
 
 TEST(AvoidRobotsTask, ExactlyOneOfTwoSideBySideRobotsYields) {

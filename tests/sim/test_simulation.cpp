@@ -84,11 +84,11 @@ TEST(SimulationFleet, Circle100KeepsSeparationAndNamesDeadlocks) {
   for (const auto& r : stats.robots) hard += r.hard_violations;
   EXPECT_EQ(hard, 0);
   EXPECT_EQ(stats.robots_with_goal, n);
-  // Issue 5 asks for 95 of 100; the position half-planes with the
-  // pass-on-the-right, yield and slide terms reach fewer (57, docs/fleet.md):
-  // part of the crowd in the middle still freezes. Pinned here so that a
-  // change shows.
-  EXPECT_GE(stats.robots_at_goal, 50) << "robots at their antipodes";
+  // Issue 5 asks for 95 of 100. The escape-cone rule with the right-hand
+  // bias, side commitment and priority yield brings all 100 (docs/fleet.md;
+  // neighbouring gains give 97–100, some weak ones far fewer), many of them
+  // after a stall long enough for a deadlock event. Pinned at the target.
+  EXPECT_GE(stats.robots_at_goal, 95) << "robots at their antipodes";
   for (const auto& r : stats.robots) {
     if (!r.time_to_goal) {
       EXPECT_GE(r.deadlock_events, 1) << r.name << " missed its goal without a deadlock event";

@@ -27,33 +27,50 @@
 // range ≥ 2r + (v_i + v_j)·period, which the simulator checks at the start
 // of a run (a "warning" event when it does not hold).
 //
-// Symmetry breaking (the profile part). Position half-planes alone deadlock
-// two robots heading straight at each other: each stops on its row with its
-// heading into it. The task therefore also contributes a profile term, a
-// turn to the right p = (0, 0, −ω_b) that composes with the robot's own
-// profile by the sum of Eq. (16):
-//     ω_b = pass_gain · max_j c_j · a_j,
-// over the neighbours j ahead (a_j = (n·h − ½)/½ > 0 with h the heading: within
-// 60° of it), c_j = min(1, (range − d)/(range − 2r)) their closeness. Every
-// robot passes on the right, so a head-on pair swerves apart and a crowd
-// turns into a roundabout. A second term breaks the symmetry of a front of
-// robots that advance side by side (RVO2's Circle: the ring shrinks until
-// neighbours touch, and then none may move): each robot has a fixed
-// pseudo-random priority (a hash of its index), and it brakes,
-//     p = −v_y·(cos θ, sin θ, 0),  v_y = yield_gain · max_j c_j,
-// over the neighbours j of higher priority in its forward half-plane
-// (n·h > 0). The front staggers instead of jamming. A third term makes a
-// blocked robot slide along the row of its most blocking neighbour j* (the
-// largest c_j²·a_j) to the right: with t = (n_y, −n_x) that row's right
-// tangent and φ ∈ (0, π] the angle from t to the heading (counter-
-// clockwise), it turns right at kSlideTurnGain·c²a·φ (when that exceeds ω_b)
-// and adds the velocity slide_speed·c²a·t, so that a robot whose heading
-// has turned along the row also has a reason to drive on. Without it, the
-// goal's pull and the right turn settle at a heading that still points into
-// the row, and the robot stays at rest. All three terms are heuristic
-// (liveness), never safety: safety is the hard set alone. pass_gain =
-// yield_gain = slide_speed = 0 gives the null profile. The defaults were
-// chosen on RVO2's Circle with 100 robots (docs/fleet.md).
+// Liveness (the profile part). Position half-planes alone deadlock two
+// robots heading straight at each other: each stops on its row with its
+// heading into it. A unicycle cannot slide sideways, so the way out is to
+// turn its heading out of the directions that close in on a neighbour and
+// drive along that edge. The task contributes a profile term
+// p = (drive − v_y·h, ω) that composes with the robot's own profile by the
+// sum of Eq. (16) (h = (cos θ, sin θ) the heading):
+//  - Blocked headings. Each neighbour j with gap d − 2r below the lookahead
+//    L = kLookaheadRadii·r blocks the cone of headings within
+//    asin((2 + kConeMarginRadii)·r/d) of its bearing (π/2 at contact: every
+//    heading with a component towards it), with urgency
+//    u_j = 1 − (d − 2r)/L ∈ (0, 1]. The heading is blocked when it lies in
+//    a cone; u = the largest urgency of the cones that hold it.
+//  - Escape. From the heading, walk right (clockwise) out of the cone that
+//    holds it, past its edge by kEscapeMargin, and on out of any cone that
+//    holds the new heading (a crowd's cones chain); likewise to the left.
+//    The robot takes the right exit unless it is more than kRightBias times
+//    the left one: a consistent right-hand rule, so a head-on pair swerves
+//    apart and a crowd turns into a roundabout, without making a robot turn
+//    far right past a neighbour that it could clear by a small left turn.
+//  - Turn ω = pass_gain·u·tanh(δ/kTurnSaturation) towards the exit δ, and
+//    drive slide_speed·u·(cos(θ+δ), sin(θ+δ)): a robot whose heading has
+//    reached the exit also has a reason to move along it, though the goal
+//    lies behind. Both scale with u: far neighbours bend the path a little
+//    (the robot's own profile still wins), near ones take over (pass_gain
+//    above the goto's heading pull, slide_speed above its speed).
+//  - Commitment. The side, once taken, is kept while the heading stays
+//    blocked: choosing afresh at every instant lets a robot swing between
+//    two exits. A robot that has nevertheless been at rest (planar speed
+//    below kRestSpeed) for kFlipTime while blocked switches sides: its own
+//    profile's pull and the escape turn can balance at a heading that is
+//    still blocked (the goal lies across the other exit), and the other
+//    side is then the way out.
+//  - Yield. The Circle's front of robots that advance side by side (the
+//    ring shrinks until neighbours touch, and then none may move) is broken
+//    by a fixed pseudo-random priority (a hash of the index): a robot
+//    brakes, v_y = yield_gain·max_j c_j, towards the neighbours j of higher
+//    priority in its forward half-plane (n·h > 0), c_j = min(1, (range −
+//    d)/(range − 2r)) their closeness. The front staggers instead of
+//    jamming.
+// All terms are heuristic (liveness), never safety: safety is the hard set
+// alone. pass_gain = yield_gain = slide_speed = 0 gives the null profile.
+// The defaults and the sensitivity of RVO2's Circle to them are in
+// docs/fleet.md.
 #include <vector>
 
 #include "viabot/sim/neighbor_grid.hpp"
@@ -64,23 +81,37 @@ namespace viabot {
 class AvoidRobotsTask final : public SupervisorTask {
  public:
   /// radius r > 0 [m], each robot's safety radius; range > 2r [m];
-  /// pass_gain ≥ 0 [rad/s], the largest right turn asked for.
-  /// yield_gain ≥ 0 [m/s], the largest braking asked for.
-  /// slide_speed ≥ 0 [m/s], the largest slide along a blocking row.
+  /// pass_gain ≥ 0 [rad/s], the largest escape turn asked for;
+  /// yield_gain ≥ 0 [m/s], the largest braking asked for;
+  /// slide_speed ≥ 0 [m/s], the largest drive along the escape heading.
   AvoidRobotsTask(double radius, double range, double pass_gain = kDefaultPassGain,
                   double yield_gain = kDefaultYieldGain, double slide_speed = kDefaultSlideSpeed);
-  static constexpr double kDefaultPassGain = 0.25;
+  static constexpr double kDefaultPassGain = 4.0;
   static constexpr double kDefaultYieldGain = 0.3;
-  static constexpr double kDefaultSlideSpeed = 0.5;
-  /// The slide's turn rate per radian of heading left of the tangent [1/s].
-  static constexpr double kSlideTurnGain = 1.0;
+  static constexpr double kDefaultSlideSpeed = 1.5;
+  /// The lookahead L beyond contact, in radii: nearer neighbours block.
+  static constexpr double kLookaheadRadii = 2.0;
+  /// The blocked cone's margin beyond the two safety disks, in radii.
+  static constexpr double kConeMarginRadii = 0.3;
+  /// How far past a cone's edge the escape heading lies [rad].
+  static constexpr double kEscapeMargin = 0.15;
+  /// The right exit is taken unless it is this many times the left one.
+  static constexpr double kRightBias = 1.5;
+  /// The turn saturates beyond about this much heading error [rad].
+  static constexpr double kTurnSaturation = 0.2;
+  /// At rest while blocked this long [s], a robot switches sides.
+  static constexpr double kFlipTime = 5.0;
+  /// Below this planar speed [m/s] a robot counts as at rest.
+  static constexpr double kRestSpeed = 0.05;
 
-  /// The profile part: the right turn ω_b ≥ 0, the braking v_y ≥ 0 and the
-  /// slide velocity along the blocking neighbour's row.
+  /// The profile part: the turn rate ω (counter-clockwise > 0), the braking
+  /// v_y ≥ 0, the drive velocity along the escape heading, and the side of
+  /// the escape (−1 right, +1 left, 0 when the heading is not blocked).
   struct Liveness {
     double turn = 0.0;
     double brake = 0.0;
-    Vector2 slide = Vector2::Zero();
+    Vector2 drive = Vector2::Zero();
+    int side = 0;
   };
 
   std::string_view kind() const override { return "avoid_robots"; }
@@ -88,8 +119,9 @@ class AvoidRobotsTask final : public SupervisorTask {
 
   /// The rows of update()'s hard set, (a1, a2, b) meaning a1 x + a2 y ≤ b,
   /// into `rows` (cleared first), and the profile part; allocation-free once
-  /// `rows` has grown.
-  Liveness compute(const SupervisorView& view, std::vector<Eigen::Vector3d>& rows) const;
+  /// `rows` has grown. `side` ≠ 0 imposes the escape side (update() passes
+  /// its commitment); 0 chooses by the right-hand rule.
+  Liveness compute(const SupervisorView& view, std::vector<Eigen::Vector3d>& rows, int side = 0) const;
 
   /// Rows with slack beyond `reach` [m] are left out (the robot's v_max
   /// times the supervisor period, plus tolerance); +∞ (the default) keeps
@@ -113,6 +145,11 @@ class AvoidRobotsTask final : public SupervisorTask {
   double reach_;
   const NeighborGrid* grid_ = nullptr;
   std::vector<Eigen::Vector3d> rows_;
+  // The commitment: the side taken while blocked, and how long the robot has
+  // been at rest since (reset when it moves or is no longer blocked).
+  int side_ = 0;
+  double rest_time_ = 0.0;
+  double last_time_ = 0.0;
 };
 
 }  // namespace viabot
