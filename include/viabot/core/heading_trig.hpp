@@ -57,14 +57,20 @@ inline SinCos reduced_sincos(double theta) {
   const double tail = ((r1 - r2) - w) - k * kHalfPi3;  // r2's rounding error, then the third part
   const double r = r2 + tail;
   const double r_lo = (r2 - r) + tail;  // r + r_lo = θ − k·π/2 to ~2⁻¹⁰⁵·|r|
-  // Taylor coefficients (−1)ʲ/(2j+1)! and (−1)ʲ/(2j)!, j ≥ 2, by Horner in z = r².
+  // Taylor coefficients (−1)ʲ/(2j+1)! and (−1)ʲ/(2j)!, j ≥ 2, in z = r², by
+  // Estrin's scheme: pairs of terms side by side, joined by z² and z⁴, so the
+  // chain of dependent operations is three levels deep instead of Horner's
+  // six (the step waits on this value). The tails are multiplied by z²·r
+  // below, so their rounding reaches the result at far under an ulp.
   const double z = r * r;
+  const double z2 = z * z;
+  const double z4 = z2 * z2;
   constexpr double kS2 = 1.0 / 120.0, kS3 = -1.0 / 5040.0, kS4 = 1.0 / 362880.0, kS5 = -1.0 / 39916800.0,
                    kS6 = 1.0 / 6227020800.0, kS7 = -1.0 / 1307674368000.0, kS8 = 1.0 / 355687428096000.0;
   constexpr double kC2 = 1.0 / 24.0, kC3 = -1.0 / 720.0, kC4 = 1.0 / 40320.0, kC5 = -1.0 / 3628800.0,
                    kC6 = 1.0 / 479001600.0, kC7 = -1.0 / 87178291200.0, kC8 = 1.0 / 20922789888000.0;
-  const double sine_tail = kS2 + z * (kS3 + z * (kS4 + z * (kS5 + z * (kS6 + z * (kS7 + z * kS8)))));
-  const double cosine_tail = kC2 + z * (kC3 + z * (kC4 + z * (kC5 + z * (kC6 + z * (kC7 + z * kC8)))));
+  const double sine_tail = ((kS2 + z * kS3) + z2 * (kS4 + z * kS5)) + z4 * ((kS6 + z * kS7) + z2 * kS8);
+  const double cosine_tail = ((kC2 + z * kC3) + z2 * (kC4 + z * kC5)) + z4 * ((kC6 + z * kC7) + z2 * kC8);
   // sin(r + r_lo) ≈ r + (r³(−1/6 + z·…) + r_lo·(1 − z/2)); the small part is
   // summed before it meets r, so only the last addition rounds at r's size.
   const double s = r + (r * z * (-1.0 / 6.0 + z * sine_tail) + r_lo * (1.0 - 0.5 * z));
@@ -72,7 +78,7 @@ inline SinCos reduced_sincos(double theta) {
   // hi = fl(1 − z/2) and its exact remainder, so that the tail is not lost.
   const double half_z = 0.5 * z;
   const double hi = 1.0 - half_z;
-  const double c = hi + (((1.0 - hi) - half_z) + (z * z * cosine_tail - r * r_lo));
+  const double c = hi + (((1.0 - hi) - half_z) + (z2 * cosine_tail - r * r_lo));
   switch (static_cast<int>(k) & 3) {
     case 0: return {s, c};
     case 1: return {c, -s};
