@@ -115,6 +115,13 @@ AvoidRobotsTask::Liveness AvoidRobotsTask::compute(const SupervisorView& view, s
   const Vector2 heading(h.cos, h.sin);
   const std::uint64_t mine = priority(self);
   const double lookahead = kLookaheadRadii * radius_;
+  // How fast the gap to j shrinks along n, from the snapshot's velocities; a
+  // robot without one yet (the first instant) counts as closing in.
+  const StateVector& own_velocity = robots[static_cast<std::size_t>(self)].velocity;
+  auto closing_speed = [&](const RobotSnapshot& other, const Vector2& n) {
+    if (own_velocity.size() < 2 || other.velocity.size() < 2) return std::numeric_limits<double>::infinity();
+    return n.x() * (own_velocity[0] - other.velocity[0]) + n.y() * (own_velocity[1] - other.velocity[1]);
+  };
   double yield = 0.0;
   ConeSet cones;
   auto visit = [&](int j) {
@@ -129,7 +136,8 @@ AvoidRobotsTask::Liveness AvoidRobotsTask::compute(const SupervisorView& view, s
     if (slack <= reach_) rows.emplace_back(n.x(), n.y(), n.dot(x) + slack);
     const double along = n.dot(heading);
     const double close = std::min(1.0, (range_ - d) / (range_ - 2.0 * radius_));
-    if (along > 0 && priority(j) > mine) yield = std::max(yield, close);
+    if (along > 0 && priority(j) > mine && closing_speed(robots[static_cast<std::size_t>(j)], n) > kRestSpeed)
+      yield = std::max(yield, close);
     const double urgency = 1.0 - (d - 2.0 * radius_) / lookahead;
     if (d > 0 && urgency > 0) {
       const double bearing = std::atan2(heading.x() * n.y() - heading.y() * n.x(), along);  // n from h, CCW

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <random>
 #include <string>
@@ -214,6 +215,36 @@ TEST(AvoidRobotsTask, ExactlyOneOfTwoSideBySideRobotsYields) {
   const double b1 = task.compute(view, rows).brake;
   EXPECT_EQ(b1, 0.0);
   EXPECT_TRUE(b0 == 0.0 || b0 == 0.5 * 5.0 / 8.0) << b0;
+}
+
+TEST(AvoidRobotsTask, YieldsOnlyToRobotsItClosesIn) {
+  // The yielding robot y at the origin heading +x, the other 4 m ahead.
+  // Which index yields is the fixed priority's choice: find it first, with
+  // no velocities known (every neighbour then counts as closing in).
+  AvoidRobotsTask task(1.0, 10.0, 0.0, 0.5);
+  std::vector<Eigen::Vector3d> rows;
+  auto brake = [&](int yielder, const Vector2& v_yielder, const Vector2& v_other) {
+    std::vector<RobotSnapshot> robots{at(0, 0, 0), at(4, 0, 0)};
+    if (yielder == 1) std::swap(robots[0], robots[1]);
+    auto set_velocity = [](RobotSnapshot& r, const Vector2& v) {
+      if (!std::isfinite(v.x())) return;  // unknown
+      r.velocity = StateVector(3);
+      r.velocity << v.x(), v.y(), 0.0;
+    };
+    set_velocity(robots[static_cast<std::size_t>(yielder)], v_yielder);
+    set_velocity(robots[static_cast<std::size_t>(1 - yielder)], v_other);
+    FakeView view(robots);
+    view.self_ = yielder;
+    return task.compute(view, rows).brake;
+  };
+  const Vector2 unknown(std::numeric_limits<double>::quiet_NaN(), 0.0);
+  const int yielder = brake(0, unknown, unknown) > 0 ? 0 : 1;
+  ASSERT_GT(brake(yielder, unknown, unknown), 0.0);
+  EXPECT_EQ(brake(1 - yielder, unknown, unknown), 0.0);  // the other has the robot behind it
+  EXPECT_GT(brake(yielder, Vector2(1, 0), Vector2(0, 0)), 0.0);  // closing in at 1 m/s
+  EXPECT_EQ(brake(yielder, Vector2(1, 0), Vector2(1, 0)), 0.0);  // moving together (a formation)
+  EXPECT_EQ(brake(yielder, Vector2(0, 0), Vector2(1, 0)), 0.0);  // the other pulls away
+  EXPECT_EQ(brake(yielder, Vector2(1, 0), Vector2(0.96, 0)), 0.0);  // closing below kRestSpeed
 }
 
 TEST(AvoidRobotsTask, CoincidentRobotsGetMirroredRows) {

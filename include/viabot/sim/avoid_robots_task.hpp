@@ -64,9 +64,15 @@
 //    ring shrinks until neighbours touch, and then none may move) is broken
 //    by a fixed pseudo-random priority (a hash of the index): a robot
 //    brakes, v_y = yield_gain·max_j c_j, towards the neighbours j of higher
-//    priority in its forward half-plane (n·h > 0), c_j = min(1, (range −
-//    d)/(range − 2r)) their closeness. The front staggers instead of
-//    jamming.
+//    priority in its forward half-plane (n·h > 0) that it is closing in on
+//    ((v_i − v_j)·n > kRestSpeed, from the snapshot's velocities; without
+//    them, at the first instant, every such neighbour counts),
+//    c_j = min(1, (range − d)/(range − 2r)) their closeness. The front
+//    staggers instead of jamming, and robots that move together (a
+//    formation's wings beside their leader) do not brake for each other:
+//    braking for them made a wing lag until its moving slot left it behind
+//    (about one leave/enter pair per wing every 0.7 s in
+//    formation_patrol_1000).
 // All terms are heuristic (liveness), never safety: safety is the hard set
 // alone. pass_gain = yield_gain = slide_speed = 0 gives the null profile.
 // The defaults and the sensitivity of RVO2's Circle to them are in
