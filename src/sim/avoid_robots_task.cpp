@@ -117,9 +117,9 @@ AvoidRobotsTask::Liveness AvoidRobotsTask::compute(const SupervisorView& view, s
   const double lookahead = kLookaheadRadii * radius_;
   double yield = 0.0;
   ConeSet cones;
-  auto visit = [&](int j) {
+  auto visit = [&](int j, const Vector2& other) {
     if (j == self) return;
-    const Vector2 gap = RobotModel::position(robots[static_cast<std::size_t>(j)].q) - x;
+    const Vector2 gap = other - x;
     const double d = gap.norm();
     if (d >= range_) return;
     // Coincident robots have no separating direction; split along +x by
@@ -137,10 +137,13 @@ AvoidRobotsTask::Liveness AvoidRobotsTask::compute(const SupervisorView& view, s
       cones.add({bearing, half_width, std::min(1.0, urgency)});
     }
   };
-  if (grid_ != nullptr) {
-    grid_->for_each_within(x, range_, [&](int j, double) { visit(j); });
+  auto at = [&](int j) { return RobotModel::position(robots[static_cast<std::size_t>(j)].q); };
+  if (lists_ != nullptr) {
+    for (const std::uint32_t j : lists_->of(static_cast<std::size_t>(self))) visit(static_cast<int>(j), lists_->point(j));
+  } else if (grid_ != nullptr) {
+    grid_->for_each_within(x, range_, [&](int j, double) { visit(j, at(j)); });
   } else {
-    for (int j = 0; j < static_cast<int>(robots.size()); ++j) visit(j);
+    for (int j = 0; j < static_cast<int>(robots.size()); ++j) visit(j, at(j));
   }
   Liveness out;
   out.brake = yield_gain_ * yield;
@@ -158,6 +161,14 @@ AvoidRobotsTask::Liveness AvoidRobotsTask::compute(const SupervisorView& view, s
 }
 
 TaskOutput AvoidRobotsTask::update(const SupervisorView& view) {
+  TaskOutput out;
+  StateVector p;
+  if (update_rows(view, p)) out.profile = VelocityProfile::constant(p);
+  if (!rows_.empty()) out.hard = Polytope::from_halfplanes(rows_);
+  return out;
+}
+
+bool AvoidRobotsTask::update_rows(const SupervisorView& view, StateVector& profile) {
   Liveness l = compute(view, rows_, side_);
   const StateVector& velocity = view.robots()[static_cast<std::size_t>(view.self())].velocity;
   const double elapsed = view.time() - last_time_;
@@ -176,18 +187,14 @@ TaskOutput AvoidRobotsTask::update(const SupervisorView& view) {
       l = compute(view, rows_, side_);  // rare: the switch takes effect now
     }
   }
-  TaskOutput out;
-  if (!rows_.empty()) out.hard = Polytope::from_halfplanes(rows_);
-  if (l.turn != 0 || l.brake > 0 || !l.drive.isZero()) {
-    const StateVector& q = view.robots()[static_cast<std::size_t>(view.self())].q;
-    StateVector p = StateVector::Zero(q.size());
-    const SinCos h = heading_sincos(q[2]);
-    p[0] = -l.brake * h.cos + l.drive.x();
-    p[1] = -l.brake * h.sin + l.drive.y();
-    p[2] = l.turn;
-    out.profile = VelocityProfile::constant(p);
-  }
-  return out;
+  if (l.turn == 0 && !(l.brake > 0) && l.drive.isZero()) return false;
+  const StateVector& q = view.robots()[static_cast<std::size_t>(view.self())].q;
+  profile.setZero(q.size());
+  const SinCos h = heading_sincos(q[2]);
+  profile[0] = -l.brake * h.cos + l.drive.x();
+  profile[1] = -l.brake * h.sin + l.drive.y();
+  profile[2] = l.turn;
+  return true;
 }
 
 }  // namespace viabot

@@ -50,4 +50,28 @@ void NeighborGrid::within(const Vector2& x, double radius, std::vector<int>& out
   for_each_within(x, radius, [&](int j, double) { out.push_back(j); });
 }
 
+void NeighborLists::reset(const NeighborGrid& grid, std::size_t n, int parts, double radius) {
+  grid_ = &grid;
+  radius_ = radius;
+  parts_.resize(static_cast<std::size_t>(parts));
+  // Resized, not cleared: every list is rewritten by the fill that covers it.
+  begin_.resize(n, nullptr);
+  count_.resize(n, 0);
+}
+
+void NeighborLists::fill(std::size_t begin, std::size_t end, int part) {
+  std::vector<std::uint32_t>& out = parts_[static_cast<std::size_t>(part)];
+  out.clear();
+  // Offsets first: the part's buffer may move while it grows.
+  std::vector<std::uint32_t>::size_type offset = 0;
+  for (std::size_t i = begin; i < end; ++i) {
+    grid_->for_each_within(grid_->point(static_cast<int>(i)), radius_, [&](int j, double) {
+      if (static_cast<std::size_t>(j) != i) out.push_back(static_cast<std::uint32_t>(j));
+    });
+    count_[i] = static_cast<std::uint32_t>(out.size() - offset);
+    offset = out.size();
+  }
+  for (std::size_t i = begin, at = 0; i < end; at += count_[i], ++i) begin_[i] = out.data() + at;
+}
+
 }  // namespace viabot

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <condition_variable>
-#include <deque>
 #include <exception>
 #include <functional>
 #include <mutex>
@@ -290,6 +289,9 @@ struct Simulation::Impl {
     Polytope applied_soft{2}, applied_hard{2};
     bool applied = false;
     bool profile_is_base = true;  // the automaton's profile is base.profile
+    bool applied_is_base = false; // applied_soft/hard equal base.soft_set/hard_set
+    // Its only task, when that is robot avoidance: composed in place.
+    AvoidRobotsTask* avoid_only = nullptr;
     std::uint32_t set_status = 0;
     bool outside_window = false;
     double remedy_until = -1.0;
@@ -323,6 +325,9 @@ struct Simulation::Impl {
       sink->event(impl->now_, self_index, kind, detail);
     }
     const RobotSnapshot& delayed(int j, double delay) const override { return impl->delayed(j, delay); }
+    // Scratch of the composition, kept to reuse its buffers.
+    std::vector<VelocityProfile> profiles;
+    StateVector profile;
   };
 
   World world_;
@@ -330,8 +335,11 @@ struct Simulation::Impl {
   ExecutionOptions execution_;
   std::vector<Robot> robots_;
   std::vector<RobotSnapshot> snapshots_;
-  // Snapshots at past supervisor instants, for delayed links.
-  std::deque<std::pair<double, std::vector<RobotSnapshot>>> history_;
+  // Snapshots at past supervisor instants, for delayed links: entries
+  // [0, history_count_) in time order; the ones beyond are spare buffers,
+  // reused so that keeping the history allocates nothing once grown.
+  std::vector<std::pair<double, std::vector<RobotSnapshot>>> history_;
+  std::size_t history_count_ = 0;
   double max_delay_ = 0.0;
   double now_ = 0.0;
   bool ran_ = false;
@@ -341,6 +349,7 @@ struct Simulation::Impl {
   std::vector<Vector2> positions_;  // x_i(t_k), what the grid is built over
   std::vector<Vector2> paths_;      // kPathPoints per robot: x_i at t_k + m·dt/kSubSamples
   NeighborGrid grid_;
+  NeighborLists lists_;  // within cutoff_ at t_k, shared by avoidance and separation
   double cutoff_ = 10.0;
   std::vector<Sink> sinks_;
   std::vector<ChunkView> views_;
@@ -348,10 +357,24 @@ struct Simulation::Impl {
 
   const RobotSnapshot& delayed(int j, double delay) const {
     const double when = now_ - delay;
-    for (auto it = history_.rbegin(); it != history_.rend(); ++it) {
-      if (it->first <= when + 1e-12 * std::max(1.0, std::abs(when))) return it->second[static_cast<std::size_t>(j)];
+    for (std::size_t k = history_count_; k-- > 0;) {
+      if (history_[k].first <= when + 1e-12 * std::max(1.0, std::abs(when))) {
+        return history_[k].second[static_cast<std::size_t>(j)];
+      }
     }
     return history_.front().second[static_cast<std::size_t>(j)];
+  }
+
+  void remember_snapshots(double t) {
+    if (history_count_ == history_.size()) history_.emplace_back();
+    history_[history_count_].first = t;
+    history_[history_count_].second = snapshots_;  // same size: no allocation
+    ++history_count_;
+    while (history_count_ > 1 && history_[1].first <= t - max_delay_ - 1e-12) {
+      std::rotate(history_.begin(), history_.begin() + 1,
+                  history_.begin() + static_cast<std::ptrdiff_t>(history_count_));
+      --history_count_;
+    }
   }
 
   std::size_t chunk_begin(int c) const {
@@ -377,6 +400,7 @@ struct Simulation::Impl {
     view.self_index = self;
     const bool remedy_active = t < r.remedy_until;
     if (r.tasks.empty() && r.applied && !remedy_active && r.remedy_until < 0) return;
+    if (r.avoid_only != nullptr && !remedy_active && r.remedy_until < 0) return supervise_avoiding(r, self, t, record_now, view, sink);
     Polytope soft = r.base.soft_set, hard = r.base.hard_set;
     // Composition by the paper's rule: sets intersect, profiles add. The
     // whole plane is the identity of the intersection, so it is skipped.
@@ -419,6 +443,38 @@ struct Simulation::Impl {
       r.automaton->update_profile(r.base.profile);
       r.profile_is_base = true;
     }
+    apply_sets(r, self, std::move(soft), std::move(hard), t, set_velocity, record_now, sink);
+  }
+
+  // supervise_robot() for a robot whose only task is robot avoidance, with
+  // the same result: its rows and profile vector are read from the task
+  // directly, and while no row is within reach and the sets in force are
+  // the fixed ones, no set is built or compared at all.
+  void supervise_avoiding(Robot& r, int self, double t, bool record_now, ChunkView& view, Sink& sink) {
+    if (r.label != r.base.name) r.label = r.base.name;
+    if (r.avoid_only->update_rows(view, view.profile)) {
+      view.profiles.clear();
+      view.profiles.push_back(r.base.profile);
+      view.profiles.push_back(VelocityProfile::constant(view.profile));
+      r.automaton->update_profile(VelocityProfile::sum(view.profiles));
+      r.profile_is_base = false;
+    } else if (!r.profile_is_base) {
+      r.automaton->update_profile(r.base.profile);
+      r.profile_is_base = true;
+    }
+    const auto& rows = r.avoid_only->rows();
+    if (rows.empty() && r.applied && r.applied_is_base) return;
+    Polytope hard = r.base.hard_set;
+    if (!rows.empty()) {
+      Polytope part = Polytope::from_halfplanes(rows);
+      hard = hard.is_whole_space() ? std::move(part) : hard.intersect(part);
+    }
+    apply_sets(r, self, Polytope(r.base.soft_set), std::move(hard), t, Vector2::Zero(), record_now, sink);
+  }
+
+  // The composed sets come into force if they differ from those applied.
+  void apply_sets(Robot& r, int self, Polytope soft, Polytope hard, double t, const Vector2& set_velocity,
+                  bool record_now, Sink& sink) {
     const bool soft_changed = !r.applied || !(soft == r.applied_soft);
     const bool hard_changed = !r.applied || !(hard == r.applied_hard);
     if (soft_changed || hard_changed) {
@@ -427,6 +483,7 @@ struct Simulation::Impl {
       if (soft_changed) r.applied_soft = std::move(soft);
       if (hard_changed) r.applied_hard = std::move(hard);
       r.applied = true;
+      r.applied_is_base = r.applied_soft == r.base.soft_set && r.applied_hard == r.base.hard_set;
       if (soft_changed) set_changed(r, self, true, t, record_now, sink);
       if (hard_changed) set_changed(r, self, false, t, record_now, sink);
     }
@@ -462,6 +519,7 @@ struct Simulation::Impl {
     sink.event(t, self, "remedy", detail.str());
     r.automaton->update_sets(r.remedy_set, r.applied_hard, t, Vector2::Zero());
     r.applied_soft = r.remedy_set;
+    r.applied_is_base = false;
     set_changed(r, self, true, t, record_now, sink);
   }
 
@@ -602,9 +660,7 @@ struct Simulation::Impl {
         if (j != i) pair(j);
       }
     } else {
-      grid_.for_each_within(pi[0], cutoff_, [&](int j, double) {
-        if (static_cast<std::size_t>(j) != i) pair(static_cast<std::size_t>(j));
-      });
+      for (const std::uint32_t j : lists_.of(i)) pair(j);
     }
     const double d = std::sqrt(best);
     RobotStats& st = robots_[i].stats;
@@ -738,7 +794,8 @@ RunStats Simulation::run(RunObserver& observer) {
     auto& r = s.robots_[i];
     for (auto& task : r.tasks) {
       if (auto* a = dynamic_cast<AvoidRobotsTask*>(task.get())) {
-        a->set_grid(n > kBruteForceRobots ? &s.grid_ : nullptr);
+        a->set_neighbors(n > kBruteForceRobots ? &s.lists_ : nullptr);
+        if (r.tasks.size() == 1) r.avoid_only = a;
         const double reach = r.model->max_speed() * period;
         a->bind(reach + 1e-9 * std::max(1.0, reach));
         const double needed = 2 * a->radius() + (r.model->max_speed() + fastest) * period;
@@ -791,14 +848,19 @@ RunStats Simulation::run(RunObserver& observer) {
 
   double t = 0.0;
   bool interval = false, record_now = false, supervise_now = false;
+  // The neighbour lists of a step are filled by the first job of that step,
+  // each chunk its own robots' (every reader reads only its own robot's).
+  bool fill_lists = false;
   const std::function<void(int)> supervise_job = [&](int c) {
     Impl::ChunkView& view = s.views_[static_cast<std::size_t>(c)];
+    if (fill_lists) s.lists_.fill(s.chunk_begin(c), s.chunk_begin(c + 1), c);
     for (std::size_t i = s.chunk_begin(c), end = s.chunk_begin(c + 1); i < end; ++i) {
       s.supervise_robot(i, t, record_now, view, *view.sink);
     }
   };
   const std::function<void(int)> step_job = [&](int c) {
     Sink& sink = s.sinks_[static_cast<std::size_t>(c)];
+    if (fill_lists) s.lists_.fill(s.chunk_begin(c), s.chunk_begin(c + 1), c);
     for (std::size_t i = s.chunk_begin(c), end = s.chunk_begin(c + 1); i < end; ++i) {
       s.step_robot(i, t, interval, record_now, sink);
     }
@@ -820,17 +882,18 @@ RunStats Simulation::run(RunObserver& observer) {
     supervise_now = k % every == 0;
     if (supervise_now) {
       s.now_ = t;
-      s.history_.emplace_back(t, s.snapshots_);
-      while (s.history_.size() > 1 && s.history_[1].first <= t - s.max_delay_ - 1e-12) s.history_.pop_front();
-      if (n > kBruteForceRobots) {
-        for (std::size_t i = 0; i < n; ++i) s.positions_[i] = RobotModel::position(s.snapshots_[i].q);
-        s.grid_.build(s.positions_);
-      }
-      pool.run(supervise_job);
-      flush();
-    } else if (n > kBruteForceRobots) {
+      s.remember_snapshots(t);
+    }
+    fill_lists = n > kBruteForceRobots;
+    if (fill_lists) {
       for (std::size_t i = 0; i < n; ++i) s.positions_[i] = RobotModel::position(s.snapshots_[i].q);
       s.grid_.build(s.positions_);
+      s.lists_.reset(s.grid_, n, chunks, s.cutoff_);
+    }
+    if (supervise_now) {
+      pool.run(supervise_job);
+      flush();
+      fill_lists = false;
     }
     if (k == 0) {
       for (auto& r : s.robots_) {

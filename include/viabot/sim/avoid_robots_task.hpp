@@ -16,8 +16,10 @@
 // start) gets rows its robots may not cross further.
 //
 // Two things keep the cost linear in the number of robots:
-//  - neighbours come from a NeighborGrid over the snapshot (set_grid; the
-//    simulator builds it once per instant), else from a scan of all robots;
+//  - neighbours come from NeighborLists over the snapshot (set_neighbors;
+//    the simulator finds them once per instant and its separation counter
+//    reads the same lists), or from a NeighborGrid (set_grid), else from a
+//    scan of all robots;
 //  - a row whose slack (d − 2r)/2 exceeds the distance the robot can cover
 //    before the next supervisor instant (bind(): v_max·period) cannot be
 //    reached, so it is left out: it would not change the command. Far from
@@ -117,6 +119,15 @@ class AvoidRobotsTask final : public SupervisorTask {
   std::string_view kind() const override { return "avoid_robots"; }
   TaskOutput update(const SupervisorView& view) override;
 
+  /// update() without building its output, for a caller that composes in
+  /// place: afterwards rows() holds the hard set's rows (empty: the whole
+  /// plane) and, when it returns true, `profile` the constant profile
+  /// vector (false: the null profile; `profile` is then left as it was).
+  /// Allocation-free once the row buffer has grown. update() is exactly
+  /// this plus the TaskOutput.
+  bool update_rows(const SupervisorView& view, StateVector& profile);
+  const std::vector<Eigen::Vector3d>& rows() const { return rows_; }
+
   /// The rows of update()'s hard set, (a1, a2, b) meaning a1 x + a2 y ≤ b,
   /// into `rows` (cleared first), and the profile part; allocation-free once
   /// `rows` has grown. `side` ≠ 0 imposes the escape side (update() passes
@@ -130,6 +141,10 @@ class AvoidRobotsTask final : public SupervisorTask {
   /// Neighbour queries through `grid` (built over view.robots()' positions,
   /// with cell size ≥ range); nullptr scans all robots.
   void set_grid(const NeighborGrid* grid) { grid_ = grid; }
+  /// Neighbours from `lists` (filled over view.robots()' positions with a
+  /// radius ≥ range; the same rows in the same order as the grid query);
+  /// takes precedence over set_grid. nullptr: back to the grid or the scan.
+  void set_neighbors(const NeighborLists* lists) { lists_ = lists; }
 
   double radius() const { return radius_; }
   double range() const { return range_; }
@@ -144,6 +159,7 @@ class AvoidRobotsTask final : public SupervisorTask {
   double slide_speed_;
   double reach_;
   const NeighborGrid* grid_ = nullptr;
+  const NeighborLists* lists_ = nullptr;
   std::vector<Eigen::Vector3d> rows_;
   // The commitment: the side taken while blocked, and how long the robot has
   // been at rest since (reset when it moves or is no longer blocked).

@@ -82,6 +82,39 @@ class NeighborGrid {
   std::vector<Cell> sorted_cell_;        // cell of order_[k]
 };
 
+/// Each point's neighbours within a fixed radius, found once (one grid query
+/// per point) and then read by every consumer of that instant: the
+/// simulator's robot avoidance and its separation counter share them.
+///
+/// Guarantees:
+///  - of(i) lists, for every point j ≠ i with ‖p_j − p_i‖² ≤ ρ², the index j
+///    exactly once, in the order NeighborGrid::for_each_within(p_i, ρ)
+///    visits them; a query with a radius ρ′ ≤ ρ filtered from it therefore
+///    sees the same points in the same order as the grid query of ρ′ would;
+///  - fill() of disjoint index ranges into distinct parts may run
+///    concurrently, and the result does not depend on how the points are
+///    split into parts;
+///  - no allocation once the buffers have grown to the largest lists seen.
+class NeighborLists {
+ public:
+  /// Prepares for `n` points filled in `parts` parts (≥ 1), with `grid`
+  /// built over them; of(i) is valid once a fill() has covered i.
+  void reset(const NeighborGrid& grid, std::size_t n, int parts, double radius);
+  /// Fills the lists of points [begin, end) into part `part`.
+  void fill(std::size_t begin, std::size_t end, int part);
+  std::span<const std::uint32_t> of(std::size_t i) const { return {begin_[i], count_[i]}; }
+  /// The position of point j (the grid's).
+  const Vector2& point(std::size_t j) const { return grid_->point(static_cast<int>(j)); }
+  double radius() const { return radius_; }
+
+ private:
+  const NeighborGrid* grid_ = nullptr;
+  double radius_ = 0.0;
+  std::vector<std::vector<std::uint32_t>> parts_;
+  std::vector<const std::uint32_t*> begin_;
+  std::vector<std::uint32_t> count_;
+};
+
 template <class F>
 void NeighborGrid::for_each_within(const Vector2& x, double radius, F&& f) const {
   if (position_.empty()) return;
