@@ -108,6 +108,8 @@ std::uint32_t BehaviorAutomaton::update_sets(const Polytope& soft, const Polytop
 
 void BehaviorAutomaton::update_profile(VelocityProfile profile) { behavior_.profile = std::move(profile); }
 
+void BehaviorAutomaton::exchange_profile(VelocityProfile& profile) { std::swap(behavior_.profile, profile); }
+
 void BehaviorAutomaton::update_window(TimeWindow window) { behavior_.window = window; }
 
 double BehaviorAutomaton::tolerance_at(const Vector2& x) const {

@@ -53,14 +53,18 @@ bool term_less(const VelocityProfile::Term& x, const VelocityProfile::Term& y) {
   return x.weight < y.weight;
 }
 
-}  // namespace
-
-VelocityProfile VelocityProfile::constant(const StateVector& c) {
+void require_constant(const StateVector& c) {
   if (c.size() < 3) {
     throw BehaviorError("velocity profile: constant needs at least 3 components (x, y, theta), got " +
                         std::to_string(c.size()));
   }
   for (int i = 0; i < c.size(); ++i) require_finite(c[i], "constant component");
+}
+
+}  // namespace
+
+VelocityProfile VelocityProfile::constant(const StateVector& c) {
+  require_constant(c);
   VelocityProfile p;
   Term t;
   t.kind = Kind::kConstant;
@@ -159,6 +163,19 @@ VelocityProfile VelocityProfile::scaled(double k) const {
   for (auto& t : out.terms_) t.weight *= k;
   out.canonicalize();
   return out;
+}
+
+void VelocityProfile::assign_sum_with_constant(const VelocityProfile& base, const StateVector& c) {
+  require_constant(c);
+  terms_ = base.terms_;  // copy-assignment keeps this vector's capacity
+  Term& added = terms_.emplace_back();
+  added.kind = Kind::kConstant;
+  added.constant = c;
+  // base's terms are canonical already, and stable_sort of the
+  // concatenation would put the new term after every term not greater than
+  // it: that is where it is rotated to.
+  const auto at = std::upper_bound(terms_.begin(), terms_.end() - 1, terms_.back(), term_less);
+  std::rotate(at, terms_.end() - 1, terms_.end());
 }
 
 void VelocityProfile::canonicalize() {

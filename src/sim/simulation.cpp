@@ -292,6 +292,7 @@ struct Simulation::Impl {
     bool applied_is_base = false; // applied_soft/hard equal base.soft_set/hard_set
     // Its only task, when that is robot avoidance: composed in place.
     AvoidRobotsTask* avoid_only = nullptr;
+    VelocityProfile composed;  // its composed profile's buffer, exchanged with the automaton's
     std::uint32_t set_status = 0;
     bool outside_window = false;
     double remedy_until = -1.0;
@@ -325,9 +326,7 @@ struct Simulation::Impl {
       sink->event(impl->now_, self_index, kind, detail);
     }
     const RobotSnapshot& delayed(int j, double delay) const override { return impl->delayed(j, delay); }
-    // Scratch of the composition, kept to reuse its buffers.
-    std::vector<VelocityProfile> profiles;
-    StateVector profile;
+    StateVector profile;  // scratch of the composition
   };
 
   World world_;
@@ -453,10 +452,8 @@ struct Simulation::Impl {
   void supervise_avoiding(Robot& r, int self, double t, bool record_now, ChunkView& view, Sink& sink) {
     if (r.label != r.base.name) r.label = r.base.name;
     if (r.avoid_only->update_rows(view, view.profile)) {
-      view.profiles.clear();
-      view.profiles.push_back(r.base.profile);
-      view.profiles.push_back(VelocityProfile::constant(view.profile));
-      r.automaton->update_profile(VelocityProfile::sum(view.profiles));
+      r.composed.assign_sum_with_constant(r.base.profile, view.profile);
+      r.automaton->exchange_profile(r.composed);
       r.profile_is_base = false;
     } else if (!r.profile_is_base) {
       r.automaton->update_profile(r.base.profile);

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "support/random.hpp"
@@ -140,6 +141,33 @@ TEST(VelocityProfile, RefusesBadArgumentsWithMessages) {
   }
   EXPECT_THROW(VelocityProfile::callable("", [](double, const StateVector& q) { return q; }), BehaviorError);
   EXPECT_THROW(VelocityProfile::forward().scaled(INFINITY), BehaviorError);
+}
+
+TEST(VelocityProfile, AssignSumWithConstantMatchesTheSum) {
+  StateVector c(3);
+  c << 0.25, -0.5, 0.125;
+  const std::vector<VelocityProfile> bases{
+      VelocityProfile::go_to(Vector2(3.0, -2.0), 1.0, 1.0, 1.0),
+      VelocityProfile::sum({VelocityProfile::forward(), VelocityProfile::constant(c * 2.0), VelocityProfile::turn_left()}),
+      VelocityProfile::zero()};
+  StateVector q(3);
+  q << 0.5, 1.5, 0.3;
+  VelocityProfile built;
+  for (const auto& base : bases) {
+    const VelocityProfile expected = VelocityProfile::sum({base, VelocityProfile::constant(c)});
+    built.assign_sum_with_constant(base, c);
+    ASSERT_EQ(built.terms().size(), expected.terms().size());
+    EXPECT_EQ(built.to_string(), expected.to_string());
+    for (std::size_t k = 0; k < built.terms().size(); ++k) {
+      EXPECT_EQ(built.terms()[k].kind, expected.terms()[k].kind);
+      EXPECT_EQ(built.terms()[k].constant, expected.terms()[k].constant);
+    }
+    const StateVector a = built.evaluate(1.0, q), b = expected.evaluate(1.0, q);
+    for (int i = 0; i < 3; ++i) EXPECT_EQ(a[i], b[i]);
+  }
+  StateVector bad(3);
+  bad << 0.0, std::numeric_limits<double>::quiet_NaN(), 0.0;
+  EXPECT_THROW(built.assign_sum_with_constant(bases[0], bad), BehaviorError);
 }
 
 }  // namespace

@@ -135,6 +135,10 @@ class BehaviorAutomaton {
   /// Replaces the profile (e.g. a formation slot's motion). Takes effect at
   /// the next step().
   void update_profile(VelocityProfile profile);
+  /// update_profile() by exchange: the automaton takes `profile` and hands
+  /// back the one it had, so that a caller can recompose into that one's
+  /// storage without allocating.
+  void exchange_profile(VelocityProfile& profile);
   /// Replaces the time window.
   void update_window(TimeWindow window);
 

@@ -80,6 +80,11 @@ class VelocityProfile {
 
   /// Σ profiles, flattened and canonically ordered.
   static VelocityProfile sum(const std::vector<VelocityProfile>& profiles);
+  /// *this = sum({base, constant(c)}), term for term and in the same order,
+  /// built in this profile's own storage: no allocation once it has held
+  /// that many terms (for a supervisor that recomposes at every instant).
+  /// Throws as constant(c) does.
+  void assign_sum_with_constant(const VelocityProfile& base, const StateVector& c);
   /// k·p, k finite.
   VelocityProfile scaled(double k) const;
 
