@@ -85,4 +85,7 @@ void BM_FleetCircle(benchmark::State& state) {
 VIABOT_BENCHMARK(viabot::BM_FleetCircle)
     ->ArgsProduct({{100, 1000, 10000}, {1, 2}})
     ->Iterations(2)
-    ->Unit(benchmark::kMillisecond);
+    ->Unit(benchmark::kMillisecond)
+    // Again after Iterations(2), which would otherwise override the fixed
+    // count that scripts/callgrind_step.sh sets through the environment.
+    ->Apply(::viabot::bench::apply_environment);

@@ -82,5 +82,31 @@ TEST(NeighborGrid, RefusesBadCellSize) {
   }
 }
 
+TEST(NeighborLists, AreTheGridQueriesWithoutSelfForAnySplit) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-40.0, 40.0);
+  std::vector<Vector2> points(300);
+  for (auto& p : points) p = Vector2(u(rng), u(rng));
+  NeighborGrid grid(15.0);
+  grid.build(points);
+  for (const int parts : {1, 2, 7}) {
+    NeighborLists lists;
+    lists.reset(grid, points.size(), parts, 15.0);
+    for (int c = 0; c < parts; ++c) {
+      lists.fill(points.size() * static_cast<std::size_t>(c) / static_cast<std::size_t>(parts),
+                 points.size() * static_cast<std::size_t>(c + 1) / static_cast<std::size_t>(parts), c);
+    }
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      std::vector<int> expected;
+      grid.within(points[i], 15.0, expected);
+      expected.erase(std::remove(expected.begin(), expected.end(), static_cast<int>(i)), expected.end());
+      const auto got = lists.of(i);
+      ASSERT_EQ(got.size(), expected.size()) << "point " << i << ", " << parts << " parts";
+      for (std::size_t k = 0; k < got.size(); ++k) EXPECT_EQ(static_cast<int>(got[k]), expected[k]);
+      EXPECT_EQ(lists.point(i), points[i]);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace viabot

@@ -36,8 +36,9 @@
 // RunStats::min_robot_separation) is measured at every sample and at the
 // kSubSamples = 4 instants inside every interval, on both robots' held motions
 // at the same instants: the relative motion of the pair, sub-sampled. With
-// more than kBruteForceRobots = 64 robots it is measured through a NeighborGrid
-// for the pairs closer than separation_cutoff() at the sample (O(N) per
+// more than kBruteForceRobots = 64 robots it is measured for the pairs closer
+// than separation_cutoff() at the sample, from neighbour lists found once
+// per step through a NeighborGrid and shared with robot avoidance (O(N) per
 // step); a robot with no other robot that close has no distance recorded
 // for that interval. The guarantee between sub-samples is the hard sets'
 // (avoid_robots_task.hpp), not this counter.
