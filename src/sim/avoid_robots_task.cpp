@@ -145,13 +145,11 @@ AvoidRobotsTask::Liveness AvoidRobotsTask::compute(const SupervisorView& view, s
       cones.add({bearing, half_width, std::min(1.0, urgency)});
     }
   };
-  auto at = [&](int j) { return RobotModel::position(robots[static_cast<std::size_t>(j)].q); };
   if (lists_ != nullptr) {
     for (const std::uint32_t j : lists_->of(static_cast<std::size_t>(self))) visit(static_cast<int>(j), lists_->point(j));
-  } else if (grid_ != nullptr) {
-    grid_->for_each_within(x, range_, [&](int j, double) { visit(j, at(j)); });
   } else {
-    for (int j = 0; j < static_cast<int>(robots.size()); ++j) visit(j, at(j));
+    for (int j = 0; j < static_cast<int>(robots.size()); ++j)
+      visit(j, RobotModel::position(robots[static_cast<std::size_t>(j)].q));
   }
   Liveness out;
   out.brake = yield_gain_ * yield;

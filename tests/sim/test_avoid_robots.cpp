@@ -67,7 +67,7 @@ TEST(AvoidRobotsTask, RowsSplitTheGapEvenlyAndMirror) {
   EXPECT_DOUBLE_EQ(-b[0][2] - a[0][2], 2.0);
 }
 
-TEST(AvoidRobotsTask, GridGivesTheRowsOfTheFullScan) {
+TEST(AvoidRobotsTask, NeighborListsGiveTheRowsOfTheFullScan) {
   std::mt19937_64 rng(77);
   for (int c = 0; c < 20; ++c) {
     SCOPED_TRACE("case " + std::to_string(c));
@@ -79,10 +79,16 @@ TEST(AvoidRobotsTask, GridGivesTheRowsOfTheFullScan) {
       points.push_back(robots.back().q.head<2>());
     }
     FakeView view(robots);
-    NeighborGrid grid(12.0);
+    // As the simulator does: a grid, lists of a larger radius (its
+    // separation cutoff) filled in two parts.
+    NeighborGrid grid(15.0);
     grid.build(points);
+    NeighborLists lists;
+    lists.reset(grid, static_cast<std::size_t>(n), 2, 15.0);
+    lists.fill(0, static_cast<std::size_t>(n / 2), 0);
+    lists.fill(static_cast<std::size_t>(n / 2), static_cast<std::size_t>(n), 1);
     AvoidRobotsTask scan(0.5, 12.0), fast(0.5, 12.0);
-    fast.set_grid(&grid);
+    fast.set_neighbors(&lists);
     for (int i = 0; i < n; ++i) {
       view.self_ = i;
       std::vector<Eigen::Vector3d> a, b;
@@ -224,15 +230,20 @@ TEST(AvoidRobotsTask, YieldsOnlyToRobotsItClosesIn) {
   AvoidRobotsTask task(1.0, 10.0, 0.0, 0.5);
   std::vector<Eigen::Vector3d> rows;
   auto brake = [&](int yielder, const Vector2& v_yielder, const Vector2& v_other) {
-    std::vector<RobotSnapshot> robots{at(0, 0, 0), at(4, 0, 0)};
-    if (yielder == 1) std::swap(robots[0], robots[1]);
-    auto set_velocity = [](RobotSnapshot& r, const Vector2& v) {
-      if (!std::isfinite(v.x())) return;  // unknown
-      r.velocity = StateVector(3);
-      r.velocity << v.x(), v.y(), 0.0;
+    auto moving = [](double x, const Vector2& v) {
+      RobotSnapshot r = at(x, 0, 0);
+      r.u = InputVector::Zero(2);
+      r.velocity = StateVector::Zero(3);
+      if (std::isfinite(v.x())) {
+        r.velocity << v.x(), v.y(), 0.0;
+      } else {
+        r.velocity.resize(0);  // unknown
+      }
+      return r;
     };
-    set_velocity(robots[static_cast<std::size_t>(yielder)], v_yielder);
-    set_velocity(robots[static_cast<std::size_t>(1 - yielder)], v_other);
+    std::vector<RobotSnapshot> robots;
+    robots.push_back(yielder == 0 ? moving(0, v_yielder) : moving(4, v_other));
+    robots.push_back(yielder == 0 ? moving(4, v_other) : moving(0, v_yielder));
     FakeView view(robots);
     view.self_ = yielder;
     return task.compute(view, rows).brake;

@@ -18,8 +18,7 @@
 // Two things keep the cost linear in the number of robots:
 //  - neighbours come from NeighborLists over the snapshot (set_neighbors;
 //    the simulator finds them once per instant and its separation counter
-//    reads the same lists), or from a NeighborGrid (set_grid), else from a
-//    scan of all robots;
+//    reads the same lists), else from a scan of all robots;
 //  - a row whose slack (d − 2r)/2 exceeds the distance the robot can cover
 //    before the next supervisor instant (bind(): v_max·period) cannot be
 //    reached, so it is left out: it would not change the command. Far from
@@ -144,12 +143,9 @@ class AvoidRobotsTask final : public SupervisorTask {
   /// times the supervisor period, plus tolerance); +∞ (the default) keeps
   /// every row within range.
   void bind(double reach) { reach_ = reach; }
-  /// Neighbour queries through `grid` (built over view.robots()' positions,
-  /// with cell size ≥ range); nullptr scans all robots.
-  void set_grid(const NeighborGrid* grid) { grid_ = grid; }
   /// Neighbours from `lists` (filled over view.robots()' positions with a
-  /// radius ≥ range; the same rows in the same order as the grid query);
-  /// takes precedence over set_grid. nullptr: back to the grid or the scan.
+  /// radius ≥ range): the same rows and profile as the scan of all robots,
+  /// the rows possibly in another order. nullptr (the default) scans.
   void set_neighbors(const NeighborLists* lists) { lists_ = lists; }
 
   double radius() const { return radius_; }
@@ -164,7 +160,6 @@ class AvoidRobotsTask final : public SupervisorTask {
   double yield_gain_;
   double slide_speed_;
   double reach_;
-  const NeighborGrid* grid_ = nullptr;
   const NeighborLists* lists_ = nullptr;
   std::vector<Eigen::Vector3d> rows_;
   // The commitment: the side taken while blocked, and how long the robot has
