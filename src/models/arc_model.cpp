@@ -306,6 +306,18 @@ StateVector ArcModel::advance(const StateVector& q, const InputVector& u, double
   return planar_state(q[0] + d.x(), q[1] + d.y(), wrap_angle(q[2] + u[1] * dt));
 }
 
+void ArcModel::sample_positions(const StateVector& q, const InputVector& u, double dt,
+                                std::span<Vector2> out) const {
+  // advance()'s arithmetic for each instant, its heading sincos shared.
+  const SinCos h = heading_sincos(q[2]);
+  const double n = static_cast<double>(out.size());
+  for (std::size_t k = 0; k < out.size(); ++k) {
+    const arc::ArcStep st = arc::make_step(u[1], dt * static_cast<double>(k + 1) / n);
+    const Vector2 d = arc::displacement(h, u[0], st);
+    out[k] = Vector2(q[0] + d.x(), q[1] + d.y());
+  }
+}
+
 bool ArcModel::contains_input(const InputVector& u) const {
   const double v = u[0], w = u[1];
   return std::abs(w) <= omega_bound_ && v <= v_max_ && v >= turn_radius_ * std::abs(w);

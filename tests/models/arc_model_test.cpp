@@ -120,6 +120,29 @@ TEST_P(ArcModelProperties, WithoutConstraintsTheCommandIsTheProjection) {
   }
 }
 
+// The simulator's interval counters read sample_positions(), which shares
+// the heading's trigonometry: it must give advance()'s positions to the bit,
+// and so must the generic version every other model inherits.
+TEST_P(ArcModelProperties, SamplePositionsAreAdvancesPositions) {
+  Rng rng(GetParam() ? 25 : 26);
+  for (int i = 0; i < 5000; ++i) {
+    const auto m = random_model(rng, GetParam());
+    const Case c = random_case(rng, *m);
+    const double v = rng.uniform(0, 1) * m->v_max();
+    const double w = rng.below(4) == 0 ? 0.0 : rng.uniform(-1, 1) * m->omega_bound();
+    const InputVector u = input(v, w);
+    const std::size_t n = 1 + static_cast<std::size_t>(rng.below(8));
+    std::vector<Vector2> fast(n), generic(n);
+    m->sample_positions(c.q, u, c.dt, fast);
+    m->RobotModel::sample_positions(c.q, u, c.dt, generic);
+    for (std::size_t k = 0; k < n; ++k) {
+      const Vector2 want = RobotModel::position(m->advance(c.q, u, c.dt * static_cast<double>(k + 1) / static_cast<double>(n)));
+      ASSERT_EQ(fast[k], want) << describe(c) << " u=(" << v << ", " << w << ") k=" << k << "/" << n;
+      ASSERT_EQ(generic[k], want) << describe(c) << " k=" << k << "/" << n;
+    }
+  }
+}
+
 TEST_P(ArcModelProperties, NearestAdmissibleInput) {
   // (a) admissible, analytically and on a sub-grid of advance() positions;
   // (b) the projection when that is admissible; (d) bit-identical on repeat;

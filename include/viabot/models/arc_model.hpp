@@ -106,6 +106,9 @@ class ArcModel : public RobotModel {
   }
   InputVector stop_input(const StateVector& q) const override;
   StateVector advance(const StateVector& q, const InputVector& u, double dt) const override;
+  /// The heading's trigonometry once for all instants; the same numbers.
+  void sample_positions(const StateVector& q, const InputVector& u, double dt,
+                        std::span<Vector2> out) const override;
   InputVector project_velocity(const StateVector& q, const StateVector& p) const override;
   double path_support(const StateVector& q, const InputVector& u, double dt,
                       const Vector2& normal) const override;

@@ -161,15 +161,19 @@ inline double unit_arc_support(const ArcStep& st, const FacetFrame& f) {
   return std::min(m, st.dt);
 }
 
-/// Displacement of the held input (v, ω) over the step: v·chord·(cos, sin)(θ + a).
-inline Vector2 displacement(double theta, double v, const ArcStep& st) {
-  const SinCos h = heading_sincos(theta);
-  const double c = h.cos;
-  const double s = h.sin;
+/// Displacement of the held input (v, ω) over the step: v·chord·(cos, sin)(θ + a),
+/// given the heading's sin and cos (shared by several steps from one pose).
+inline Vector2 displacement(const SinCos& heading, double v, const ArcStep& st) {
+  const double c = heading.cos;
+  const double s = heading.sin;
   // (cos, sin)(θ + a) by the angle-sum formula, reusing the step's sincos.
   const double ca = c * st.cos_half - s * st.sin_half;
   const double sa = s * st.cos_half + c * st.sin_half;
   return {v * st.chord * ca, v * st.chord * sa};
+}
+
+inline Vector2 displacement(double theta, double v, const ArcStep& st) {
+  return displacement(heading_sincos(theta), v, st);
 }
 
 }  // namespace viabot::arc

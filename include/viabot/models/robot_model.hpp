@@ -84,6 +84,12 @@ class RobotModel {
   /// The state after holding u for dt ≥ 0 from q (exact for the unicycle and
   /// the car; θ wrapped to (−π, π]).
   virtual StateVector advance(const StateVector& q, const InputVector& u, double dt) const = 0;
+  /// The positions after holding u for dt·k/n from q, k = 1 … n = out.size():
+  /// position(advance(q, u, dt·k/n)), to the bit (the simulator's interval
+  /// counters sub-sample every step with it). The default calls advance();
+  /// a model may share the work the instants have in common.
+  virtual void sample_positions(const StateVector& q, const InputVector& u, double dt,
+                                std::span<Vector2> out) const;
 
   /// argmin_{u ∈ U} ‖f(q, u) − p‖: the model's own projection onto F(q, U)
   /// (Eq. (5)), returned as the input that realizes it. p is an n-vector.
@@ -133,5 +139,13 @@ class RobotModel {
   static Vector2 position(const StateVector& q) { return {q[0], q[1]}; }
   static double heading(const StateVector& q) { return q[2]; }
 };
+
+inline void RobotModel::sample_positions(const StateVector& q, const InputVector& u, double dt,
+                                         std::span<Vector2> out) const {
+  const double n = static_cast<double>(out.size());
+  for (std::size_t k = 0; k < out.size(); ++k) {
+    out[k] = position(advance(q, u, dt * static_cast<double>(k + 1) / n));
+  }
+}
 
 }  // namespace viabot
