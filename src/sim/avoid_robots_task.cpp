@@ -27,10 +27,20 @@ std::uint64_t priority(int index) {
 // cone of half-width asin((2r + margin)/d) about its bearing (relative to
 // the robot's heading), with its urgency. A fixed capacity keeps compute()
 // allocation-free; beyond it, the least urgent cone gives way.
+//
+// A cone is added as vectors, without its angles: whether the current
+// heading is inside it needs no trigonometry (blocking_urgency()), and
+// only a blocked robot, which must find its way out, pays for the atan2 and
+// asin of every cone (exit()). Most robots most of the time are not
+// blocked.
 struct Cone {
-  double bearing;     // of the neighbour, from the heading, counter-clockwise [rad]
-  double half_width;  // [rad], in (0, π/2]
-  double urgency;     // in (0, 1]
+  double cos_bearing;  // n·h, n the unit vector to the neighbour, h the heading
+  double sin_bearing;  // h × n (counter-clockwise from the heading)
+  double sin_half;     // sin of the half-width, in (0, 1]
+  double urgency;      // in (0, 1]
+  // Filled by ConeSet::resolve_angles():
+  double bearing;     // atan2(sin_bearing, cos_bearing) [rad]
+  double half_width;  // asin(sin_half) [rad], in (0, π/2]
 };
 
 class ConeSet {
@@ -45,16 +55,32 @@ class ConeSet {
       if (cones_[k].urgency < cones_[weakest].urgency) weakest = k;
     if (c.urgency > cones_[weakest].urgency) cones_[weakest] = c;
   }
-  /// The largest urgency of the cones that contain the relative heading a.
-  double urgency_at(double a) const {
+  /// The largest urgency of the cones that contain the current heading:
+  /// |bearing| < half-width, i.e. the neighbour is ahead (cos > 0) and
+  /// sin|bearing| < sin(half-width), compared squared over the (unit to
+  /// rounding) length of (cos, sin).
+  double blocking_urgency() const {
     double u = 0.0;
-    for (int k = 0; k < count_; ++k)
-      if (contains(cones_[k], a)) u = std::max(u, cones_[k].urgency);
+    for (int k = 0; k < count_; ++k) {
+      const Cone& c = cones_[k];
+      const double s2 = c.sin_bearing * c.sin_bearing;
+      const double len2 = c.cos_bearing * c.cos_bearing + s2;
+      if (c.cos_bearing > 0.0 && s2 < c.sin_half * c.sin_half * len2) u = std::max(u, c.urgency);
+    }
     return u;
+  }
+  /// The cones' angles, which exit() needs.
+  void resolve_angles() {
+    for (int k = 0; k < count_; ++k) {
+      Cone& c = cones_[k];
+      c.bearing = std::atan2(c.sin_bearing, c.cos_bearing);
+      c.half_width = std::asin(c.sin_half);
+    }
   }
   /// How far [rad] the heading must turn to the side (−1 right, +1 left)
   /// to leave every cone, past each edge by `margin`: from cone to
   /// overlapping cone. 2π when they close the circle (or the walk is long).
+  /// Needs resolve_angles().
   double exit(double side, double margin) const {
     double a = 0.0;
     for (int step = 0; step <= kCapacity; ++step) {
@@ -140,9 +166,8 @@ AvoidRobotsTask::Liveness AvoidRobotsTask::compute(const SupervisorView& view, s
       yield = std::max(yield, close);
     const double urgency = 1.0 - (d - 2.0 * radius_) / lookahead;
     if (d > 0 && urgency > 0) {
-      const double bearing = std::atan2(heading.x() * n.y() - heading.y() * n.x(), along);  // n from h, CCW
-      const double half_width = std::asin(std::min(1.0, (2.0 + kConeMarginRadii) * radius_ / d));
-      cones.add({bearing, half_width, std::min(1.0, urgency)});
+      cones.add({along, heading.x() * n.y() - heading.y() * n.x(),
+                 std::min(1.0, (2.0 + kConeMarginRadii) * radius_ / d), std::min(1.0, urgency), 0.0, 0.0});
     }
   };
   if (lists_ != nullptr) {
@@ -153,8 +178,9 @@ AvoidRobotsTask::Liveness AvoidRobotsTask::compute(const SupervisorView& view, s
   }
   Liveness out;
   out.brake = yield_gain_ * yield;
-  const double blocking = cones.urgency_at(0.0);
+  const double blocking = cones.blocking_urgency();
   if (blocking > 0.0) {
+    cones.resolve_angles();
     const double right = cones.exit(-1.0, kEscapeMargin), left = cones.exit(+1.0, kEscapeMargin);
     if (side == 0) side = right <= kRightBias * left ? -1 : +1;
     out.side = side;
