@@ -10,15 +10,22 @@
 //
 // Each iteration builds a fresh fleet (untimed) and times its first 200
 // steps, 50 s (robots converging; the crowd in the middle comes later,
-// after R/1 m/s ≈ 0.8·N s). Threads: the second argument. Memory per robot: the
-// resident-set growth while the fleet is built, divided by N (counter
-// bytes_per_robot; recorded output is none: the observer is empty).
+// after R/1 m/s ≈ 0.8·N s). Threads: the second argument.
+//
+// Memory per robot (counter bytes_per_robot): the heap bytes in use when the
+// run has returned (the simulation keeps every buffer it grew: the history,
+// the neighbour lists, the grid, the tasks' rows) minus those in use before
+// the fleet was built, divided by N. glibc's mallinfo2() counts the bytes of
+// every allocation, operator new and Eigen's malloc alike, in every arena,
+// including the allocator's own chunk headers: a count, not a sample of
+// resident pages, so it is the same on every run. Recorded output is none:
+// the observer keeps nothing.
 #include <benchmark/benchmark.h>
 
+#include <malloc.h>
+
 #include <chrono>
-#include <cstdio>
 #include <memory>
-#include <unistd.h>
 
 #include "bench_support.hpp"
 #include "viabot/sim/circle_fleet.hpp"
@@ -27,13 +34,9 @@
 namespace viabot {
 namespace {
 
-long resident_bytes() {
-  long pages = 0, resident = 0;
-  if (FILE* f = std::fopen("/proc/self/statm", "r")) {
-    if (std::fscanf(f, "%ld %ld", &pages, &resident) != 2) resident = 0;
-    std::fclose(f);
-  }
-  return resident * sysconf(_SC_PAGESIZE);
+long heap_bytes_in_use() {
+  const struct mallinfo2 m = mallinfo2();
+  return static_cast<long>(m.uordblks + m.hblkhd);
 }
 
 // Stops the run after `limit_` steps (the observer's progress callback).
@@ -58,9 +61,8 @@ void BM_FleetCircle(benchmark::State& state) {
   double bytes = 0.0;
   for (auto _ : state) {
     state.PauseTiming();
-    const long before = resident_bytes();
+    const long before = heap_bytes_in_use();
     auto sim = make_circle(n, 1e5);
-    bytes = static_cast<double>(resident_bytes() - before);
     sim->set_execution({threads, 1, false});
     Stepper stepper;
     stepper.limit_ = kSteps;
@@ -69,6 +71,7 @@ void BM_FleetCircle(benchmark::State& state) {
     sim->run(stepper);
     seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     state.PauseTiming();
+    bytes = static_cast<double>(heap_bytes_in_use() - before);
     sim.reset();
     state.ResumeTiming();
   }

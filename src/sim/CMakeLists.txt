@@ -9,5 +9,6 @@ viabot_add_layer(sim
     avoid_robots_task.cpp
     circle_fleet.cpp
     neighbor_grid.cpp
+    worker_pool.cpp
     simulation.cpp
   DEPENDS geometry models behavior)

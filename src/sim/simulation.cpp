@@ -2,12 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <condition_variable>
 #include <exception>
 #include <functional>
-#include <mutex>
 #include <sstream>
-#include <thread>
+#include <unordered_map>
 
 #include "viabot/core/error.hpp"
 #include "viabot/core/format.hpp"
@@ -16,6 +14,7 @@
 #include "viabot/sim/neighbor_grid.hpp"
 #include "viabot/sim/obstacle_avoidance_task.hpp"
 #include "viabot/sim/path_clearance.hpp"
+#include "worker_pool.hpp"
 
 namespace viabot {
 namespace {
@@ -23,6 +22,10 @@ namespace {
 constexpr int kSubSamples = 4;  // instants checked inside every interval
 constexpr int kPathPoints = kSubSamples + 1;  // the sample and the sub-samples
 constexpr std::size_t kBruteForceRobots = 64;  // up to this many, every pair is checked
+// Robots per block when several threads share a step: small enough that the
+// last block of a phase keeps a core waiting only a few microseconds, large
+// enough that claiming one (an atomic add) costs nothing beside its work.
+constexpr std::size_t kBlockRobots = 16;
 
 bool is_multiple(double value, double unit) {
   const double ratio = value / unit;
@@ -52,93 +55,6 @@ bool inside_hull(const std::vector<Vector2>& points, const Vector2& p) {
     return false;  // collinear interceptors enclose nothing
   }
 }
-
-// A fixed pool of T − 1 worker threads; run(job) calls job(c) for every chunk
-// c = 0 … T − 1, chunk 0 on the calling thread, and returns when all are
-// done. An exception thrown by a chunk is rethrown by run() (the first one,
-// by chunk index, so that which one wins does not depend on timing).
-class WorkerPool {
- public:
-  explicit WorkerPool(int threads) : errors_(static_cast<std::size_t>(threads)) {
-    for (int w = 1; w < threads; ++w) workers_.emplace_back([this, w] { loop(w); });
-  }
-  ~WorkerPool() {
-    {
-      std::lock_guard lock(mutex_);
-      stop_ = true;
-      ++generation_;
-    }
-    wake_.notify_all();
-    for (auto& w : workers_) w.join();
-  }
-  WorkerPool(const WorkerPool&) = delete;
-  WorkerPool& operator=(const WorkerPool&) = delete;
-
-  int size() const { return static_cast<int>(workers_.size()) + 1; }
-
-  void run(const std::function<void(int)>& job) {
-    if (workers_.empty()) {
-      job(0);
-      return;
-    }
-    {
-      std::lock_guard lock(mutex_);
-      job_ = &job;
-      pending_ = static_cast<int>(workers_.size());
-      ++generation_;
-    }
-    wake_.notify_all();
-    try {
-      job(0);
-    } catch (...) {
-      errors_[0] = std::current_exception();
-    }
-    {
-      std::unique_lock lock(mutex_);
-      done_.wait(lock, [this] { return pending_ == 0; });
-    }
-    for (auto& e : errors_) {
-      if (e) {
-        std::exception_ptr first = e;
-        for (auto& x : errors_) x = nullptr;
-        std::rethrow_exception(first);
-      }
-    }
-  }
-
- private:
-  void loop(int w) {
-    std::uint64_t seen = 0;
-    for (;;) {
-      const std::function<void(int)>* job = nullptr;
-      {
-        std::unique_lock lock(mutex_);
-        wake_.wait(lock, [&] { return generation_ != seen; });
-        seen = generation_;
-        if (stop_) return;
-        job = job_;
-      }
-      try {
-        (*job)(w);
-      } catch (...) {
-        errors_[static_cast<std::size_t>(w)] = std::current_exception();
-      }
-      {
-        std::lock_guard lock(mutex_);
-        if (--pending_ == 0) done_.notify_one();
-      }
-    }
-  }
-
-  std::vector<std::thread> workers_;
-  std::vector<std::exception_ptr> errors_;
-  std::mutex mutex_;
-  std::condition_variable wake_, done_;
-  const std::function<void(int)>* job_ = nullptr;
-  std::uint64_t generation_ = 0;
-  int pending_ = 0;
-  bool stop_ = false;
-};
 
 // What one chunk reports, in the order it reports it. Direct mode forwards
 // to the observer at once (one thread); buffered mode keeps the calls until
@@ -333,6 +249,8 @@ struct Simulation::Impl {
   SimulationOptions options_;
   ExecutionOptions execution_;
   std::vector<Robot> robots_;
+  // Name → index, so that adding N robots checks names in O(N), not O(N²).
+  std::unordered_map<std::string, int> index_of_;
   std::vector<RobotSnapshot> snapshots_;
   // Snapshots at past supervisor instants, for delayed links: entries
   // [0, history_count_) in time order; the ones beyond are spare buffers,
@@ -355,6 +273,9 @@ struct Simulation::Impl {
   std::vector<double> chunk_min_;
 
   const RobotSnapshot& delayed(int j, double delay) const {
+    // No task has a link delay: no history is kept, and the snapshot of now
+    // is the one asked for.
+    if (history_count_ == 0) return snapshots_[static_cast<std::size_t>(j)];
     const double when = now_ - delay;
     for (std::size_t k = history_count_; k-- > 0;) {
       if (history_[k].first <= when + 1e-12 * std::max(1.0, std::abs(when))) {
@@ -579,9 +500,7 @@ struct Simulation::Impl {
     const RobotModel& model = *r.model;
     const Vector2 x0 = RobotModel::position(q);
     std::array<Vector2, kSubSamples> sub;
-    for (int k = 0; k < kSubSamples; ++k) {
-      sub[static_cast<std::size_t>(k)] = RobotModel::position(model.advance(q, s.u, dt * (k + 1) / kSubSamples));
-    }
+    model.sample_positions(q, s.u, dt, sub);
     path_out[0] = x0;
     for (int k = 0; k < kSubSamples; ++k) path_out[k + 1] = sub[static_cast<std::size_t>(k)];
     const std::span<const Vector2> path(sub);
@@ -639,6 +558,7 @@ struct Simulation::Impl {
       for (int m = 0; m < kPathPoints; ++m) path[m] = x;
     }
     snap.q = r.q;
+    positions_[i] = RobotModel::position(r.q);  // the next step's grid
   }
 
   // Minimum distance of robot i to the others over the interval, on the
@@ -724,6 +644,7 @@ int Simulation::add_robot(RobotSetup setup) {
                          ? s.options_.deadlock.goal_tolerance
                          : std::max(0.1, r.model->max_speed() * s.options_.dt);
   s.robots_.push_back(std::move(r));
+  s.index_of_.emplace(s.robots_.back().name, static_cast<int>(s.robots_.size() - 1));
   RobotSnapshot snap;
   const auto& added = s.robots_.back();
   snap.q = added.q;
@@ -735,10 +656,8 @@ int Simulation::add_robot(RobotSetup setup) {
 
 int Simulation::robot_count() const { return static_cast<int>(impl_->robots_.size()); }
 int Simulation::robot_index(const std::string& name) const {
-  for (std::size_t i = 0; i < impl_->robots_.size(); ++i) {
-    if (impl_->robots_[i].name == name) return static_cast<int>(i);
-  }
-  return -1;
+  const auto it = impl_->index_of_.find(name);
+  return it == impl_->index_of_.end() ? -1 : it->second;
 }
 const std::string& Simulation::robot_name(int i) const { return impl_->robots_.at(static_cast<std::size_t>(i)).name; }
 const RobotModel& Simulation::robot_model(int i) const {
@@ -824,9 +743,16 @@ RunStats Simulation::run(RunObserver& observer) {
   }
   std::vector<double> time_after_reached(s.world_.intruders.size(), 0.0);
 
-  // The pool and one sink and view per chunk.
-  const int chunks = s.execution_.threads;
-  WorkerPool pool(chunks);
+  // The pool, and one sink and view per block of robots. One thread: one
+  // block, reported straight to the observer. More: blocks of about
+  // kBlockRobots, which the threads share out as each finishes its own
+  // (WorkerPool::run_blocks); what a block reports is buffered and handed
+  // over block after block, in robot order, whoever ran it.
+  const int threads = s.execution_.threads;
+  std::size_t blocks = std::max<std::size_t>((n + kBlockRobots - 1) / kBlockRobots, static_cast<std::size_t>(threads));
+  blocks = std::min(blocks, std::max<std::size_t>(n, 1));  // no empty block
+  const int chunks = threads == 1 ? 1 : static_cast<int>(blocks);
+  WorkerPool pool(threads);
   s.sinks_.assign(static_cast<std::size_t>(chunks), Sink{});
   if (chunks == 1) s.sinks_[0].set_direct(&observer);
   s.views_.assign(static_cast<std::size_t>(chunks), Impl::ChunkView{});
@@ -836,6 +762,7 @@ RunStats Simulation::run(RunObserver& observer) {
   }
   s.chunk_min_.assign(static_cast<std::size_t>(chunks), std::numeric_limits<double>::infinity());
   s.positions_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) s.positions_[i] = RobotModel::position(s.snapshots_[i].q);
   s.paths_.resize(n * kPathPoints);
   auto flush = [&] {
     if (chunks == 1) return;
@@ -879,16 +806,15 @@ RunStats Simulation::run(RunObserver& observer) {
     supervise_now = k % every == 0;
     if (supervise_now) {
       s.now_ = t;
-      s.remember_snapshots(t);
+      if (s.max_delay_ > 0) s.remember_snapshots(t);
     }
     fill_lists = n > kBruteForceRobots;
     if (fill_lists) {
-      for (std::size_t i = 0; i < n; ++i) s.positions_[i] = RobotModel::position(s.snapshots_[i].q);
       s.grid_.build(s.positions_);
       s.lists_.reset(s.grid_, n, chunks, s.cutoff_);
     }
     if (supervise_now) {
-      pool.run(supervise_job);
+      pool.run_blocks(chunks, supervise_job);
       flush();
       fill_lists = false;
     }
@@ -899,12 +825,12 @@ RunStats Simulation::run(RunObserver& observer) {
       }
     }
     s.now_ = t;
-    pool.run(step_job);
+    pool.run_blocks(chunks, step_job);
     flush();
     // Separation between robots over [t_k, t_k+1] (the grid is still that
     // of the positions at t_k).
     if (n > 1) {
-      pool.run(separation_job);
+      pool.run_blocks(chunks, separation_job);
       for (double m : s.chunk_min_) stats.min_robot_separation = std::min(stats.min_robot_separation, m);
     }
     // Interception metrics, on the samples.

@@ -43,13 +43,14 @@
 // for that interval. The guarantee between sub-samples is the hard sets'
 // (avoid_robots_task.hpp), not this counter.
 //
-// Fleets. Per step the robots are stepped in ExecutionOptions::threads
-// fixed contiguous chunks (robot i is in chunk ⌊i·T/N⌋), each on its own
-// thread of a pool that lives for the run. Every phase reads only the
-// snapshot of the previous phase and writes only its own robots, and what a
-// chunk reports to the observer is buffered and handed over chunk after
-// chunk, so the observer sees the same calls in the same order, and every
-// number is bit-identical, for any thread count.
+// Fleets. Per step the robots are stepped on ExecutionOptions::threads
+// threads of a pool that lives for the run, in fixed contiguous blocks of
+// 16 robots that the threads share out (each takes its own share first,
+// then helps the others). Every phase reads only the snapshot of the
+// previous phase and writes only its own robots, and what a block reports
+// to the observer is buffered and handed over block after block, so the
+// observer sees the same calls in the same order, and every number is
+// bit-identical, for any thread count.
 #include <cstdint>
 #include <limits>
 #include <memory>
