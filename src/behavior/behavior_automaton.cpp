@@ -80,7 +80,7 @@ void BehaviorAutomaton::load_rows(const Polytope& soft, const Polytope& hard) {
 }
 
 std::uint32_t BehaviorAutomaton::update_sets(const Polytope& soft, const Polytope& hard, double t,
-                                             const Vector2& set_velocity) {
+                                             const Vector2& set_velocity, const Vector2* witness) {
   VIABOT_ASSERT(soft.dim() == 2 && hard.dim() == 2, "behavior sets are planar");
   previous_soft_rows_.swap(soft_rows_);
   load_rows(soft, hard);
@@ -89,8 +89,18 @@ std::uint32_t BehaviorAutomaton::update_sets(const Polytope& soft, const Polytop
   set_velocity_ = set_velocity;
   sets_jumped_ = true;
   jump_time_ = t;
-  hard_set_empty_ = hard.is_empty();
-  viable_set_empty_ = hard_set_empty_ || soft.intersect(hard).is_empty();
+  // In a crowd the supervisor updates the hard set on every tick, and these
+  // two linear programs (with the intersection) were half of all the work:
+  // a witness inside both sets answers both.
+  const bool witness_in_hard = witness != nullptr && hard.max_violation(*witness) <= 0.0;
+  hard_set_empty_ = !witness_in_hard && hard.is_empty();
+  if (hard_set_empty_) {
+    viable_set_empty_ = true;
+  } else if (witness_in_hard && soft.max_violation(*witness) <= 0.0) {
+    viable_set_empty_ = false;
+  } else {
+    viable_set_empty_ = soft.intersect(hard).is_empty();
+  }
   soft_bounded_ = soft.is_bounded();
   // A bounded soft set makes C (or C_s when C is empty) bounded, and then
   // the z1 target is its Chebyshev center, independent of the position:

@@ -396,7 +396,8 @@ struct Simulation::Impl {
     const bool soft_changed = !r.applied || !(soft == r.applied_soft);
     const bool hard_changed = !r.applied || !(hard == r.applied_hard);
     if (soft_changed || hard_changed) {
-      const std::uint32_t status = r.automaton->update_sets(soft, hard, t, set_velocity);
+      const Vector2 x = RobotModel::position(r.q);
+      const std::uint32_t status = r.automaton->update_sets(soft, hard, t, set_velocity, &x);
       report_set_status(r, self, status, t, sink);
       if (soft_changed) r.applied_soft = std::move(soft);
       if (hard_changed) r.applied_hard = std::move(hard);

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <numbers>
+#include <string>
+#include <vector>
 
 #include "support/random.hpp"
 #include "viabot/core/error.hpp"
@@ -470,6 +472,50 @@ TEST(SetJump, ASwitchCausedByTheSetJumpingReportsTheJumpTime) {
   const StepResult back = automaton.step(0.2, q);
   EXPECT_TRUE(back.has(StepStatus::kEnteredSet));
   EXPECT_EQ(back.event_time, 0.2);
+}
+
+// update_sets() with a witness point skips the emptiness LPs when the point
+// lies in the sets; the statuses, and every later step, must be those of
+// the update without it. Random hard sets around a point, from slack to
+// touching (zero-width strips, where the LP and the witness meet) to
+// empty, with the witness inside, on the border or outside.
+TEST(SetJump, AWitnessChangesNoAnswer) {
+  Random rng(20261217);
+  const Unicycle model(0.5, 2.0);
+  const Behavior b = behavior_in(Polytope::box(Vector2(-3, -3), Vector2(3, 3)), VelocityProfile::forward());
+  int witnessed = 0;
+  for (int c = 0; c < 3000; ++c) {
+    SCOPED_TRACE("case " + std::to_string(c));
+    const Vector2 x = rng.point(2.0);
+    std::vector<Eigen::Vector3d> rows;
+    const int m = rng.integer(1, 6);
+    for (int i = 0; i < m; ++i) {
+      const double a = rng.uniform(-std::numbers::pi, std::numbers::pi);
+      const Vector2 n(std::cos(a), std::sin(a));
+      // slack > 0: x inside; 0: on the border; < 0: x outside (maybe empty)
+      const double slack = rng.coin(0.2) ? 0.0 : rng.uniform(-0.3, 1.0);
+      rows.emplace_back(n.x(), n.y(), n.dot(x) + slack);
+    }
+    if (rng.coin(0.2)) {  // a strip of zero width through x
+      rows.emplace_back(1.0, 0.0, x.x());
+      rows.emplace_back(-1.0, 0.0, -x.x());
+    }
+    const Polytope hard = Polytope::from_halfplanes(rows);
+    const Polytope soft = rng.coin(0.5) ? Polytope(2) : Polytope::box(Vector2(-3, -3), Vector2(3, 3));
+    BehaviorAutomaton plain(model, b, 0.1), witnessed_by_x(model, b, 0.1);
+    const StateVector q = pose(x.x(), x.y(), rng.uniform(-3, 3));
+    plain.reset(0, q);
+    witnessed_by_x.reset(0, q);
+    const auto want = plain.update_sets(soft, hard, 0.1);
+    const auto got = witnessed_by_x.update_sets(soft, hard, 0.1, Vector2::Zero(), &x);
+    ASSERT_EQ(got, want);
+    witnessed += hard.max_violation(x) <= 0.0;
+    const StepResult p = plain.step(0.1, q), w = witnessed_by_x.step(0.1, q);
+    ASSERT_EQ(p.u, w.u);
+    ASSERT_EQ(p.mode, w.mode);
+    ASSERT_EQ(p.status, w.status);
+  }
+  EXPECT_GT(witnessed, 500);  // the witness path was taken often
 }
 
 TEST(RunTimeEmptySet, IsAStatusWithTheDocumentedFallback) {

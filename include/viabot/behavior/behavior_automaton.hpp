@@ -130,8 +130,16 @@ class BehaviorAutomaton {
   /// mode is re-evaluated at the next step(); a switch it causes reports t.
   /// Returns the StepStatus bits kEmptySet / kThinSet that apply to the new
   /// sets.
+  ///
+  /// `witness`, when given, is a point the caller expects to lie in the new
+  /// sets (a supervisor passes the robot's position: robot avoidance keeps
+  /// it inside its hard rows). A set that contains it is not empty, so the
+  /// linear program is_empty() would solve is skipped: the answer is the
+  /// same, since a set with a point in it has Chebyshev radius ≥ 0, which
+  /// is_empty() never calls empty. A witness outside a set proves nothing
+  /// and changes nothing.
   std::uint32_t update_sets(const Polytope& soft, const Polytope& hard, double t,
-                            const Vector2& set_velocity = Vector2::Zero());
+                            const Vector2& set_velocity = Vector2::Zero(), const Vector2* witness = nullptr);
   /// Replaces the profile (e.g. a formation slot's motion). Takes effect at
   /// the next step().
   void update_profile(VelocityProfile profile);
