@@ -37,11 +37,22 @@ inline double scaled_tolerance(double scale) {
   return kToleranceFactor * kEps * std::max(1.0, std::abs(scale));
 }
 
-/// Wraps an angle to (−π, π].
+/// Wraps an angle to (−π, π]: a − 2πn, exactly (2π as the double kTwoPi).
 inline double wrap_angle(double a) {
   constexpr double kPi = std::numbers::pi;
   constexpr double kTwoPi = 2.0 * std::numbers::pi;
   if (a > -kPi && a <= kPi) return a;
+  // One turn out, the usual case (a sum or difference of two wrapped
+  // angles): a ∓ 2π is exact for π ≤ |a| ≤ 4π (Sterbenz), so when it lands
+  // in (−π, π] it is the value remainder() gives, without the library call
+  // (which cost a blocked robot's escape search most of its time).
+  if (a > kPi && a <= 4.0 * kPi) {
+    const double r = a - kTwoPi;
+    if (r <= kPi) return r;
+  } else if (a < -kPi && a >= -4.0 * kPi) {
+    const double r = -(-a - kTwoPi);  // not a + 2π: −2π must give −0, as remainder() does
+    if (r > -kPi) return r;
+  }
   double r = std::remainder(a, kTwoPi);  // in [−π, π]
   if (r <= -kPi) r += kTwoPi;
   return r;
