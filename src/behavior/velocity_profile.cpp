@@ -165,7 +165,7 @@ VelocityProfile VelocityProfile::scaled(double k) const {
   return out;
 }
 
-void VelocityProfile::assign_sum_with_constant(const VelocityProfile& base, const StateVector& c) {
+std::size_t VelocityProfile::assign_sum_with_constant(const VelocityProfile& base, const StateVector& c) {
   require_constant(c);
   terms_ = base.terms_;  // copy-assignment keeps this vector's capacity
   Term& added = terms_.emplace_back();
@@ -176,6 +176,22 @@ void VelocityProfile::assign_sum_with_constant(const VelocityProfile& base, cons
   // it: that is where it is rotated to.
   const auto at = std::upper_bound(terms_.begin(), terms_.end() - 1, terms_.back(), term_less);
   std::rotate(at, terms_.end() - 1, terms_.end());
+  return static_cast<std::size_t>(at - terms_.begin());
+}
+
+bool VelocityProfile::replace_added_constant(std::size_t index, const StateVector& c) {
+  require_constant(c);
+  if (index >= terms_.size() || terms_[index].kind != Kind::kConstant || terms_[index].weight != 1.0) return false;
+  Term added;
+  added.kind = Kind::kConstant;
+  added.constant = c;
+  // The full call puts c after every base term not greater than it and
+  // before the first greater one; base's terms are sorted, so the
+  // neighbours decide.
+  if (index > 0 && term_less(added, terms_[index - 1])) return false;
+  if (index + 1 < terms_.size() && !term_less(added, terms_[index + 1])) return false;
+  terms_[index].constant = c;
+  return true;
 }
 
 void VelocityProfile::canonicalize() {

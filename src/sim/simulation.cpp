@@ -209,6 +209,11 @@ struct Simulation::Impl {
     // Its only task, when that is robot avoidance: composed in place.
     AvoidRobotsTask* avoid_only = nullptr;
     VelocityProfile composed;  // its composed profile's buffer, exchanged with the automaton's
+    // Which of the two buffers (this one, the automaton's) already hold
+    // base.profile + a constant, and where each one's constant is: then only
+    // it is rewritten (VelocityProfile::replace_added_constant).
+    bool composed_has_base = false, automaton_has_base = false;
+    std::size_t composed_constant = 0, automaton_constant = 0;
     std::uint32_t set_status = 0;
     bool outside_window = false;
     double remedy_until = -1.0;
@@ -373,11 +378,17 @@ struct Simulation::Impl {
   void supervise_avoiding(Robot& r, int self, double t, bool record_now, ChunkView& view, Sink& sink) {
     if (r.label != r.base.name) r.label = r.base.name;
     if (r.avoid_only->update_rows(view, view.profile)) {
-      r.composed.assign_sum_with_constant(r.base.profile, view.profile);
+      if (!r.composed_has_base || !r.composed.replace_added_constant(r.composed_constant, view.profile)) {
+        r.composed_constant = r.composed.assign_sum_with_constant(r.base.profile, view.profile);
+        r.composed_has_base = true;
+      }
       r.automaton->exchange_profile(r.composed);
+      std::swap(r.composed_has_base, r.automaton_has_base);
+      std::swap(r.composed_constant, r.automaton_constant);
       r.profile_is_base = false;
     } else if (!r.profile_is_base) {
       r.automaton->update_profile(r.base.profile);
+      r.automaton_has_base = false;
       r.profile_is_base = true;
     }
     const auto& rows = r.avoid_only->rows();

@@ -5,6 +5,9 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <random>
+#include <string>
+#include <vector>
 
 #include "support/random.hpp"
 #include "viabot/core/error.hpp"
@@ -168,6 +171,65 @@ TEST(VelocityProfile, AssignSumWithConstantMatchesTheSum) {
   StateVector bad(3);
   bad << 0.0, std::numeric_limits<double>::quiet_NaN(), 0.0;
   EXPECT_THROW(built.assign_sum_with_constant(bases[0], bad), BehaviorError);
+}
+
+// replace_added_constant either gives what the full call gives, term for
+// term, or refuses and changes nothing: over random constants, with bases
+// that have constants of their own (so that the new one sorts elsewhere,
+// and must be refused, about half of the time).
+TEST(VelocityProfile, ReplaceAddedConstantIsTheFullCallOrNothing) {
+  std::mt19937_64 rng(20261217);
+  auto unit = [&] { return static_cast<double>(rng() >> 11) * 0x1.0p-53 * 2.0 - 1.0; };
+  auto random_constant = [&] {
+    StateVector c(3);
+    c << unit(), unit(), unit();
+    if (rng() % 4 == 0) c[0] = 0.0;  // ties on the first coordinate
+    return c;
+  };
+  StateVector c0 = random_constant(), c1 = random_constant();
+  const std::vector<VelocityProfile> bases{
+      VelocityProfile::go_to(Vector2(3.0, -2.0), 1.0, 1.0, 1.0),
+      VelocityProfile::sum({VelocityProfile::forward(), VelocityProfile::constant(c0), VelocityProfile::turn_left()}),
+      VelocityProfile::sum({VelocityProfile::constant(c0), VelocityProfile::constant(c1),
+                            VelocityProfile::go_to(Vector2(1.0, 1.0), 0.5)}),
+      VelocityProfile::zero()};
+  StateVector q(3);
+  q << 0.5, 1.5, 0.3;
+  int replaced = 0, refused = 0;
+  for (const auto& base : bases) {
+    VelocityProfile built;
+    std::size_t at = built.assign_sum_with_constant(base, random_constant());
+    for (int k = 0; k < 2000; ++k) {
+      const StateVector c = random_constant();
+      VelocityProfile full;
+      const std::size_t full_at = full.assign_sum_with_constant(base, c);
+      const std::string before = built.to_string();
+      if (built.replace_added_constant(at, c)) {
+        ++replaced;
+        ASSERT_EQ(at, full_at);
+      } else {
+        ++refused;
+        ASSERT_EQ(built.to_string(), before);  // unchanged
+        at = built.assign_sum_with_constant(base, c);
+      }
+      ASSERT_EQ(built.terms().size(), full.terms().size());
+      for (std::size_t i = 0; i < full.terms().size(); ++i) {
+        ASSERT_EQ(built.terms()[i].kind, full.terms()[i].kind);
+        ASSERT_EQ(built.terms()[i].constant, full.terms()[i].constant);
+        ASSERT_EQ(built.terms()[i].goal, full.terms()[i].goal);
+      }
+      const StateVector a = built.evaluate(1.0, q), b = full.evaluate(1.0, q);
+      for (int i = 0; i < 3; ++i) ASSERT_EQ(a[i], b[i]);
+    }
+  }
+  EXPECT_GT(replaced, 4000);
+  EXPECT_GT(refused, 500);
+  VelocityProfile built;
+  const std::size_t at = built.assign_sum_with_constant(bases[0], c0);
+  EXPECT_FALSE(built.replace_added_constant(at + 5, c1));  // no such term
+  StateVector bad(3);
+  bad << 0.0, std::numeric_limits<double>::infinity(), 0.0;
+  EXPECT_THROW(built.replace_added_constant(at, bad), BehaviorError);
 }
 
 }  // namespace

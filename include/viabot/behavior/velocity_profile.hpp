@@ -83,8 +83,17 @@ class VelocityProfile {
   /// *this = sum({base, constant(c)}), term for term and in the same order,
   /// built in this profile's own storage: no allocation once it has held
   /// that many terms (for a supervisor that recomposes at every instant).
-  /// Throws as constant(c) does.
-  void assign_sum_with_constant(const VelocityProfile& base, const StateVector& c);
+  /// Throws as constant(c) does. Returns the index of c's term.
+  std::size_t assign_sum_with_constant(const VelocityProfile& base, const StateVector& c);
+  /// For a profile that assign_sum_with_constant(base, c′) made, with
+  /// `index` what that call returned: makes it what that call would make of
+  /// (base, c), writing term `index` only, and returns true; or returns
+  /// false and changes nothing when the result would differ (term `index`
+  /// is not a constant, or c sorts elsewhere among base's constants; the
+  /// caller then makes the full call). Throws as constant(c) does. A
+  /// supervisor whose base profile is fixed for the run recomposes with this
+  /// at every instant without copying the base's terms.
+  bool replace_added_constant(std::size_t index, const StateVector& c);
   /// k·p, k finite.
   VelocityProfile scaled(double k) const;
 
