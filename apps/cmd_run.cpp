@@ -69,7 +69,7 @@ Command add_run_command(CLI::App& app) {
                   "Also export the trace: mat (trajectory.mat, MATLAB/Octave) and/or json (trajectory.json); "
                   "repeat it or give a comma list. The CSV files are always written")
       ->type_name("FORMAT[,FORMAT]");
-  run->add_option("--threads", state->threads, "Step the robots on this many threads (output is identical)")
+  run->add_option("--threads", state->threads, "Step the robots on up to this many threads, at least 64 robots each (output is identical)")
       ->check(CLI::Range(1, 1024));
   run->add_option("--record-every", state->record_every,
                   "Write trajectory.csv rows every K-th sample (and the last); counters stay exact")

@@ -60,7 +60,10 @@ void NeighborLists::reset(const NeighborGrid& grid, std::size_t n, int parts, do
 }
 
 void NeighborLists::fill(std::size_t begin, std::size_t end, int part) {
-  std::vector<std::uint32_t>& out = parts_[static_cast<std::size_t>(part)];
+  // Filled through a local vector, moved in and out: the parts' vector
+  // headers sit side by side in parts_, and pushing through them from two
+  // threads made every push a cache-line transfer between the cores.
+  std::vector<std::uint32_t> out = std::move(parts_[static_cast<std::size_t>(part)]);
   out.clear();
   // Offsets first: the part's buffer may move while it grows.
   std::vector<std::uint32_t>::size_type offset = 0;
@@ -72,6 +75,7 @@ void NeighborLists::fill(std::size_t begin, std::size_t end, int part) {
     offset = out.size();
   }
   for (std::size_t i = begin, at = 0; i < end; at += count_[i], ++i) begin_[i] = out.data() + at;
+  parts_[static_cast<std::size_t>(part)] = std::move(out);  // the buffer moves, its data does not
 }
 
 }  // namespace viabot

@@ -59,7 +59,7 @@ bool inside_hull(const std::vector<Vector2>& points, const Vector2& p) {
 // What one chunk reports, in the order it reports it. Direct mode forwards
 // to the observer at once (one thread); buffered mode keeps the calls until
 // flush(), which replays them in order.
-class Sink {
+class alignas(64) Sink {
  public:
   void set_direct(RunObserver* observer) { direct_ = observer; }
 
@@ -145,6 +145,10 @@ void ExecutionOptions::validate() const {
   }
   if (record_every < 1) {
     throw InputError("simulation: record_every must be an integer >= 1 (got " + std::to_string(record_every) + ")");
+  }
+  if (min_robots_per_thread < 1) {
+    throw InputError("simulation: min_robots_per_thread must be an integer >= 1 (got " +
+                     std::to_string(min_robots_per_thread) + ")");
   }
 }
 
@@ -234,7 +238,9 @@ struct Simulation::Impl {
   };
 
   // The supervisor's view for one chunk: its own `self`, its own sink.
-  struct ChunkView final : SupervisorView {
+  // One cache line or more each, like the sinks: blocks on different
+  // threads write their own views (the profile scratch) at every robot.
+  struct alignas(64) ChunkView final : SupervisorView {
     const Impl* impl = nullptr;
     Sink* sink = nullptr;
     int self_index = 0;
@@ -760,7 +766,11 @@ RunStats Simulation::run(RunObserver& observer) {
   // kBlockRobots, which the threads share out as each finishes its own
   // (WorkerPool::run_blocks); what a block reports is buffered and handed
   // over block after block, in robot order, whoever ran it.
-  const int threads = s.execution_.threads;
+  // Fewer threads than asked for a small fleet
+  // (ExecutionOptions::min_robots_per_thread); the output is the same.
+  const int threads = static_cast<int>(std::clamp<std::size_t>(
+      n / static_cast<std::size_t>(s.execution_.min_robots_per_thread), 1,
+      static_cast<std::size_t>(s.execution_.threads)));
   std::size_t blocks = std::max<std::size_t>((n + kBlockRobots - 1) / kBlockRobots, static_cast<std::size_t>(threads));
   blocks = std::min(blocks, std::max<std::size_t>(n, 1));  // no empty block
   const int chunks = threads == 1 ? 1 : static_cast<int>(blocks);

@@ -126,7 +126,7 @@ TEST(SimulationFleet, OutputIsBitIdenticalForAnyThreadCount) {
   for (int threads : {1, 2, 3}) {
     SCOPED_TRACE("threads " + std::to_string(threads));
     Simulation sim = make_circle(80, 30.0);
-    sim.set_execution({threads, 1, true});
+    sim.set_execution({threads, 1, true, 1});  // every thread started, however few robots
     TextObserver obs;
     const RunStats stats = sim.run(obs);
     if (threads == 1) {
@@ -146,7 +146,7 @@ TEST(SimulationFleet, GridPathIsBitIdenticalForAnyThreadCount) {
   for (int threads : {1, 2, 3}) {
     SCOPED_TRACE("threads " + std::to_string(threads));
     Simulation sim = make_circle(200, 5.0);
-    sim.set_execution({threads, 1, true});
+    sim.set_execution({threads, 1, true, 1});
     TextObserver obs;
     const RunStats stats = sim.run(obs);
     const std::string text = obs.text() + stats_text(stats);
@@ -161,7 +161,7 @@ TEST(SimulationFleet, GridPathIsBitIdenticalForAnyThreadCount) {
 TEST(SimulationFleet, RecordingOptionsKeepTheSummary) {
   std::string reference;
   for (const ExecutionOptions& e : {ExecutionOptions{1, 1, true}, ExecutionOptions{1, 7, true},
-                                    ExecutionOptions{2, 3, true}, ExecutionOptions{1, 1, false}}) {
+                                    ExecutionOptions{2, 3, true, 1}, ExecutionOptions{1, 1, false}}) {
     SCOPED_TRACE("record_every " + std::to_string(e.record_every) + " trajectory " +
                  std::to_string(e.record_trajectory));
     Simulation sim = make_circle(70, 20.0);
@@ -223,6 +223,12 @@ TEST(SimulationFleet, RefusesBadExecutionOptions) {
     FAIL() << "no throw";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("record_every must be an integer >= 1 (got 0)"), std::string::npos);
+  }
+  try {
+    sim.set_execution({2, 1, true, 0});
+    FAIL() << "no throw";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("min_robots_per_thread must be an integer >= 1 (got 0)"), std::string::npos);
   }
 }
 

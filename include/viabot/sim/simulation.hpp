@@ -89,6 +89,11 @@ struct ExecutionOptions {
   int threads = 1;                 // ≥ 1, robots stepped in parallel
   std::int64_t record_every = 1;   // K ≥ 1: on_sample at every K-th sample and the last
   bool record_trajectory = true;   // false: no on_sample at all, on_set only at t = 0
+  /// Threads beyond robots / this many are not started: below about 64
+  /// robots per thread the threads cost more than they save (BM_FleetCircle:
+  /// 100 robots ran 0.86× as fast on two threads as on one, 200 robots
+  /// 1.15×, 400 robots 1.33×). ≥ 1; tests of the parallel path set 1.
+  int min_robots_per_thread = 64;
   /// Throws InputError naming the bad option.
   void validate() const;
 };
