@@ -1,6 +1,7 @@
 #include "viabot/app/scenario_builder.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 #include <sstream>
@@ -50,6 +51,27 @@ std::shared_ptr<const RobotModel> to_model(const io::ModelSpec& m) {
   const auto& c = std::get<io::CarModelSpec>(m);
   return std::make_shared<CarLike>(c.v_max, c.r_min);
 }
+
+// Models are immutable, so robots with the same model parameters share one
+// (in a fleet of identical robots that is one model instead of N).
+class ModelCache {
+ public:
+  std::shared_ptr<const RobotModel> get(const io::ModelSpec& m) {
+    std::array<double, 4> key{};
+    if (const auto* u = std::get_if<io::UnicycleModelSpec>(&m)) {
+      key = {0.0, u->v_max, u->w_max, u->w_scale};
+    } else {
+      const auto& c = std::get<io::CarModelSpec>(m);
+      key = {1.0, c.v_max, c.r_min, 0.0};
+    }
+    auto [it, fresh] = models_.try_emplace(key);
+    if (fresh) it->second = to_model(m);
+    return it->second;
+  }
+
+ private:
+  std::map<std::array<double, 4>, std::shared_ptr<const RobotModel>> models_;
+};
 
 
 /// A behavior flattened into its fixed part and its supervisor tasks.
@@ -206,6 +228,8 @@ BuiltScenario build_scenario(const ScenarioSpec& spec) {
   for (std::size_t i = 0; i < spec.robots.size(); ++i) builder.robot_index[spec.robots[i].name] = static_cast<int>(i);
 
   Simulation sim(world, options);
+  sim.reserve(spec.robots.size());
+  ModelCache models;
   for (std::size_t i = 0; i < spec.robots.size(); ++i) {
     const auto& r = spec.robots[i];
     builder.robot = static_cast<int>(i);
@@ -213,7 +237,7 @@ BuiltScenario build_scenario(const ScenarioSpec& spec) {
     builder.flatten(r.behavior, flat);
     RobotSetup setup;
     setup.name = r.name;
-    setup.model = to_model(r.model);
+    setup.model = models.get(r.model);
     setup.start = StateVector(3);
     setup.start << r.start[0], r.start[1], r.start[2];
     const std::string name = r.behavior.name.empty() ? r.name + ".behavior" : r.behavior.name;

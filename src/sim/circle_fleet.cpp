@@ -21,6 +21,7 @@ Simulation make_circle_fleet(const CircleFleet& fleet) {
   options.duration =
       fleet.duration > 0.0 ? fleet.duration : std::ceil(3.0 * 2.0 * radius / fleet.preferred_speed / fleet.dt) * fleet.dt;
   Simulation sim(World{}, options);
+  sim.reserve(static_cast<std::size_t>(fleet.robots));
   const auto model = std::make_shared<Unicycle>(fleet.v_max, fleet.v_max);
   for (int i = 0; i < fleet.robots; ++i) {
     const double a = 2 * std::numbers::pi * i / fleet.robots;

@@ -614,6 +614,12 @@ Simulation::~Simulation() = default;
 Simulation::Simulation(Simulation&&) noexcept = default;
 Simulation& Simulation::operator=(Simulation&&) noexcept = default;
 
+void Simulation::reserve(std::size_t robots) {
+  impl_->robots_.reserve(robots);
+  impl_->snapshots_.reserve(robots);
+  impl_->index_of_.reserve(robots);
+}
+
 int Simulation::add_robot(RobotSetup setup) {
   Impl& s = *impl_;
   const std::string who = "robot '" + setup.name + "'";

@@ -202,6 +202,10 @@ class Simulation {
   /// Throws InputError / BehaviorError for an invalid setup (the message
   /// names the robot).
   int add_robot(RobotSetup setup);
+  /// Room for this many robots in all, so that adding them grows no buffer
+  /// past its need (a fleet's per-robot memory; without it the arrays
+  /// double as they grow). Optional; changes no result.
+  void reserve(std::size_t robots);
   int robot_count() const;
   /// -1 if there is no such robot.
   int robot_index(const std::string& name) const;
