@@ -158,16 +158,20 @@ AvoidRobotsTask::Liveness AvoidRobotsTask::compute(const SupervisorView& view, s
     // Coincident robots have no separating direction; split along +x by
     // index so that the two rows are mirror images.
     const Vector2 n = d > 0 ? Vector2(gap / d) : Vector2(j > self ? 1.0 : -1.0, 0.0);
-    const double slack = 0.5 * (d - 2.0 * radius_);
+    const double contact_gap = d - 2.0 * radius_;
+    const double slack = 0.5 * contact_gap;
     if (slack <= reach_) rows.emplace_back(n.x(), n.y(), n.dot(x) + slack);
     const double along = n.dot(heading);
-    const double close = std::min(1.0, (range_ - d) / (range_ - 2.0 * radius_));
     if (along > 0 && priority(j) > mine && closing_speed(robots[static_cast<std::size_t>(j)], n) > kRestSpeed)
-      yield = std::max(yield, close);
-    const double urgency = 1.0 - (d - 2.0 * radius_) / lookahead;
-    if (d > 0 && urgency > 0) {
-      cones.add({along, heading.x() * n.y() - heading.y() * n.x(),
-                 std::min(1.0, (2.0 + kConeMarginRadii) * radius_ / d), std::min(1.0, urgency), 0.0, 0.0});
+      yield = std::max(yield, std::min(1.0, (range_ - d) / (range_ - 2.0 * radius_)));
+    // Beyond the lookahead the urgency below is ≤ 0 (the quotient is ≥ 1),
+    // so its division is skipped there: most neighbours are that far.
+    if (d > 0 && contact_gap < lookahead) {
+      const double urgency = 1.0 - contact_gap / lookahead;
+      if (urgency > 0) {
+        cones.add({along, heading.x() * n.y() - heading.y() * n.x(),
+                   std::min(1.0, (2.0 + kConeMarginRadii) * radius_ / d), std::min(1.0, urgency), 0.0, 0.0});
+      }
     }
   };
   if (lists_ != nullptr) {
