@@ -279,6 +279,7 @@ struct Simulation::Impl {
   NeighborGrid grid_;
   NeighborLists lists_;  // within cutoff_ at t_k, shared by avoidance and separation
   double cutoff_ = 10.0;
+  double fastest_step_ = 0.0;  // the largest max_speed()·dt among the robots [m]
   std::vector<Sink> sinks_;
   std::vector<ChunkView> views_;
   std::vector<double> chunk_min_;
@@ -584,11 +585,23 @@ struct Simulation::Impl {
   double separation_of(std::size_t i) {
     const Vector2* pi = &paths_[i * kPathPoints];
     double best = std::numeric_limits<double>::infinity();
+    // Every path point lies within fastest_step_ of its start, so a pair
+    // whose starts are farther apart than √best + 2·fastest_step_ cannot
+    // come closer than √best at any instant: its other points are skipped
+    // (most neighbours in free flow). The margins, 1 µm and 1e-9, are far
+    // above the rounding of coordinates up to kMaxCoordinate, so best is
+    // the same to the bit.
+    double skip_beyond = std::numeric_limits<double>::infinity();  // a squared start distance
     auto pair = [&](std::size_t j) {
       const Vector2* pj = &paths_[j * kPathPoints];
-      double d2 = std::numeric_limits<double>::infinity();
-      for (int m = 0; m < kPathPoints; ++m) d2 = std::min(d2, (pi[m] - pj[m]).squaredNorm());
-      best = std::min(best, d2);
+      double d2 = (pi[0] - pj[0]).squaredNorm();
+      if (d2 > skip_beyond) return;
+      for (int m = 1; m < kPathPoints; ++m) d2 = std::min(d2, (pi[m] - pj[m]).squaredNorm());
+      if (d2 < best) {
+        best = d2;
+        const double r = std::sqrt(best) + 2.0 * fastest_step_ + 1e-6;
+        skip_beyond = r * r * (1.0 + 1e-9);
+      }
     };
     if (robots_.size() <= kBruteForceRobots) {
       for (std::size_t j = 0; j < robots_.size(); ++j) {
@@ -729,6 +742,7 @@ RunStats Simulation::run(RunObserver& observer) {
   const double period = dt * static_cast<double>(every);
   double fastest = 0.0;
   for (const auto& r : s.robots_) fastest = std::max(fastest, r.model->max_speed());
+  s.fastest_step_ = fastest * dt;
   std::vector<std::pair<int, std::string>> warnings;
   for (std::size_t i = 0; i < n; ++i) {
     auto& r = s.robots_[i];

@@ -5,10 +5,15 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <limits>
+#include <memory>
 #include <numbers>
+#include <random>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "viabot/core/error.hpp"
 #include "viabot/models/unicycle.hpp"
@@ -208,6 +213,82 @@ TEST(SimulationFleet, DeadlockEventNamesTheRobot) {
   EXPECT_NE(obs.text().find("robot 'west' has not come closer to its goal (10, 0)"), std::string::npos);
   EXPECT_NE(obs.text().find("robot 'east' has not come closer to its goal (-10, 0)"), std::string::npos);
   EXPECT_NE(obs.text().find("goal_not_reached"), std::string::npos);
+}
+
+// The separation counter against an independent brute force: every pair
+// closer than the cutoff at a sample, at the sample and at the four
+// sub-sampled instants of the held inputs (rebuilt here from the recorded
+// q and u with advance()), minimum per robot, to the bit. Robots without
+// avoidance cross one another, so the distances span contact to the cutoff;
+// 40 and 120 robots take the all-pairs and the grid paths.
+TEST(SimulationFleet, SeparationCounterMatchesBruteForce) {
+  for (const int n : {40, 120}) {
+    SCOPED_TRACE("robots " + std::to_string(n));
+    std::mt19937_64 rng(20261217 + n);
+    auto uniform = [&](double lo, double hi) { return lo + (hi - lo) * static_cast<double>(rng() >> 11) * 0x1.0p-53; };
+    SimulationOptions options;
+    options.dt = 0.25;
+    options.duration = 10.0;
+    Simulation sim(World{}, options);
+    const auto model = std::make_shared<Unicycle>(2.0, 2.0);
+    for (int i = 0; i < n; ++i) {
+      RobotSetup setup;
+      setup.name = "r" + std::to_string(i);
+      setup.model = model;
+      setup.start = StateVector(3);
+      setup.start << uniform(-30, 30), uniform(-30, 30), uniform(-3, 3);
+      setup.behavior.name = "cross";
+      setup.behavior.profile = VelocityProfile::go_to(Vector2(uniform(-30, 30), uniform(-30, 30)), uniform(0.2, 2.0));
+      sim.add_robot(std::move(setup));
+    }
+    struct Sample {
+      StateVector q;
+      InputVector u;
+    };
+    class Recorder final : public RunObserver {
+     public:
+      void on_sample(double, int robot, const StateVector& q, const InputVector& u, Mode, const std::string&) override {
+        if (robot == 0) rows.emplace_back();
+        rows.back().push_back({q, u});
+      }
+      std::vector<std::vector<Sample>> rows;  // [sample][robot]
+    } recorder;
+    const RunStats stats = sim.run(recorder);
+    const double cutoff = sim.separation_cutoff();
+    std::vector<double> want(static_cast<std::size_t>(n), std::numeric_limits<double>::infinity());
+    int near_pairs = 0;
+    for (std::size_t k = 0; k < recorder.rows.size(); ++k) {
+      const auto& row = recorder.rows[k];
+      const bool interval = k + 1 < recorder.rows.size();
+      std::vector<std::array<Vector2, 5>> path(static_cast<std::size_t>(n));
+      for (int i = 0; i < n; ++i) {
+        const Sample& s = row[static_cast<std::size_t>(i)];
+        for (int m = 0; m < 5; ++m) {
+          path[static_cast<std::size_t>(i)][static_cast<std::size_t>(m)] =
+              interval && m > 0 ? RobotModel::position(model->advance(s.q, s.u, options.dt * m / 4))
+                                : RobotModel::position(s.q);
+        }
+      }
+      for (int i = 0; i < n; ++i) {
+        for (int j = 0; j < n; ++j) {
+          const auto& pi = path[static_cast<std::size_t>(i)];
+          const auto& pj = path[static_cast<std::size_t>(j)];
+          if (i == j || (n > 64 && (pi[0] - pj[0]).squaredNorm() > cutoff * cutoff)) continue;
+          double d2 = std::numeric_limits<double>::infinity();
+          for (int m = 0; m < 5; ++m) d2 = std::min(d2, (pi[static_cast<std::size_t>(m)] - pj[static_cast<std::size_t>(m)]).squaredNorm());
+          want[static_cast<std::size_t>(i)] = std::min(want[static_cast<std::size_t>(i)], std::sqrt(d2));
+          near_pairs += d2 < 4.0;
+        }
+      }
+    }
+    double overall = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < n; ++i) {
+      EXPECT_EQ(stats.robots[static_cast<std::size_t>(i)].min_robot_distance, want[static_cast<std::size_t>(i)]) << "robot " << i;
+      overall = std::min(overall, want[static_cast<std::size_t>(i)]);
+    }
+    EXPECT_EQ(stats.min_robot_separation, overall);
+    EXPECT_GT(near_pairs, 10);  // pairs did come within 2 m
+  }
 }
 
 TEST(SimulationFleet, RefusesBadExecutionOptions) {
