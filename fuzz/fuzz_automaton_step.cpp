@@ -14,7 +14,9 @@
 //    checked both with the model's path_support (the exact supremum) and on
 //    16 sub-sampled advance() points; tol_in = scaled_tolerance of the set's
 //    and the position's magnitude (the automaton's own entry tolerance);
-//  - in either mode, a hard set the position is in is never left either.
+//  - in either mode, a hard set the position is in is never left either;
+//  - update_sets() with the position as its witness (what the simulator
+//    passes) reports the same status bits as without one.
 // Any violation aborts (a finding).
 #include <algorithm>
 #include <cmath>
@@ -193,6 +195,15 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       t += dt;
       if (!q.allFinite()) finding("state after advance is not finite", q[0], q[1]);
     }
+  }
+  if ((choices & 64) != 0) {
+    // The same update with and without a witness; the sets are the
+    // behavior's own, which construction accepted.
+    const Vector2 x(q[0], q[1]);
+    BehaviorAutomaton plain(*unicycle, behavior, dt), witnessed(*unicycle, behavior, dt);
+    const std::uint32_t want = plain.update_sets(behavior.soft_set, behavior.hard_set, t);
+    const std::uint32_t got = witnessed.update_sets(behavior.soft_set, behavior.hard_set, t, Vector2::Zero(), &x);
+    if (got != want) finding("a witness changes update_sets' status", static_cast<double>(got), static_cast<double>(want));
   }
   return 0;
 }
