@@ -56,7 +56,7 @@ bool inside_hull(const std::vector<Vector2>& points, const Vector2& p) {
   }
 }
 
-// What one chunk reports, in the order it reports it. Direct mode forwards
+// What one block of robots reports, in the order it reports it. Direct mode forwards
 // to the observer at once (one thread); buffered mode keeps the calls until
 // flush(), which replays them in order.
 class alignas(64) Sink {
@@ -237,10 +237,10 @@ struct Simulation::Impl {
     RobotStats stats;
   };
 
-  // The supervisor's view for one chunk: its own `self`, its own sink.
+  // The supervisor's view for one block: its own `self`, its own sink.
   // One cache line or more each, like the sinks: blocks on different
   // threads write their own views (the profile scratch) at every robot.
-  struct alignas(64) ChunkView final : SupervisorView {
+  struct alignas(64) BlockView final : SupervisorView {
     const Impl* impl = nullptr;
     Sink* sink = nullptr;
     int self_index = 0;
@@ -281,8 +281,8 @@ struct Simulation::Impl {
   double cutoff_ = 10.0;
   double fastest_step_ = 0.0;  // the largest max_speed()·dt among the robots [m]
   std::vector<Sink> sinks_;
-  std::vector<ChunkView> views_;
-  std::vector<double> chunk_min_;
+  std::vector<BlockView> views_;
+  std::vector<double> block_min_;
 
   const RobotSnapshot& delayed(int j, double delay) const {
     // No task has a link delay: no history is kept, and the snapshot of now
@@ -309,7 +309,7 @@ struct Simulation::Impl {
     }
   }
 
-  std::size_t chunk_begin(int c) const {
+  std::size_t block_begin(int c) const {
     return robots_.size() * static_cast<std::size_t>(c) / sinks_.size();
   }
 
@@ -326,7 +326,7 @@ struct Simulation::Impl {
     }
   }
 
-  void supervise_robot(std::size_t i, double t, bool record_now, ChunkView& view, Sink& sink) {
+  void supervise_robot(std::size_t i, double t, bool record_now, BlockView& view, Sink& sink) {
     Robot& r = robots_[i];
     const int self = static_cast<int>(i);
     view.self_index = self;
@@ -382,7 +382,7 @@ struct Simulation::Impl {
   // the same result: its rows and profile vector are read from the task
   // directly, and while no row is within reach and the sets in force are
   // the fixed ones, no set is built or compared at all.
-  void supervise_avoiding(Robot& r, int self, double t, bool record_now, ChunkView& view, Sink& sink) {
+  void supervise_avoiding(Robot& r, int self, double t, bool record_now, BlockView& view, Sink& sink) {
     if (r.label != r.base.name) r.label = r.base.name;
     if (r.avoid_only->update_rows(view, view.profile)) {
       if (!r.composed_has_base || !r.composed.replace_added_constant(r.composed_constant, view.profile)) {
@@ -781,33 +781,35 @@ RunStats Simulation::run(RunObserver& observer) {
   }
   std::vector<double> time_after_reached(s.world_.intruders.size(), 0.0);
 
-  // The pool, and one sink and view per block of robots. One thread: one
-  // block, reported straight to the observer. More: blocks of about
-  // kBlockRobots, which the threads share out as each finishes its own
-  // (WorkerPool::run_blocks); what a block reports is buffered and handed
-  // over block after block, in robot order, whoever ran it.
   // Fewer threads than asked for a small fleet
   // (ExecutionOptions::min_robots_per_thread); the output is the same.
   const int threads = static_cast<int>(std::clamp<std::size_t>(
       n / static_cast<std::size_t>(s.execution_.min_robots_per_thread), 1,
       static_cast<std::size_t>(s.execution_.threads)));
-  std::size_t blocks = std::max<std::size_t>((n + kBlockRobots - 1) / kBlockRobots, static_cast<std::size_t>(threads));
-  blocks = std::min(blocks, std::max<std::size_t>(n, 1));  // no empty block
-  const int chunks = threads == 1 ? 1 : static_cast<int>(blocks);
+  // The pool, and one sink and view per block of robots. One thread: one
+  // block, reported straight to the observer. More: blocks of about
+  // kBlockRobots (at least one per thread, none empty), which the threads
+  // share out (WorkerPool::run_blocks); what a block reports is buffered and
+  // handed over block after block, in robot order, whoever ran it.
+  const int blocks =
+      threads == 1 ? 1
+                   : static_cast<int>(std::min(std::max((n + kBlockRobots - 1) / kBlockRobots,
+                                                        static_cast<std::size_t>(threads)),
+                                               n));
   WorkerPool pool(threads);
-  s.sinks_.assign(static_cast<std::size_t>(chunks), Sink{});
-  if (chunks == 1) s.sinks_[0].set_direct(&observer);
-  s.views_.assign(static_cast<std::size_t>(chunks), Impl::ChunkView{});
-  for (int c = 0; c < chunks; ++c) {
+  s.sinks_.assign(static_cast<std::size_t>(blocks), Sink{});
+  if (blocks == 1) s.sinks_[0].set_direct(&observer);
+  s.views_.assign(static_cast<std::size_t>(blocks), Impl::BlockView{});
+  for (int c = 0; c < blocks; ++c) {
     s.views_[static_cast<std::size_t>(c)].impl = &s;
     s.views_[static_cast<std::size_t>(c)].sink = &s.sinks_[static_cast<std::size_t>(c)];
   }
-  s.chunk_min_.assign(static_cast<std::size_t>(chunks), std::numeric_limits<double>::infinity());
+  s.block_min_.assign(static_cast<std::size_t>(blocks), std::numeric_limits<double>::infinity());
   s.positions_.resize(n);
   for (std::size_t i = 0; i < n; ++i) s.positions_[i] = RobotModel::position(s.snapshots_[i].q);
   s.paths_.resize(n * kPathPoints);
   auto flush = [&] {
-    if (chunks == 1) return;
+    if (blocks == 1) return;
     for (auto& sink : s.sinks_) sink.flush(observer);
   };
   for (const auto& [i, text] : warnings) observer.on_event(0.0, i, "warning", text);
@@ -815,28 +817,28 @@ RunStats Simulation::run(RunObserver& observer) {
   double t = 0.0;
   bool interval = false, record_now = false, supervise_now = false;
   // The neighbour lists of a step are filled by the first job of that step,
-  // each chunk its own robots' (every reader reads only its own robot's).
+  // each block its own robots' (every reader reads only its own robot's).
   bool fill_lists = false;
   const std::function<void(int)> supervise_job = [&](int c) {
-    Impl::ChunkView& view = s.views_[static_cast<std::size_t>(c)];
-    if (fill_lists) s.lists_.fill(s.chunk_begin(c), s.chunk_begin(c + 1), c);
-    for (std::size_t i = s.chunk_begin(c), end = s.chunk_begin(c + 1); i < end; ++i) {
+    Impl::BlockView& view = s.views_[static_cast<std::size_t>(c)];
+    if (fill_lists) s.lists_.fill(s.block_begin(c), s.block_begin(c + 1), c);
+    for (std::size_t i = s.block_begin(c), end = s.block_begin(c + 1); i < end; ++i) {
       s.supervise_robot(i, t, record_now, view, *view.sink);
     }
   };
   const std::function<void(int)> step_job = [&](int c) {
     Sink& sink = s.sinks_[static_cast<std::size_t>(c)];
-    if (fill_lists) s.lists_.fill(s.chunk_begin(c), s.chunk_begin(c + 1), c);
-    for (std::size_t i = s.chunk_begin(c), end = s.chunk_begin(c + 1); i < end; ++i) {
+    if (fill_lists) s.lists_.fill(s.block_begin(c), s.block_begin(c + 1), c);
+    for (std::size_t i = s.block_begin(c), end = s.block_begin(c + 1); i < end; ++i) {
       s.step_robot(i, t, interval, record_now, sink);
     }
   };
   const std::function<void(int)> separation_job = [&](int c) {
     double m = std::numeric_limits<double>::infinity();
-    for (std::size_t i = s.chunk_begin(c), end = s.chunk_begin(c + 1); i < end; ++i) {
+    for (std::size_t i = s.block_begin(c), end = s.block_begin(c + 1); i < end; ++i) {
       m = std::min(m, s.separation_of(i));
     }
-    s.chunk_min_[static_cast<std::size_t>(c)] = m;
+    s.block_min_[static_cast<std::size_t>(c)] = m;
   };
 
   bool stopped = false;
@@ -853,10 +855,10 @@ RunStats Simulation::run(RunObserver& observer) {
     fill_lists = n > kBruteForceRobots;
     if (fill_lists) {
       s.grid_.build(s.positions_);
-      s.lists_.reset(s.grid_, n, chunks, s.cutoff_);
+      s.lists_.reset(s.grid_, n, blocks, s.cutoff_);
     }
     if (supervise_now) {
-      pool.run_blocks(chunks, supervise_job);
+      pool.run_blocks(blocks, supervise_job);
       flush();
       fill_lists = false;
     }
@@ -867,13 +869,13 @@ RunStats Simulation::run(RunObserver& observer) {
       }
     }
     s.now_ = t;
-    pool.run_blocks(chunks, step_job);
+    pool.run_blocks(blocks, step_job);
     flush();
     // Separation between robots over [t_k, t_k+1] (the grid is still that
     // of the positions at t_k).
     if (n > 1) {
-      pool.run_blocks(chunks, separation_job);
-      for (double m : s.chunk_min_) stats.min_robot_separation = std::min(stats.min_robot_separation, m);
+      pool.run_blocks(blocks, separation_job);
+      for (double m : s.block_min_) stats.min_robot_separation = std::min(stats.min_robot_separation, m);
     }
     // Interception metrics, on the samples.
     for (std::size_t j = 0; j < interceptors.size(); ++j) {
