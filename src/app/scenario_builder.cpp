@@ -1,7 +1,6 @@
 #include "viabot/app/scenario_builder.hpp"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <map>
 #include <sstream>
@@ -57,22 +56,14 @@ std::shared_ptr<const RobotModel> to_model(const io::ModelSpec& m) {
 class ModelCache {
  public:
   std::shared_ptr<const RobotModel> get(const io::ModelSpec& m) {
-    std::array<double, 4> key{};
-    if (const auto* u = std::get_if<io::UnicycleModelSpec>(&m)) {
-      key = {0.0, u->v_max, u->w_max, u->w_scale};
-    } else {
-      const auto& c = std::get<io::CarModelSpec>(m);
-      key = {1.0, c.v_max, c.r_min, 0.0};
-    }
-    auto [it, fresh] = models_.try_emplace(key);
+    auto [it, fresh] = models_.try_emplace(m);
     if (fresh) it->second = to_model(m);
     return it->second;
   }
 
  private:
-  std::map<std::array<double, 4>, std::shared_ptr<const RobotModel>> models_;
+  std::map<io::ModelSpec, std::shared_ptr<const RobotModel>> models_;
 };
-
 
 /// A behavior flattened into its fixed part and its supervisor tasks.
 struct Flattened {

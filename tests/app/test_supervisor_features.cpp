@@ -43,6 +43,31 @@ RunStats run_text(const std::string& yaml, Collected& out) {
   return built.simulation.run(out);
 }
 
+// Robots with the same model parameters share one model (they are
+// immutable); different parameters or types get their own.
+TEST(ScenarioBuilder, RobotsWithTheSameModelShareIt) {
+  const auto spec = io::parse_scenario(R"(
+dt: 0.1
+duration: 1
+behaviors:
+  stay: {profile: zero}
+robots:
+  - {name: a, model: {type: unicycle, v_max: 0.5, w_max: 1.0}, start: [0, 0, 0], behavior: stay}
+  - {name: b, model: {type: unicycle, v_max: 0.5, w_max: 1.0}, start: [5, 0, 0], behavior: stay}
+  - {name: c, model: {type: unicycle, v_max: 0.6, w_max: 1.0}, start: [10, 0, 0], behavior: stay}
+  - {name: d, model: {type: car, v_max: 0.5, r_min: 1.0}, start: [15, 0, 0], behavior: stay}
+  - {name: e, model: {type: car, v_max: 0.5, r_min: 1.0}, start: [20, 0, 0], behavior: stay}
+)",
+                                       "models.yaml");
+  const BuiltScenario built = build_scenario(spec);
+  const Simulation& sim = built.simulation;
+  EXPECT_EQ(&sim.robot_model(0), &sim.robot_model(1));
+  EXPECT_NE(&sim.robot_model(0), &sim.robot_model(2));
+  EXPECT_NE(&sim.robot_model(0), &sim.robot_model(3));
+  EXPECT_EQ(&sim.robot_model(3), &sim.robot_model(4));
+  EXPECT_EQ(sim.robot_model(3).type_name(), "car");
+}
+
 // A robot on the border of a box, heading straight out, with a pure forward
 // profile: only the trivial trajectory is viable (DESIGN point 5).
 const char* kStuck = R"(

@@ -265,11 +265,13 @@ struct UnicycleModelSpec {
   double v_max = 0.0;    ///< m/s, (0, 1000]
   double w_max = 0.0;    ///< rad/s, (0, 1000]
   double w_scale = 0.5;  ///< (0, 1], default 0.5 as Eq. (12)
+  auto operator<=>(const UnicycleModelSpec&) const = default;
 };
 /// Car-like: forward speed in [0, v_max], turning radius ≥ r_min.
 struct CarModelSpec {
   double v_max = 0.0;  ///< m/s, (0, 1000]
   double r_min = 0.0;  ///< m, (0, 1e6]
+  auto operator<=>(const CarModelSpec&) const = default;
 };
 using ModelSpec = std::variant<UnicycleModelSpec, CarModelSpec>;
 
