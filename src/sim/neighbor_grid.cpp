@@ -54,6 +54,7 @@ void NeighborLists::reset(const NeighborGrid& grid, std::size_t n, int parts, do
   grid_ = &grid;
   radius_ = radius;
   parts_.resize(static_cast<std::size_t>(parts));
+  candidates_.resize(static_cast<std::size_t>(parts));
   // Resized, not cleared: every list is rewritten by the fill that covers it.
   begin_.resize(n, nullptr);
   count_.resize(n, 0);
@@ -64,16 +65,39 @@ void NeighborLists::fill(std::size_t begin, std::size_t end, int part) {
   // headers sit side by side in parts_, and pushing through them from two
   // threads made every push a cache-line transfer between the cores.
   std::vector<std::uint32_t> out = std::move(parts_[static_cast<std::size_t>(part)]);
+  std::vector<std::uint32_t> candidates = std::move(candidates_[static_cast<std::size_t>(part)]);
   out.clear();
-  // Offsets first: the part's buffer may move while it grows.
-  std::vector<std::uint32_t>::size_type offset = 0;
+  candidates.clear();
+  // A point's query visits a block of cells; the next point in index order
+  // usually lies in the same cells (a fleet is written squad by squad, a
+  // Circle robot by robot), and then the block's slots are reused instead of
+  // hashing and scanning its cells again. The distance test and its order are
+  // for_each_within's, so the lists are the same.
+  const double r2 = radius_ * radius_;
+  bool have_block = false;
+  NeighborGrid::CellBlock block{};
+  std::vector<std::uint32_t>::size_type offset = 0;  // offsets first: the buffer may move while it grows
   for (std::size_t i = begin; i < end; ++i) {
-    grid_->for_each_within(grid_->point(static_cast<int>(i)), radius_, [&](int j, double) {
-      if (static_cast<std::size_t>(j) != i) out.push_back(static_cast<std::uint32_t>(j));
-    });
+    const Vector2& x = grid_->point(static_cast<int>(i));
+    const NeighborGrid::CellBlock mine = grid_->cells_meeting(x, radius_);
+    if (!have_block || !(mine == block)) {
+      block = mine;
+      have_block = true;
+      candidates.clear();
+      grid_->for_each_slot_in(block, [&](std::uint32_t k) { candidates.push_back(k); });
+    }
+    for (const std::uint32_t k : candidates) {
+      const Vector2& p = grid_->slot_point(k);
+      const double dx = p.x() - x.x();
+      const double dy = p.y() - x.y();
+      const double d2 = dx * dx + dy * dy;
+      const std::uint32_t j = grid_->slot_index(k);
+      if (d2 <= r2 && j != i) out.push_back(j);
+    }
     count_[i] = static_cast<std::uint32_t>(out.size() - offset);
     offset = out.size();
   }
+  candidates_[static_cast<std::size_t>(part)] = std::move(candidates);
   for (std::size_t i = begin, at = 0; i < end; at += count_[i], ++i) begin_[i] = out.data() + at;
   parts_[static_cast<std::size_t>(part)] = std::move(out);  // the buffer moves, its data does not
 }

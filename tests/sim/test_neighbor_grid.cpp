@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <numbers>
 #include <random>
 #include <string>
 
@@ -104,6 +106,53 @@ TEST(NeighborLists, AreTheGridQueriesWithoutSelfForAnySplit) {
       ASSERT_EQ(got.size(), expected.size()) << "point " << i << ", " << parts << " parts";
       for (std::size_t k = 0; k < got.size(); ++k) EXPECT_EQ(static_cast<int>(got[k]), expected[k]);
       EXPECT_EQ(lists.point(i), points[i]);
+    }
+  }
+}
+
+// Points in index order that share cells (a ring like the Circle's, squads
+// of three, points exactly on cell borders and duplicates): consecutive
+// points then query the same block of cells, whose slots fill() reuses. The
+// lists must still be the grid queries without self, and the brute force's
+// set of points within the radius.
+TEST(NeighborLists, ReusedCellBlocksGiveTheGridQueries) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> jitter(-0.5, 0.5);
+  std::vector<Vector2> points;
+  for (int k = 0; k < 200; ++k) {  // a ring of radius 150 m, 4.7 m apart
+    const double a = 2 * std::numbers::pi * k / 200.0;
+    points.emplace_back(150 * std::cos(a), 150 * std::sin(a));
+  }
+  for (int s = 0; s < 40; ++s) {  // squads of three
+    const Vector2 c(std::floor(jitter(rng) * 200), std::floor(jitter(rng) * 200));
+    for (int m = 0; m < 3; ++m) points.push_back(c + Vector2(jitter(rng), jitter(rng)));
+  }
+  for (int k = 0; k < 30; ++k) points.emplace_back(15.0 * (k % 5), 15.0 * (k / 5 % 3));  // on cell borders
+  points.push_back(points.back());  // a duplicate
+  for (const double radius : {15.0, 10.0}) {
+    NeighborGrid grid(15.0);
+    grid.build(points);
+    for (const int parts : {1, 3}) {
+      NeighborLists lists;
+      lists.reset(grid, points.size(), parts, radius);
+      for (int c = 0; c < parts; ++c) {
+        lists.fill(points.size() * static_cast<std::size_t>(c) / static_cast<std::size_t>(parts),
+                   points.size() * static_cast<std::size_t>(c + 1) / static_cast<std::size_t>(parts), c);
+      }
+      for (std::size_t i = 0; i < points.size(); ++i) {
+        std::vector<int> expected;
+        grid.within(points[i], radius, expected);
+        expected.erase(std::remove(expected.begin(), expected.end(), static_cast<int>(i)), expected.end());
+        const auto got = lists.of(i);
+        ASSERT_EQ(std::vector<int>(got.begin(), got.end()), expected) << "point " << i << ", radius " << radius;
+        std::vector<int> brute;
+        for (std::size_t j = 0; j < points.size(); ++j) {
+          if (j != i && (points[j] - points[i]).squaredNorm() <= radius * radius) brute.push_back(static_cast<int>(j));
+        }
+        std::vector<int> sorted(got.begin(), got.end());
+        std::sort(sorted.begin(), sorted.end());
+        EXPECT_EQ(sorted, brute) << "point " << i << ", radius " << radius;
+      }
     }
   }
 }

@@ -56,11 +56,27 @@ class NeighborGrid {
   /// them, appended to `out` (for tests and callers that want a list).
   void within(const Vector2& x, double radius, std::vector<int>& out) const;
 
- private:
   struct Cell {
     std::int64_t i, j;
     bool operator==(const Cell&) const = default;
   };
+  /// The block of cells a query of (x, radius) visits, corners included.
+  struct CellBlock {
+    Cell lo, hi;
+    bool operator==(const CellBlock&) const = default;
+  };
+  CellBlock cells_meeting(const Vector2& x, double radius) const {
+    return {cell_of(Vector2(x.x() - radius, x.y() - radius)), cell_of(Vector2(x.x() + radius, x.y() + radius))};
+  }
+  /// Calls f(k) for the sorted slot k of every point in the block's cells,
+  /// in the order for_each_within visits them (it is this loop with a
+  /// distance test); slot_index(k) and slot_point(k) tell which point.
+  template <class F>
+  void for_each_slot_in(const CellBlock& block, F&& f) const;
+  std::uint32_t slot_index(std::uint32_t k) const { return order_[k]; }
+  const Vector2& slot_point(std::uint32_t k) const { return sorted_position_[k]; }
+
+ private:
   Cell cell_of(const Vector2& p) const {
     return {static_cast<std::int64_t>(std::floor(p.x() * inv_cell_)),
             static_cast<std::int64_t>(std::floor(p.y() * inv_cell_))};
@@ -111,29 +127,36 @@ class NeighborLists {
   const NeighborGrid* grid_ = nullptr;
   double radius_ = 0.0;
   std::vector<std::vector<std::uint32_t>> parts_;
+  // Per part: the slots of the last cell block queried, reused while the
+  // next points query the same block (neighbours in index order share cells).
+  std::vector<std::vector<std::uint32_t>> candidates_;
   std::vector<const std::uint32_t*> begin_;
   std::vector<std::uint32_t> count_;
 };
 
 template <class F>
-void NeighborGrid::for_each_within(const Vector2& x, double radius, F&& f) const {
-  if (position_.empty()) return;
-  const double r2 = radius * radius;
-  const Cell lo = cell_of(Vector2(x.x() - radius, x.y() - radius));
-  const Cell hi = cell_of(Vector2(x.x() + radius, x.y() + radius));
-  for (std::int64_t ci = lo.i; ci <= hi.i; ++ci) {
-    for (std::int64_t cj = lo.j; cj <= hi.j; ++cj) {
+void NeighborGrid::for_each_slot_in(const CellBlock& block, F&& f) const {
+  for (std::int64_t ci = block.lo.i; ci <= block.hi.i; ++ci) {
+    for (std::int64_t cj = block.lo.j; cj <= block.hi.j; ++cj) {
       const Cell c{ci, cj};
       const std::uint32_t b = bucket_of(c);
       for (std::uint32_t k = start_[b], end = start_[b + 1]; k < end; ++k) {
-        if (!(sorted_cell_[k] == c)) continue;
-        const double dx = sorted_position_[k].x() - x.x();
-        const double dy = sorted_position_[k].y() - x.y();
-        const double d2 = dx * dx + dy * dy;
-        if (d2 <= r2) f(static_cast<int>(order_[k]), d2);
+        if (sorted_cell_[k] == c) f(k);
       }
     }
   }
+}
+
+template <class F>
+void NeighborGrid::for_each_within(const Vector2& x, double radius, F&& f) const {
+  if (position_.empty()) return;
+  const double r2 = radius * radius;
+  for_each_slot_in(cells_meeting(x, radius), [&](std::uint32_t k) {
+    const double dx = sorted_position_[k].x() - x.x();
+    const double dy = sorted_position_[k].y() - x.y();
+    const double d2 = dx * dx + dy * dy;
+    if (d2 <= r2) f(static_cast<int>(order_[k]), d2);
+  });
 }
 
 }  // namespace viabot
