@@ -144,13 +144,17 @@ AvoidRobotsTask::Liveness AvoidRobotsTask::compute(const SupervisorView& view, s
   // How fast the gap to j shrinks along n, from the snapshot's velocities; a
   // robot without one yet (the first instant) counts as closing in.
   const StateVector& own_velocity = robots[static_cast<std::size_t>(self)].velocity;
+  const bool own_velocity_known = own_velocity.size() >= 2;
   auto closing_speed = [&](const RobotSnapshot& other, const Vector2& n) {
-    if (own_velocity.size() < 2 || other.velocity.size() < 2) return std::numeric_limits<double>::infinity();
+    if (!own_velocity_known || other.velocity.size() < 2) return std::numeric_limits<double>::infinity();
     return n.x() * (own_velocity[0] - other.velocity[0]) + n.y() * (own_velocity[1] - other.velocity[1]);
   };
   double yield = 0.0;
   ConeSet cones;
-  auto visit = [&](int j, const Vector2& other) {
+  // Inlined into both loops below: it runs for every neighbour (six in a
+  // free-flowing Circle, dozens in its crowd), and a call per neighbour
+  // cost a fifth of its work.
+  auto visit = [&](int j, const Vector2& other) __attribute__((always_inline)) {
     if (j == self) return;
     const Vector2 gap = other - x;
     const double d = gap.norm();
