@@ -105,6 +105,24 @@ TEST(HeadingSincos, SignedZerosAndNaNAreNotConfused) {
   EXPECT_EQ(heading_sincos(1.0).cos, reduced_sincos(1.0).cos);  // after a NaN: recomputed
 }
 
+TEST(HeadingSincos, AnObjectsOwnMemoReturnsTheSameBits) {
+  // Two memos, one asked for a repeated angle, the other for the angles in
+  // between (as a task's memo and the thread's are), and the signed zeros.
+  std::mt19937_64 engine(34);
+  SinCosMemo own, other;
+  const double kept = 2.75;
+  for (int i = 0; i < 10000; ++i) {
+    const double theta = i % 3 == 0 ? kept : uniform(engine, -8.0, 8.0);
+    SinCosMemo& memo = i % 3 == 0 ? own : other;
+    const SinCos h = memo(theta);
+    ASSERT_EQ(bits(h.sin), bits(reduced_sincos(theta).sin)) << "theta " << theta;
+    ASSERT_EQ(bits(h.cos), bits(reduced_sincos(theta).cos)) << "theta " << theta;
+  }
+  EXPECT_EQ(bits(own(0.0).sin), bits(0.0));
+  EXPECT_EQ(bits(own(-0.0).sin), bits(-0.0));
+  EXPECT_TRUE(std::isnan(SinCosMemo{}(std::numeric_limits<double>::quiet_NaN()).cos));
+}
+
 TEST(HeadingSincos, EachThreadHasItsOwnMemo) {
   // Threads alternating between two angles, each checking every answer:
   // a shared entry would hand one thread the other's heading.

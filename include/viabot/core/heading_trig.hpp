@@ -24,7 +24,10 @@
 //     confused), with its results. Since the values depend on θ alone, every
 //     result is bit-identical with or without the memo;
 //   - the memo is thread_local: threads stepping different robots never
-//     share an entry, and the fleet's output stays independent of threads.
+//     share an entry, and the fleet's output stays independent of threads;
+//   - an object that asks for one robot's heading at every step, between
+//     which the thread serves every other robot, keeps a SinCosMemo of its
+//     own: a robot driving straight keeps its heading's bits.
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -87,20 +90,30 @@ inline SinCos reduced_sincos(double theta) {
   }
 }
 
-inline SinCos heading_sincos(double theta) {
-  struct Memo {
-    std::uint64_t bits;
-    SinCos value;
-  };
-  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-  // Starts on a NaN, whose sine and cosine are NaN: a correct entry.
-  constinit thread_local Memo memo{std::bit_cast<std::uint64_t>(kNaN), {kNaN, kNaN}};
-  const auto bits = std::bit_cast<std::uint64_t>(theta);
-  if (bits != memo.bits) {
-    memo.bits = bits;
-    memo.value = reduced_sincos(theta);
+/// reduced_sincos() of the last angle asked for, compared bit for bit (so
+/// that −0 and +0, whose sines differ in sign, and NaN are never confused).
+/// Results are reduced_sincos()'s bits whether the memo hits or not.
+class SinCosMemo {
+ public:
+  SinCos operator()(double theta) {
+    const auto bits = std::bit_cast<std::uint64_t>(theta);
+    if (bits != bits_) {
+      bits_ = bits;
+      value_ = reduced_sincos(theta);
+    }
+    return value_;
   }
-  return memo.value;
+
+ private:
+  static constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  // Starts on a NaN, whose sine and cosine are NaN: a correct entry.
+  std::uint64_t bits_ = std::bit_cast<std::uint64_t>(kNaN);
+  SinCos value_{kNaN, kNaN};
+};
+
+inline SinCos heading_sincos(double theta) {
+  constinit thread_local SinCosMemo memo;
+  return memo(theta);
 }
 
 }  // namespace viabot

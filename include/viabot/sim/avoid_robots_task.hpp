@@ -80,6 +80,7 @@
 // docs/fleet.md.
 #include <vector>
 
+#include "viabot/core/heading_trig.hpp"
 #include "viabot/sim/neighbor_grid.hpp"
 #include "viabot/sim/supervisor_task.hpp"
 
@@ -136,7 +137,8 @@ class AvoidRobotsTask final : public SupervisorTask {
   /// The rows of update()'s hard set, (a1, a2, b) meaning a1 x + a2 y ≤ b,
   /// into `rows` (cleared first), and the profile part; allocation-free once
   /// `rows` has grown. `side` ≠ 0 imposes the escape side (update() passes
-  /// its commitment); 0 chooses by the right-hand rule.
+  /// its commitment); 0 chooses by the right-hand rule. Like update(), not
+  /// to be called on one task from two threads at once (it keeps a memo).
   Liveness compute(const SupervisorView& view, std::vector<Eigen::Vector3d>& rows, int side = 0) const;
 
   /// Rows with slack beyond `reach` [m] are left out (the robot's v_max
@@ -167,6 +169,10 @@ class AvoidRobotsTask final : public SupervisorTask {
   int side_ = 0;
   double rest_time_ = 0.0;
   double last_time_ = 0.0;
+  // The robot's heading sincos: the thread's own memo (heading_sincos) has
+  // served every other robot since this one's last instant, but a robot
+  // driving straight asks for the same heading again.
+  mutable SinCosMemo heading_memo_;
 };
 
 }  // namespace viabot
