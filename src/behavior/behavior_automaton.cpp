@@ -218,6 +218,10 @@ StepResult BehaviorAutomaton::step(double t, const StateVector& q) {
   StepResult out;
   const Vector2 x = RobotModel::position(q);
   const Mode before = mode_;
+  // Planar models keep the heading at q[2]; the model's heading_sincos()
+  // calls below then find it in the thread's memo (a pure function of the
+  // angle: the same bits either way).
+  if (q.size() >= 3) heading_sincos_through(heading_memo_, q[2]);
 
   // The constraints: hard facets first, then soft ones, so that z1 (hard
   // only) and z0 (both) each read one contiguous range.

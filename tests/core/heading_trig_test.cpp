@@ -123,6 +123,20 @@ TEST(HeadingSincos, AnObjectsOwnMemoReturnsTheSameBits) {
   EXPECT_TRUE(std::isnan(SinCosMemo{}(std::numeric_limits<double>::quiet_NaN()).cos));
 }
 
+TEST(HeadingSincos, ThroughAnOwnMemoLeavesACorrectEntryForTheThread) {
+  std::mt19937_64 engine(35);
+  SinCosMemo own;
+  for (int i = 0; i < 10000; ++i) {
+    const double theta = i % 2 == 0 ? -1.25 : uniform(engine, -8.0, 8.0);
+    const SinCos through = heading_sincos_through(own, theta);
+    const SinCos after = heading_sincos(theta);
+    ASSERT_EQ(bits(through.sin), bits(reduced_sincos(theta).sin)) << "theta " << theta;
+    ASSERT_EQ(bits(after.sin), bits(reduced_sincos(theta).sin)) << "theta " << theta;
+    ASSERT_EQ(bits(after.cos), bits(reduced_sincos(theta).cos)) << "theta " << theta;
+    heading_sincos(theta + 1.0);  // the thread's memo moves on, as other robots make it
+  }
+}
+
 TEST(HeadingSincos, EachThreadHasItsOwnMemo) {
   // Threads alternating between two angles, each checking every answer:
   // a shared entry would hand one thread the other's heading.

@@ -65,6 +65,7 @@
 #include <vector>
 
 #include "viabot/behavior/behavior.hpp"
+#include "viabot/core/heading_trig.hpp"
 #include "viabot/behavior/planar_rows.hpp"
 #include "viabot/models/robot_model.hpp"
 
@@ -196,6 +197,11 @@ class BehaviorAutomaton {
   InputVector previous_u_;
   bool sets_jumped_ = false;
   double jump_time_ = 0.0;
+  // The heading's sincos, which the model's projection and motion ask for
+  // (heading_sincos_through): the thread's memo has served every other robot
+  // since this one's last step, but a robot driving straight keeps its
+  // heading.
+  SinCosMemo heading_memo_;
 };
 
 }  // namespace viabot

@@ -103,6 +103,11 @@ class SinCosMemo {
     }
     return value_;
   }
+  /// Takes `other`'s entry (always a correct one).
+  void adopt(const SinCosMemo& other) {
+    bits_ = other.bits_;
+    value_ = other.value_;
+  }
 
  private:
   static constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
@@ -111,9 +116,22 @@ class SinCosMemo {
   SinCos value_{kNaN, kNaN};
 };
 
-inline SinCos heading_sincos(double theta) {
+namespace detail {
+inline SinCosMemo& thread_heading_memo() {
   constinit thread_local SinCosMemo memo;
-  return memo(theta);
+  return memo;
+}
+}  // namespace detail
+
+inline SinCos heading_sincos(double theta) { return detail::thread_heading_memo()(theta); }
+
+/// heading_sincos(θ) looked up in `own` (one robot's memo), whose entry is
+/// then left in the thread's memo too: the heading_sincos(θ) calls that
+/// follow, in code that has no memo of its own (a model's motion), find it.
+inline SinCos heading_sincos_through(SinCosMemo& own, double theta) {
+  const SinCos value = own(theta);
+  detail::thread_heading_memo().adopt(own);
+  return value;
 }
 
 }  // namespace viabot
