@@ -318,6 +318,16 @@ void ArcModel::sample_positions(const StateVector& q, const InputVector& u, doub
   }
 }
 
+StateVector ArcModel::advance_sampled(const StateVector& q, const InputVector& u, double dt,
+                                     std::span<Vector2> out) const {
+  sample_positions(q, u, dt, out);
+  const double n = static_cast<double>(out.size());
+  // sample_positions' last instant is dt·n/n; where that rounds to dt, its
+  // step and displacement are advance()'s own (the same heading sincos).
+  if (out.empty() || dt * n / n != dt) return advance(q, u, dt);
+  return planar_state(out.back().x(), out.back().y(), wrap_angle(q[2] + u[1] * dt));
+}
+
 bool ArcModel::contains_input(const InputVector& u) const {
   const double v = u[0], w = u[1];
   return std::abs(w) <= omega_bound_ && v <= v_max_ && v >= turn_radius_ * std::abs(w);

@@ -530,13 +530,13 @@ struct Simulation::Impl {
     }
   }
 
-  // The interval counters; fills the robot's kPathPoints positions.
-  void check_interval(Robot& r, const StepResult& s, const StateVector& q, double dt, Vector2* path_out) {
+  // The interval counters on the robot's sub-sampled motion `sub` from q;
+  // fills its kPathPoints positions.
+  void check_interval(Robot& r, const StepResult& s, const StateVector& q, double dt,
+                      const std::array<Vector2, kSubSamples>& sub, Vector2* path_out) {
     RobotStats& st = r.stats;
     const RobotModel& model = *r.model;
     const Vector2 x0 = RobotModel::position(q);
-    std::array<Vector2, kSubSamples> sub;
-    model.sample_positions(q, s.u, dt, sub);
     path_out[0] = x0;
     for (int k = 0; k < kSubSamples; ++k) path_out[k + 1] = sub[static_cast<std::size_t>(k)];
     const std::span<const Vector2> path(sub);
@@ -588,8 +588,10 @@ struct Simulation::Impl {
     snap.velocity = r.model->velocity(r.q, res.u);
     Vector2* path = &paths_[i * kPathPoints];
     if (interval) {
-      check_interval(r, res, r.q, options_.dt, path);
-      r.q = r.model->advance(r.q, res.u, options_.dt);
+      std::array<Vector2, kSubSamples> sub;
+      const StateVector next = r.model->advance_sampled(r.q, res.u, options_.dt, sub);
+      check_interval(r, res, r.q, options_.dt, sub, path);
+      r.q = next;
     } else {
       for (int m = 0; m < kPathPoints; ++m) path[m] = x;
     }

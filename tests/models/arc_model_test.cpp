@@ -143,6 +143,30 @@ TEST_P(ArcModelProperties, SamplePositionsAreAdvancesPositions) {
   }
 }
 
+// The simulator moves each robot with advance_sampled(), which reuses the
+// last sub-sampled position: the state must be advance()'s to the bit (also
+// for counts n whose dt·n/n is not dt), and the positions sample_positions()'.
+TEST_P(ArcModelProperties, AdvanceSampledIsAdvance) {
+  Rng rng(GetParam() ? 27 : 28);
+  for (int i = 0; i < 5000; ++i) {
+    const auto m = random_model(rng, GetParam());
+    const Case c = random_case(rng, *m);
+    const double v = rng.uniform(0, 1) * m->v_max();
+    const double w = rng.below(4) == 0 ? 0.0 : rng.uniform(-1, 1) * m->omega_bound();
+    const InputVector u = input(v, w);
+    const std::size_t n = rng.below(3) == 0 ? 4 : static_cast<std::size_t>(rng.below(8));
+    std::vector<Vector2> fast(n), generic(n), want(n);
+    const StateVector q_fast = m->advance_sampled(c.q, u, c.dt, fast);
+    const StateVector q_generic = m->RobotModel::advance_sampled(c.q, u, c.dt, generic);
+    m->sample_positions(c.q, u, c.dt, want);
+    const StateVector q_want = m->advance(c.q, u, c.dt);
+    ASSERT_EQ(q_fast, q_want) << describe(c) << " u=(" << v << ", " << w << ") n=" << n;
+    ASSERT_EQ(q_generic, q_want) << describe(c) << " n=" << n;
+    ASSERT_EQ(fast, want) << describe(c) << " n=" << n;
+    ASSERT_EQ(generic, want) << describe(c) << " n=" << n;
+  }
+}
+
 TEST_P(ArcModelProperties, NearestAdmissibleInput) {
   // (a) admissible, analytically and on a sub-grid of advance() positions;
   // (b) the projection when that is admissible; (d) bit-identical on repeat;

@@ -109,6 +109,10 @@ class ArcModel : public RobotModel {
   /// The heading's trigonometry once for all instants; the same numbers.
   void sample_positions(const StateVector& q, const InputVector& u, double dt,
                         std::span<Vector2> out) const override;
+  /// The last instant's position is advance()'s when dt·n/n is dt (n a
+  /// power of two, as the simulator's 4): then only the heading is added.
+  StateVector advance_sampled(const StateVector& q, const InputVector& u, double dt,
+                              std::span<Vector2> out) const override;
   InputVector project_velocity(const StateVector& q, const StateVector& p) const override;
   double path_support(const StateVector& q, const InputVector& u, double dt,
                       const Vector2& normal) const override;

@@ -90,6 +90,12 @@ class RobotModel {
   /// a model may share the work the instants have in common.
   virtual void sample_positions(const StateVector& q, const InputVector& u, double dt,
                                 std::span<Vector2> out) const;
+  /// advance(q, u, dt), to the bit, with sample_positions(q, u, dt, out)
+  /// filled on the way: a simulator that both moves a robot and sub-samples
+  /// its interval asks once. The default makes both calls; a model may reuse
+  /// the last instant, which is dt itself.
+  virtual StateVector advance_sampled(const StateVector& q, const InputVector& u, double dt,
+                                      std::span<Vector2> out) const;
 
   /// argmin_{u ∈ U} ‖f(q, u) − p‖: the model's own projection onto F(q, U)
   /// (Eq. (5)), returned as the input that realizes it. p is an n-vector.
@@ -146,6 +152,12 @@ inline void RobotModel::sample_positions(const StateVector& q, const InputVector
   for (std::size_t k = 0; k < out.size(); ++k) {
     out[k] = position(advance(q, u, dt * static_cast<double>(k + 1) / n));
   }
+}
+
+inline StateVector RobotModel::advance_sampled(const StateVector& q, const InputVector& u, double dt,
+                                              std::span<Vector2> out) const {
+  sample_positions(q, u, dt, out);
+  return advance(q, u, dt);
 }
 
 }  // namespace viabot
