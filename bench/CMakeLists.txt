@@ -22,7 +22,9 @@ target_link_libraries(viabot_bench PRIVATE viabot::viabot benchmark::benchmark)
 # A smoke run in the test suite keeps the benchmarks building and running;
 # the numbers come from running the program on its own.
 if(VIABOT_BUILD_TESTS)
-  add_test(NAME bench.smoke COMMAND viabot_bench --benchmark_min_time=0.0001)
+  # Without the 1000-robot crowd (seconds per iteration, bench_fleet.cpp).
+  add_test(NAME bench.smoke COMMAND viabot_bench --benchmark_min_time=0.0001
+           --benchmark_filter=-BM_FleetCircleCrowd/1000)
   set_tests_properties(bench.smoke PROPERTIES LABELS bench TIMEOUT 120
     ENVIRONMENT VIABOT_BENCH_ITERATIONS=10)
 endif()

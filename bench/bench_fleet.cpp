@@ -8,6 +8,8 @@
 //
 //   viabot_bench --benchmark_filter=BM_FleetCircle
 //
+// BM_FleetCircleCrowd (below) times 200 steps of the crowd in the middle.
+//
 // Each iteration builds a fresh fleet (untimed) and times its first 200
 // steps, 50 s (robots converging; the crowd in the middle comes later,
 // after R/1 m/s ≈ 0.8·N s). Threads: the second argument.
@@ -26,6 +28,7 @@
 
 #include <chrono>
 #include <memory>
+#include <numbers>
 
 #include "bench_support.hpp"
 #include "viabot/sim/circle_fleet.hpp"
@@ -82,8 +85,62 @@ void BM_FleetCircle(benchmark::State& state) {
   state.counters["threads"] = threads;
 }
 
+// The Circle's crowd: the robots reach the centre after about R/(1 m/s),
+// R = N·spacing/2π the circle's radius, and then most of a whole run goes by
+// there (rows within reach, sets rebuilt at every instant, the escape
+// search). Times the 200 steps (50 s) from that instant on; the steps
+// before it run untimed (the observer reads the clock at both ends of the
+// window, and hands that to the benchmark as the iteration's time).
+// ns_per_robot_step is over the window only. A fleet of 100 runs on one
+// thread whatever T is (ExecutionOptions::min_robots_per_thread).
+class WindowTimer final : public RunObserver {
+ public:
+  bool on_progress(double) override {
+    ++done_;
+    if (done_ == begin_) start_ = std::chrono::steady_clock::now();
+    if (done_ == end_) seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    return done_ < end_;
+  }
+  std::int64_t begin_ = 0, end_ = 0, done_ = 0;
+  std::chrono::steady_clock::time_point start_;
+  double seconds_ = 0.0;
+};
+
+void BM_FleetCircleCrowd(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const int threads = static_cast<int>(state.range(1));
+  constexpr std::int64_t kSteps = 200;
+  const CircleFleet fleet;  // make_circle's parameters
+  const double radius = n * fleet.spacing / (2.0 * std::numbers::pi);
+  const auto begin = static_cast<std::int64_t>(radius / fleet.preferred_speed / fleet.dt);
+  double seconds = 0.0;
+  for (auto _ : state) {
+    auto sim = make_circle(n, 1e5);
+    sim->set_execution({threads, 1, false});
+    WindowTimer timer;
+    timer.begin_ = begin;
+    timer.end_ = begin + kSteps;
+    sim->run(timer);
+    seconds += timer.seconds_;
+    state.SetIterationTime(timer.seconds_);  // the benchmark's own time column: the window
+  }
+  const double robot_steps = static_cast<double>(state.iterations()) * static_cast<double>(kSteps) * n;
+  state.counters["ns_per_robot_step"] = 1e9 * seconds / robot_steps;
+  state.counters["first_step"] = static_cast<double>(begin);
+  state.counters["threads"] = threads;
+}
+
 }  // namespace
 }  // namespace viabot
+
+// One iteration, whatever VIABOT_BENCH_ITERATIONS says: the 1000-robot
+// crowd comes after 3183 untimed steps, seconds of work per iteration (the
+// test suite's smoke run leaves it out, bench/CMakeLists.txt).
+VIABOT_BENCHMARK(viabot::BM_FleetCircleCrowd)
+    ->ArgsProduct({{100, 1000}, {1, 2}})
+    ->UseManualTime()
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
 
 VIABOT_BENCHMARK(viabot::BM_FleetCircle)
     ->ArgsProduct({{100, 1000, 10000}, {1, 2}})
