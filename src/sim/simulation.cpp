@@ -320,7 +320,7 @@ struct Simulation::Impl {
   void prefetch_automaton(std::size_t i) const {
     prefetch_bytes(robots_[i].automaton.get(), sizeof(BehaviorAutomaton));
   }
-  void prefetch_tasks(std::size_t i) const {
+  void prefetch_automaton_and_task(std::size_t i) const {
     const Robot& r = robots_[i];
     if (r.avoid_only != nullptr) prefetch_bytes(r.avoid_only, sizeof(AvoidRobotsTask));
     prefetch_automaton(i);
@@ -842,7 +842,7 @@ RunStats Simulation::run(RunObserver& observer) {
     Impl::BlockView& view = s.views_[static_cast<std::size_t>(c)];
     if (fill_lists) s.lists_.fill(s.block_begin(c), s.block_begin(c + 1), c);
     for (std::size_t i = s.block_begin(c), end = s.block_begin(c + 1); i < end; ++i) {
-      if (i + 2 < end) s.prefetch_tasks(i + 2);
+      if (i + 2 < end) s.prefetch_automaton_and_task(i + 2);
       s.supervise_robot(i, t, record_now, view, *view.sink);
     }
   };

@@ -120,6 +120,14 @@ TEST_P(ArcModelProperties, WithoutConstraintsTheCommandIsTheProjection) {
   }
 }
 
+// A held input for the motion tests: v in [0, v_max], and ω = 0 (a straight
+// segment) in a quarter of the cases, else anywhere in [−ω_max, ω_max].
+InputVector random_held_input(Rng& rng, const ArcModel& m) {
+  const double v = rng.uniform(0, 1) * m.v_max();
+  const double w = rng.below(4) == 0 ? 0.0 : rng.uniform(-1, 1) * m.omega_bound();
+  return input(v, w);
+}
+
 // The simulator's interval counters read sample_positions(), which shares
 // the heading's trigonometry: it must give advance()'s positions to the bit,
 // and so must the generic version every other model inherits.
@@ -128,16 +136,14 @@ TEST_P(ArcModelProperties, SamplePositionsAreAdvancesPositions) {
   for (int i = 0; i < 5000; ++i) {
     const auto m = random_model(rng, GetParam());
     const Case c = random_case(rng, *m);
-    const double v = rng.uniform(0, 1) * m->v_max();
-    const double w = rng.below(4) == 0 ? 0.0 : rng.uniform(-1, 1) * m->omega_bound();
-    const InputVector u = input(v, w);
+    const InputVector u = random_held_input(rng, *m);
     const std::size_t n = 1 + static_cast<std::size_t>(rng.below(8));
     std::vector<Vector2> fast(n), generic(n);
     m->sample_positions(c.q, u, c.dt, fast);
     m->RobotModel::sample_positions(c.q, u, c.dt, generic);
     for (std::size_t k = 0; k < n; ++k) {
       const Vector2 want = RobotModel::position(m->advance(c.q, u, c.dt * static_cast<double>(k + 1) / static_cast<double>(n)));
-      ASSERT_EQ(fast[k], want) << describe(c) << " u=(" << v << ", " << w << ") k=" << k << "/" << n;
+      ASSERT_EQ(fast[k], want) << describe(c) << " u=(" << u[0] << ", " << u[1] << ") k=" << k << "/" << n;
       ASSERT_EQ(generic[k], want) << describe(c) << " k=" << k << "/" << n;
     }
   }
@@ -151,16 +157,14 @@ TEST_P(ArcModelProperties, AdvanceSampledIsAdvance) {
   for (int i = 0; i < 5000; ++i) {
     const auto m = random_model(rng, GetParam());
     const Case c = random_case(rng, *m);
-    const double v = rng.uniform(0, 1) * m->v_max();
-    const double w = rng.below(4) == 0 ? 0.0 : rng.uniform(-1, 1) * m->omega_bound();
-    const InputVector u = input(v, w);
+    const InputVector u = random_held_input(rng, *m);
     const std::size_t n = rng.below(3) == 0 ? 4 : static_cast<std::size_t>(rng.below(8));
     std::vector<Vector2> fast(n), generic(n), want(n);
     const StateVector q_fast = m->advance_sampled(c.q, u, c.dt, fast);
     const StateVector q_generic = m->RobotModel::advance_sampled(c.q, u, c.dt, generic);
     m->sample_positions(c.q, u, c.dt, want);
     const StateVector q_want = m->advance(c.q, u, c.dt);
-    ASSERT_EQ(q_fast, q_want) << describe(c) << " u=(" << v << ", " << w << ") n=" << n;
+    ASSERT_EQ(q_fast, q_want) << describe(c) << " u=(" << u[0] << ", " << u[1] << ") n=" << n;
     ASSERT_EQ(q_generic, q_want) << describe(c) << " n=" << n;
     ASSERT_EQ(fast, want) << describe(c) << " n=" << n;
     ASSERT_EQ(generic, want) << describe(c) << " n=" << n;

@@ -65,8 +65,8 @@
 #include <vector>
 
 #include "viabot/behavior/behavior.hpp"
-#include "viabot/core/heading_trig.hpp"
 #include "viabot/behavior/planar_rows.hpp"
+#include "viabot/core/heading_trig.hpp"
 #include "viabot/models/robot_model.hpp"
 
 namespace viabot {
