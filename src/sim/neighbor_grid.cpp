@@ -1,5 +1,6 @@
 #include "viabot/sim/neighbor_grid.hpp"
 
+#include <algorithm>
 #include <bit>
 
 #include "viabot/core/error.hpp"
@@ -50,56 +51,105 @@ void NeighborGrid::within(const Vector2& x, double radius, std::vector<int>& out
   for_each_within(x, radius, [&](int j, double) { out.push_back(j); });
 }
 
-void NeighborLists::reset(const NeighborGrid& grid, std::size_t n, int parts, double radius) {
-  grid_ = &grid;
+void NeighborLists::configure(double radius, double skin) {
+  if (!(radius > 0) || !std::isfinite(radius)) {
+    throw InputError("neighbor lists: radius must be a finite number > 0 m (got " + format_value(radius) + ")");
+  }
+  if (!(skin >= 0) || !std::isfinite(skin)) {
+    throw InputError("neighbor lists: skin must be a finite number >= 0 m (got " + format_value(skin) + ")");
+  }
   radius_ = radius;
-  parts_.resize(static_cast<std::size_t>(parts));
-  candidates_.resize(static_cast<std::size_t>(parts));
+  skin_ = skin;
+  grid_.set_cell_size(radius + skin);
+  // A point may move s/2 less a margin before the candidates are rebuilt.
+  // The margin is far above the rounding of distances between coordinates
+  // up to kMaxCoordinate (about 10⁻¹⁰ m), so the triangle inequality the
+  // candidates rest on holds for the computed distances too. A skin no
+  // wider than the margin rebuilds at every move.
+  const double half = 0.5 * skin - 1e-6 * (radius + skin);
+  moved_limit2_ = half > 0 ? half * half : -1.0;
+  stale_ = true;
+}
+
+bool NeighborLists::start_instant(std::span<const Vector2> points, int parts) {
+  points_ = points;
+  parts_.resize(static_cast<std::size_t>(std::max(parts, 1)));
+  const std::size_t n = points.size();
+  bool rebuild = stale_ || n != static_cast<std::size_t>(grid_.size());
+  for (std::size_t j = 0; j < n && !rebuild; ++j) {
+    // Negated so that a NaN rebuilds too (and the grid's build refuses it).
+    rebuild = !((points[j] - grid_.point(static_cast<int>(j))).squaredNorm() <= moved_limit2_);
+  }
+  if (rebuild) {
+    grid_.build(points);
+    ++rebuilds_;
+    stale_ = false;
+  }
   // Resized, not cleared: every list is rewritten by the fill that covers it.
   begin_.resize(n, nullptr);
   count_.resize(n, 0);
+  return rebuild;
 }
 
-void NeighborLists::fill(std::size_t begin, std::size_t end, int part) {
-  // Filled through a local vector, moved in and out: the parts' vector
-  // headers sit side by side in parts_, and pushing through them from two
-  // threads made every push a cache-line transfer between the cores.
-  std::vector<std::uint32_t> out = std::move(parts_[static_cast<std::size_t>(part)]);
-  std::vector<std::uint32_t> candidates = std::move(candidates_[static_cast<std::size_t>(part)]);
-  out.clear();
-  candidates.clear();
+void NeighborLists::gather(Part& part, std::size_t begin, std::size_t end) {
+  part.candidates.clear();
+  part.candidate_start.clear();
+  part.block.clear();
+  part.begin = begin;
+  part.end = end;
+  part.built = rebuilds_;
   // A point's query visits a block of cells; the next point in index order
   // usually lies in the same cells (a fleet is written squad by squad, a
   // Circle robot by robot), and then the block's slots are reused instead of
-  // hashing and scanning its cells again. The distance test and its order are
-  // for_each_within's, so the lists are the same.
-  const double r2 = radius_ * radius_;
+  // hashing and scanning its cells again.
+  const double reach = radius_ + skin_;
+  const double r2 = reach * reach;
   bool have_block = false;
   NeighborGrid::CellBlock block{};
-  std::vector<std::uint32_t>::size_type offset = 0;  // offsets first: the buffer may move while it grows
   for (std::size_t i = begin; i < end; ++i) {
-    const Vector2& x = grid_->point(static_cast<int>(i));
-    const NeighborGrid::CellBlock mine = grid_->cells_meeting(x, radius_);
+    const Vector2& x = grid_.point(static_cast<int>(i));
+    const NeighborGrid::CellBlock mine = grid_.cells_meeting(x, reach);
     if (!have_block || !(mine == block)) {
       block = mine;
       have_block = true;
-      candidates.clear();
-      grid_->for_each_slot_in(block, [&](std::uint32_t k) { candidates.push_back(k); });
+      part.block.clear();
+      grid_.for_each_slot_in(block, [&](std::uint32_t k) { part.block.push_back(k); });
     }
-    for (const std::uint32_t k : candidates) {
-      const Vector2& p = grid_->slot_point(k);
+    const std::size_t first = part.candidates.size();
+    part.candidate_start.push_back(static_cast<std::uint32_t>(first));
+    for (const std::uint32_t k : part.block) {
+      const Vector2& p = grid_.slot_point(k);
       const double dx = p.x() - x.x();
       const double dy = p.y() - x.y();
-      const double d2 = dx * dx + dy * dy;
-      const std::uint32_t j = grid_->slot_index(k);
-      if (d2 <= r2 && j != i) out.push_back(j);
+      const std::uint32_t j = grid_.slot_index(k);
+      if (dx * dx + dy * dy <= r2 && j != i) part.candidates.push_back(j);
     }
-    count_[i] = static_cast<std::uint32_t>(out.size() - offset);
-    offset = out.size();
+    // In index order, so that the lists filtered from them are too.
+    std::sort(part.candidates.begin() + static_cast<std::ptrdiff_t>(first), part.candidates.end());
   }
-  candidates_[static_cast<std::size_t>(part)] = std::move(candidates);
-  for (std::size_t i = begin, at = 0; i < end; at += count_[i], ++i) begin_[i] = out.data() + at;
-  parts_[static_cast<std::size_t>(part)] = std::move(out);  // the buffer moves, its data does not
+  part.candidate_start.push_back(static_cast<std::uint32_t>(part.candidates.size()));
+}
+
+void NeighborLists::fill(std::size_t begin, std::size_t end, int part_index) {
+  Part& part = parts_[static_cast<std::size_t>(part_index)];
+  if (part.built != rebuilds_ || part.begin != begin || part.end != end) gather(part, begin, end);
+  part.lists.clear();
+  const double r2 = radius_ * radius_;
+  std::size_t offset = 0;
+  for (std::size_t i = begin; i < end; ++i) {
+    const Vector2& x = points_[i];
+    const std::uint32_t* c = part.candidates.data();
+    for (std::uint32_t k = part.candidate_start[i - begin], stop = part.candidate_start[i - begin + 1]; k < stop; ++k) {
+      const std::uint32_t j = c[k];
+      const double dx = points_[j].x() - x.x();
+      const double dy = points_[j].y() - x.y();
+      if (dx * dx + dy * dy <= r2) part.lists.push_back(j);
+    }
+    count_[i] = static_cast<std::uint32_t>(part.lists.size() - offset);
+    offset = part.lists.size();
+  }
+  // Pointers last: the buffer may have moved while it grew.
+  for (std::size_t i = begin, at = 0; i < end; at += count_[i], ++i) begin_[i] = part.lists.data() + at;
 }
 
 }  // namespace viabot

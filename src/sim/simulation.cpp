@@ -276,7 +276,6 @@ struct Simulation::Impl {
   // Per-step fleet data, laid out for the loops that read them.
   std::vector<Vector2> positions_;  // x_i(t_k), what the grid is built over
   std::vector<Vector2> paths_;      // kPathPoints per robot: x_i at t_k + m·dt/kSubSamples
-  NeighborGrid grid_;
   NeighborLists lists_;  // within cutoff_ at t_k, shared by avoidance and separation
   double cutoff_ = 10.0;
   double fastest_step_ = 0.0;  // the largest max_speed()·dt among the robots [m]
@@ -754,14 +753,19 @@ RunStats Simulation::run(RunObserver& observer) {
     for (const auto& task : r.tasks) s.max_delay_ = std::max(s.max_delay_, task->link_delay());
   }
 
-  // Robot avoidance: one grid per step over the snapshot, rows out of reach
+  // Robot avoidance: neighbour lists over the snapshot, rows out of reach
   // left out, and the range the guarantee needs checked.
   s.cutoff_ = separation_cutoff();
-  s.grid_.set_cell_size(s.cutoff_);
   const double period = dt * static_cast<double>(every);
   double fastest = 0.0;
   for (const auto& r : s.robots_) fastest = std::max(fastest, r.model->max_speed());
   s.fastest_step_ = fastest * dt;
+  // The neighbour lists' skin: a robot at full speed moves half of it in
+  // four steps, so the candidates last about that long; at most the
+  // cutoff, so that they cover at most 4 times the neighbours' disk.
+  // Circle of 1000, instructions per robot-step: skin 0 (rebuilt at every
+  // step) 3750, 4·v·dt 3196, 8·v·dt (this rule) 3113, 16·v·dt 3099.
+  s.lists_.configure(s.cutoff_, std::min(8.0 * s.fastest_step_, s.cutoff_));
   std::vector<std::pair<int, std::string>> warnings;
   for (std::size_t i = 0; i < n; ++i) {
     auto& r = s.robots_[i];
@@ -874,10 +878,7 @@ RunStats Simulation::run(RunObserver& observer) {
       if (s.max_delay_ > 0) s.remember_snapshots(t);
     }
     fill_lists = n > kBruteForceRobots;
-    if (fill_lists) {
-      s.grid_.build(s.positions_);
-      s.lists_.reset(s.grid_, n, blocks, s.cutoff_);
-    }
+    if (fill_lists) s.lists_.start_instant(s.positions_, blocks);
     if (supervise_now) {
       pool.run_blocks(blocks, supervise_job);
       flush();

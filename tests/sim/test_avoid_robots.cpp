@@ -41,13 +41,6 @@ RobotSnapshot at(double x, double y, double theta) {
   return s;
 }
 
-std::vector<Eigen::Vector3d> sorted(std::vector<Eigen::Vector3d> rows) {
-  std::sort(rows.begin(), rows.end(), [](const auto& a, const auto& b) {
-    return std::lexicographical_compare(a.data(), a.data() + 3, b.data(), b.data() + 3);
-  });
-  return rows;
-}
-
 TEST(AvoidRobotsTask, RowsSplitTheGapEvenlyAndMirror) {
   FakeView view({at(0, 0, 0), at(4, 3, 0)});
   AvoidRobotsTask task(1.0, 10.0);
@@ -79,12 +72,11 @@ TEST(AvoidRobotsTask, NeighborListsGiveTheRowsOfTheFullScan) {
       points.push_back(robots.back().q.head<2>());
     }
     FakeView view(robots);
-    // As the simulator does: a grid, lists of a larger radius (its
-    // separation cutoff) filled in two parts.
-    NeighborGrid grid(15.0);
-    grid.build(points);
+    // As the simulator does: lists of a larger radius (its separation
+    // cutoff), with a skin, filled in two parts.
     NeighborLists lists;
-    lists.reset(grid, static_cast<std::size_t>(n), 2, 15.0);
+    lists.configure(15.0, 4.0);
+    lists.start_instant(points, 2);
     lists.fill(0, static_cast<std::size_t>(n / 2), 0);
     lists.fill(static_cast<std::size_t>(n / 2), static_cast<std::size_t>(n), 1);
     AvoidRobotsTask scan(0.5, 12.0), fast(0.5, 12.0);
@@ -98,7 +90,9 @@ TEST(AvoidRobotsTask, NeighborListsGiveTheRowsOfTheFullScan) {
       EXPECT_EQ(la.brake, lb.brake);
       EXPECT_EQ(la.drive, lb.drive);
       EXPECT_EQ(la.side, lb.side);
-      EXPECT_EQ(sorted(a), sorted(b)) << "robot " << i;
+      // The lists are in index order, as the scan is: the same rows in the
+      // same order.
+      EXPECT_EQ(a, b) << "robot " << i;
     }
   }
 }

@@ -4,9 +4,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <random>
 #include <string>
+#include <tuple>
+#include <vector>
 
 #include "viabot/core/error.hpp"
 
@@ -84,38 +87,55 @@ TEST(NeighborGrid, RefusesBadCellSize) {
   }
 }
 
-TEST(NeighborLists, AreTheGridQueriesWithoutSelfForAnySplit) {
+// The points within `radius` of point i, i left out, in index order: what
+// NeighborLists::of(i) must be.
+std::vector<int> brute_force(const std::vector<Vector2>& points, std::size_t i, double radius) {
+  std::vector<int> out;
+  for (std::size_t j = 0; j < points.size(); ++j) {
+    const double dx = points[j].x() - points[i].x();
+    const double dy = points[j].y() - points[i].y();
+    if (j != i && dx * dx + dy * dy <= radius * radius) out.push_back(static_cast<int>(j));
+  }
+  return out;
+}
+
+void fill_in_parts(NeighborLists& lists, std::size_t n, int parts) {
+  for (int c = 0; c < parts; ++c) {
+    lists.fill(n * static_cast<std::size_t>(c) / static_cast<std::size_t>(parts),
+               n * static_cast<std::size_t>(c + 1) / static_cast<std::size_t>(parts), c);
+  }
+}
+
+void expect_brute_force(const NeighborLists& lists, const std::vector<Vector2>& points, double radius,
+                        const std::string& where) {
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const auto got = lists.of(i);
+    ASSERT_EQ(std::vector<int>(got.begin(), got.end()), brute_force(points, i, radius)) << where << ", point " << i;
+    ASSERT_EQ(lists.point(i), points[i]);
+  }
+}
+
+TEST(NeighborLists, AreTheBruteForceInIndexOrderForAnySplitAndSkin) {
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> u(-40.0, 40.0);
   std::vector<Vector2> points(300);
   for (auto& p : points) p = Vector2(u(rng), u(rng));
-  NeighborGrid grid(15.0);
-  grid.build(points);
-  for (const int parts : {1, 2, 7}) {
-    NeighborLists lists;
-    lists.reset(grid, points.size(), parts, 15.0);
-    for (int c = 0; c < parts; ++c) {
-      lists.fill(points.size() * static_cast<std::size_t>(c) / static_cast<std::size_t>(parts),
-                 points.size() * static_cast<std::size_t>(c + 1) / static_cast<std::size_t>(parts), c);
-    }
-    for (std::size_t i = 0; i < points.size(); ++i) {
-      std::vector<int> expected;
-      grid.within(points[i], 15.0, expected);
-      expected.erase(std::remove(expected.begin(), expected.end(), static_cast<int>(i)), expected.end());
-      const auto got = lists.of(i);
-      ASSERT_EQ(got.size(), expected.size()) << "point " << i << ", " << parts << " parts";
-      for (std::size_t k = 0; k < got.size(); ++k) EXPECT_EQ(static_cast<int>(got[k]), expected[k]);
-      EXPECT_EQ(lists.point(i), points[i]);
+  for (const double skin : {0.0, 2.0, 15.0}) {
+    for (const int parts : {1, 2, 7}) {
+      NeighborLists lists;
+      lists.configure(15.0, skin);
+      EXPECT_TRUE(lists.start_instant(points, parts));
+      fill_in_parts(lists, points.size(), parts);
+      expect_brute_force(lists, points, 15.0, "skin " + std::to_string(skin) + ", " + std::to_string(parts) + " parts");
     }
   }
 }
 
 // Points in index order that share cells (a ring like the Circle's, squads
 // of three, points exactly on cell borders and duplicates): consecutive
-// points then query the same block of cells, whose slots fill() reuses. The
-// lists must still be the grid queries without self, and the brute force's
-// set of points within the radius.
-TEST(NeighborLists, ReusedCellBlocksGiveTheGridQueries) {
+// points then query the same block of cells, whose slots the gathering of
+// candidates reuses. The lists must still be the brute force's.
+TEST(NeighborLists, ReusedCellBlocksGiveTheBruteForce) {
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> jitter(-0.5, 0.5);
   std::vector<Vector2> points;
@@ -130,29 +150,99 @@ TEST(NeighborLists, ReusedCellBlocksGiveTheGridQueries) {
   for (int k = 0; k < 30; ++k) points.emplace_back(15.0 * (k % 5), 15.0 * (k / 5 % 3));  // on cell borders
   points.push_back(points.back());  // a duplicate
   for (const double radius : {15.0, 10.0}) {
-    NeighborGrid grid(15.0);
-    grid.build(points);
-    for (const int parts : {1, 3}) {
-      NeighborLists lists;
-      lists.reset(grid, points.size(), parts, radius);
-      for (int c = 0; c < parts; ++c) {
-        lists.fill(points.size() * static_cast<std::size_t>(c) / static_cast<std::size_t>(parts),
-                   points.size() * static_cast<std::size_t>(c + 1) / static_cast<std::size_t>(parts), c);
+    for (const double skin : {0.0, 5.0}) {
+      for (const int parts : {1, 3}) {
+        NeighborLists lists;
+        lists.configure(radius, skin);
+        lists.start_instant(points, parts);
+        fill_in_parts(lists, points.size(), parts);
+        expect_brute_force(lists, points, radius, "radius " + std::to_string(radius) + ", skin " + std::to_string(skin));
       }
-      for (std::size_t i = 0; i < points.size(); ++i) {
-        std::vector<int> expected;
-        grid.within(points[i], radius, expected);
-        expected.erase(std::remove(expected.begin(), expected.end(), static_cast<int>(i)), expected.end());
-        const auto got = lists.of(i);
-        ASSERT_EQ(std::vector<int>(got.begin(), got.end()), expected) << "point " << i << ", radius " << radius;
-        std::vector<int> brute;
-        for (std::size_t j = 0; j < points.size(); ++j) {
-          if (j != i && (points[j] - points[i]).squaredNorm() <= radius * radius) brute.push_back(static_cast<int>(j));
+    }
+  }
+}
+
+// The candidates kept over instants: random fleets moving by random steps
+// (some robots jump far, some stand still, some move exactly to a list's
+// border), with a split that changes between instants. At every instant the
+// lists are the brute force's; candidates are rebuilt exactly when a point
+// is more than s/2 from where it was at the last rebuild (or, within the
+// margin of 10⁻⁶·(ρ + s) below that, may be).
+TEST(NeighborLists, KeptCandidatesGiveTheBruteForceAtEveryInstant) {
+  std::mt19937_64 rng(2026);
+  int rebuilt = 0, kept = 0;
+  for (int c = 0; c < 60; ++c) {
+    SCOPED_TRACE("case " + std::to_string(c));
+    const std::size_t n = 2 + rng() % 200;
+    const double radius = 1.0 + 20.0 * unit(rng);
+    const double skin = c % 5 == 0 ? 0.0 : radius * unit(rng);
+    const double extent = 10.0 + 100.0 * unit(rng);
+    std::vector<Vector2> points(n), anchors;
+    for (auto& p : points) p = Vector2(extent * (2 * unit(rng) - 1), extent * (2 * unit(rng) - 1));
+    NeighborLists lists;
+    lists.configure(radius, skin);
+    for (int instant = 0; instant < 25; ++instant) {
+      if (instant > 0) {
+        const double step = skin * unit(rng) * 0.3;
+        for (auto& p : points) {
+          const double kind = unit(rng);
+          if (kind < 0.01) {
+            p = Vector2(extent * (2 * unit(rng) - 1), extent * (2 * unit(rng) - 1));  // a jump
+          } else if (kind < 0.8) {
+            const double a = 2 * std::numbers::pi * unit(rng);
+            p += step * Vector2(std::cos(a), std::sin(a));
+          }
         }
-        std::vector<int> sorted(got.begin(), got.end());
-        std::sort(sorted.begin(), sorted.end());
-        EXPECT_EQ(sorted, brute) << "point " << i << ", radius " << radius;
+        // Two points pushed apart to exactly the radius.
+        points[1] = points[0] + Vector2(radius, 0.0);
       }
+      double moved = instant == 0 ? std::numeric_limits<double>::infinity() : 0.0;
+      for (std::size_t j = 0; j < anchors.size() && j < n; ++j) moved = std::max(moved, (points[j] - anchors[j]).norm());
+      const int parts = 1 + static_cast<int>(rng() % 5);
+      const bool rebuild = lists.start_instant(points, parts);
+      if (moved > 0.5 * skin) {
+        EXPECT_TRUE(rebuild) << "moved " << moved << " > s/2 = " << 0.5 * skin;
+      } else if (moved < 0.5 * skin - 1e-6 * (radius + skin) - 1e-9) {
+        EXPECT_FALSE(rebuild) << "moved " << moved;
+      }
+      if (rebuild) anchors = points;
+      (rebuild ? rebuilt : kept) += 1;
+      fill_in_parts(lists, n, parts);
+      expect_brute_force(lists, points, radius, "instant " + std::to_string(instant));
+    }
+  }
+  // Both paths were taken, many times.
+  EXPECT_GT(rebuilt, 100);
+  EXPECT_GT(kept, 300);
+}
+
+TEST(NeighborLists, ChangingTheNumberOfPointsRebuilds) {
+  std::vector<Vector2> points{{0, 0}, {1, 0}, {5, 0}};
+  NeighborLists lists;
+  lists.configure(2.0, 10.0);
+  EXPECT_TRUE(lists.start_instant(points, 1));
+  EXPECT_FALSE(lists.start_instant(points, 1));
+  points.emplace_back(0.5, 0.5);
+  EXPECT_TRUE(lists.start_instant(points, 2));
+  fill_in_parts(lists, points.size(), 2);
+  expect_brute_force(lists, points, 2.0, "four points");
+  EXPECT_EQ(lists.rebuilds(), 2);
+}
+
+TEST(NeighborLists, RefusesBadRadiusOrSkin) {
+  NeighborLists lists;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (const auto& [radius, skin, message] :
+       std::vector<std::tuple<double, double, std::string>>{
+           {0.0, 1.0, "radius must be a finite number > 0 m (got 0)"},
+           {nan, 1.0, "radius must be a finite number > 0 m (got nan)"},
+           {1.0, -1.0, "skin must be a finite number >= 0 m (got -1)"},
+           {1.0, std::numeric_limits<double>::infinity(), "skin must be a finite number >= 0 m (got inf)"}}) {
+    try {
+      lists.configure(radius, skin);
+      ADD_FAILURE() << "no throw for " << message;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
     }
   }
 }

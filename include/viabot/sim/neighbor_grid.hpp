@@ -98,38 +98,70 @@ class NeighborGrid {
   std::vector<Cell> sorted_cell_;        // cell of order_[k]
 };
 
-/// Each point's neighbours within a fixed radius, found once (one grid query
-/// per point) and then read by every consumer of that instant: the
+/// Each point's neighbours within a fixed radius ρ at the current instant,
+/// found once and then read by every consumer of that instant: the
 /// simulator's robot avoidance and its separation counter share them.
 ///
+/// They are filtered from candidate lists kept over several instants (Verlet
+/// lists): at a rebuild, a grid query of radius ρ + s over the points (their
+/// anchors) gathers each point's candidates; while every point stays within
+/// s/2 of its anchor, two points within ρ of each other now were within
+/// ρ + s at the anchors, so the candidates hold every neighbour, and a
+/// distance test on them finds exactly the points within ρ. start_instant()
+/// rebuilds them when a point has moved farther (the skin s trades the
+/// rebuilds against the candidates' length).
+///
 /// Guarantees:
-///  - of(i) lists, for every point j ≠ i with ‖p_j − p_i‖² ≤ ρ², the index j
-///    exactly once, in the order NeighborGrid::for_each_within(p_i, ρ)
-///    visits them; a query with a radius ρ′ ≤ ρ filtered from it therefore
-///    sees the same points in the same order as the grid query of ρ′ would;
+///  - of(i) lists, for every point j ≠ i with ‖p_j − p_i‖² ≤ ρ² (computed as
+///    the brute force does, to the bit), the index j exactly once, in
+///    increasing order, and no other index: the order of a scan of all
+///    points, whatever the skin, the split or the instants before;
 ///  - fill() of disjoint index ranges into distinct parts may run
 ///    concurrently, and the result does not depend on how the points are
 ///    split into parts;
 ///  - no allocation once the buffers have grown to the largest lists seen.
 class NeighborLists {
  public:
-  /// Prepares for `n` points filled in `parts` parts (≥ 1), with `grid`
-  /// built over them; of(i) is valid once a fill() has covered i.
-  void reset(const NeighborGrid& grid, std::size_t n, int parts, double radius);
+  /// radius ρ > 0 and skin s ≥ 0 [m], both finite (InputError otherwise);
+  /// the next start_instant() rebuilds.
+  void configure(double radius, double skin);
+  /// Starts an instant over `points` (finite; read until the next
+  /// start_instant(), so they must stay where they are), to be filled in
+  /// `parts` parts (≥ 1). Rebuilds the candidates (returns true) at the
+  /// first call, when the number of points changed or when a point is more
+  /// than s/2 from its anchor. O(N).
+  bool start_instant(std::span<const Vector2> points, int parts);
   /// Fills the lists of points [begin, end) into part `part`.
   void fill(std::size_t begin, std::size_t end, int part);
   std::span<const std::uint32_t> of(std::size_t i) const { return {begin_[i], count_[i]}; }
-  /// The position of point j (the grid's).
-  const Vector2& point(std::size_t j) const { return grid_->point(static_cast<int>(j)); }
+  /// The position of point j at this instant.
+  const Vector2& point(std::size_t j) const { return points_[j]; }
   double radius() const { return radius_; }
+  double skin() const { return skin_; }
+  /// How many times start_instant() has rebuilt the candidates.
+  std::int64_t rebuilds() const { return rebuilds_; }
 
  private:
-  const NeighborGrid* grid_ = nullptr;
-  double radius_ = 0.0;
-  std::vector<std::vector<std::uint32_t>> parts_;
-  // Per part: the slots of the last cell block queried, reused while the
-  // next points query the same block (neighbours in index order share cells).
-  std::vector<std::vector<std::uint32_t>> candidates_;
+  // One part's buffers, a cache line apart from the next part's: parts
+  // filled on different threads push through their own vector headers.
+  struct alignas(64) Part {
+    std::vector<std::uint32_t> lists;            // this instant's lists, point after point
+    std::vector<std::uint32_t> candidates;       // from the anchors, point after point
+    std::vector<std::uint32_t> candidate_start;  // point begin + k's candidates start at [k]
+    std::vector<std::uint32_t> block;            // scratch: the slots of the last cell block queried
+    std::size_t begin = 0, end = 0;              // the points whose candidates it holds
+    std::int64_t built = -1;                     // at which rebuild
+  };
+  void gather(Part& part, std::size_t begin, std::size_t end);
+
+  NeighborGrid grid_;  // over the anchors
+  double radius_ = 1.0;
+  double skin_ = 0.0;
+  double moved_limit2_ = -1.0;  // a squared distance from the anchor that forces a rebuild, < 0: any move
+  std::span<const Vector2> points_;
+  std::int64_t rebuilds_ = 0;
+  bool stale_ = true;
+  std::vector<Part> parts_;
   std::vector<const std::uint32_t*> begin_;
   std::vector<std::uint32_t> count_;
 };
