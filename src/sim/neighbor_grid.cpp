@@ -133,23 +133,29 @@ void NeighborLists::gather(Part& part, std::size_t begin, std::size_t end) {
 void NeighborLists::fill(std::size_t begin, std::size_t end, int part_index) {
   Part& part = parts_[static_cast<std::size_t>(part_index)];
   if (part.built != rebuilds_ || part.begin != begin || part.end != end) gather(part, begin, end);
-  part.lists.clear();
+  // Every list is part of its candidates: with room for all of them, the
+  // loop writes every candidate and the distance test only decides whether
+  // the write stays. No capacity check, and no branch to mispredict on the
+  // candidates near the radius.
+  part.lists.resize(part.candidates.size());
+  std::uint32_t* const out = part.lists.data();
+  const std::uint32_t* const candidates = part.candidates.data();
+  const std::uint32_t* const start = part.candidate_start.data() - begin;
   const double r2 = radius_ * radius_;
-  std::size_t offset = 0;
+  std::uint32_t m = 0;
   for (std::size_t i = begin; i < end; ++i) {
-    const Vector2& x = points_[i];
-    const std::uint32_t* c = part.candidates.data();
-    for (std::uint32_t k = part.candidate_start[i - begin], stop = part.candidate_start[i - begin + 1]; k < stop; ++k) {
-      const std::uint32_t j = c[k];
+    const Vector2 x = points_[i];
+    const std::uint32_t first = m;
+    for (std::uint32_t k = start[i], stop = start[i + 1]; k < stop; ++k) {
+      const std::uint32_t j = candidates[k];
       const double dx = points_[j].x() - x.x();
       const double dy = points_[j].y() - x.y();
-      if (dx * dx + dy * dy <= r2) part.lists.push_back(j);
+      out[m] = j;
+      m += dx * dx + dy * dy <= r2 ? 1 : 0;
     }
-    count_[i] = static_cast<std::uint32_t>(part.lists.size() - offset);
-    offset = part.lists.size();
+    begin_[i] = out + first;
+    count_[i] = m - first;
   }
-  // Pointers last: the buffer may have moved while it grew.
-  for (std::size_t i = begin, at = 0; i < end; at += count_[i], ++i) begin_[i] = part.lists.data() + at;
 }
 
 }  // namespace viabot
