@@ -72,16 +72,19 @@ void NeighborLists::configure(double radius, double skin) {
 }
 
 bool NeighborLists::start_instant(std::span<const Vector2> points, int parts) {
+  bool every_point_kept = true;
+  for (std::size_t j = 0; j < points.size() && every_point_kept; ++j) every_point_kept = keeps(j, points[j]);
+  return start_instant(points, parts, every_point_kept);
+}
+
+bool NeighborLists::start_instant(std::span<const Vector2> points, int parts, bool every_point_kept) {
   points_ = points;
   parts_.resize(static_cast<std::size_t>(std::max(parts, 1)));
   const std::size_t n = points.size();
-  bool rebuild = stale_ || n != static_cast<std::size_t>(grid_.size());
-  for (std::size_t j = 0; j < n && !rebuild; ++j) {
-    // Negated so that a NaN rebuilds too (and the grid's build refuses it).
-    rebuild = !((points[j] - grid_.point(static_cast<int>(j))).squaredNorm() <= moved_limit2_);
-  }
+  const bool rebuild = stale_ || n != anchor_count_ || !every_point_kept;
   if (rebuild) {
     grid_.build(points);
+    anchor_count_ = n;
     ++rebuilds_;
     stale_ = false;
   }

@@ -282,6 +282,9 @@ struct Simulation::Impl {
   std::vector<Sink> sinks_;
   std::vector<BlockView> views_;
   std::vector<double> block_min_;
+  // Per block: whether every robot's position at the next instant keeps its
+  // neighbour candidates (NeighborLists::keeps), found where it moved.
+  std::vector<char> block_kept_;
 
   const RobotSnapshot& delayed(int j, double delay) const {
     // No task has a link delay: no history is kept, and the snapshot of now
@@ -828,6 +831,7 @@ RunStats Simulation::run(RunObserver& observer) {
     s.views_[static_cast<std::size_t>(c)].sink = &s.sinks_[static_cast<std::size_t>(c)];
   }
   s.block_min_.assign(static_cast<std::size_t>(blocks), std::numeric_limits<double>::infinity());
+  s.block_kept_.assign(static_cast<std::size_t>(blocks), 0);
   s.positions_.resize(n);
   for (std::size_t i = 0; i < n; ++i) s.positions_[i] = RobotModel::position(s.snapshots_[i].q);
   s.paths_.resize(n * kPathPoints);
@@ -842,6 +846,7 @@ RunStats Simulation::run(RunObserver& observer) {
   // The neighbour lists of a step are filled by the first job of that step,
   // each block its own robots' (every reader reads only its own robot's).
   bool fill_lists = false;
+  const bool uses_lists = n > kBruteForceRobots;
   const std::function<void(int)> supervise_job = [&](int c) {
     Impl::BlockView& view = s.views_[static_cast<std::size_t>(c)];
     if (fill_lists) s.lists_.fill(s.block_begin(c), s.block_begin(c + 1), c);
@@ -853,10 +858,13 @@ RunStats Simulation::run(RunObserver& observer) {
   const std::function<void(int)> step_job = [&](int c) {
     Sink& sink = s.sinks_[static_cast<std::size_t>(c)];
     if (fill_lists) s.lists_.fill(s.block_begin(c), s.block_begin(c + 1), c);
+    bool kept = uses_lists;
     for (std::size_t i = s.block_begin(c), end = s.block_begin(c + 1); i < end; ++i) {
       if (i + 2 < end) s.prefetch_automaton(i + 2);
       s.step_robot(i, t, interval, record_now, sink);
+      kept = kept && s.lists_.keeps(i, s.positions_[i]);
     }
+    s.block_kept_[static_cast<std::size_t>(c)] = kept;
   };
   const std::function<void(int)> separation_job = [&](int c) {
     double m = std::numeric_limits<double>::infinity();
@@ -877,8 +885,14 @@ RunStats Simulation::run(RunObserver& observer) {
       s.now_ = t;
       if (s.max_delay_ > 0) s.remember_snapshots(t);
     }
-    fill_lists = n > kBruteForceRobots;
-    if (fill_lists) s.lists_.start_instant(s.positions_, blocks);
+    fill_lists = uses_lists;
+    if (fill_lists) {
+      // Whether the candidates still serve was asked where each robot moved,
+      // in parallel; the first instant has none yet.
+      bool every_point_kept = k > 0;
+      for (const char kept : s.block_kept_) every_point_kept = every_point_kept && kept != 0;
+      s.lists_.start_instant(s.positions_, blocks, every_point_kept);
+    }
     if (supervise_now) {
       pool.run_blocks(blocks, supervise_job);
       flush();

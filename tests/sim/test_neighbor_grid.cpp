@@ -179,8 +179,11 @@ TEST(NeighborLists, KeptCandidatesGiveTheBruteForceAtEveryInstant) {
     const double extent = 10.0 + 100.0 * unit(rng);
     std::vector<Vector2> points(n), anchors;
     for (auto& p : points) p = Vector2(extent * (2 * unit(rng) - 1), extent * (2 * unit(rng) - 1));
-    NeighborLists lists;
+    // `lists` scans for moved points itself; `checked` is told by a caller
+    // that asked keeps() for every point, as the simulator does.
+    NeighborLists lists, checked;
     lists.configure(radius, skin);
+    checked.configure(radius, skin);
     for (int instant = 0; instant < 25; ++instant) {
       if (instant > 0) {
         const double step = skin * unit(rng) * 0.3;
@@ -199,7 +202,10 @@ TEST(NeighborLists, KeptCandidatesGiveTheBruteForceAtEveryInstant) {
       double moved = instant == 0 ? std::numeric_limits<double>::infinity() : 0.0;
       for (std::size_t j = 0; j < anchors.size() && j < n; ++j) moved = std::max(moved, (points[j] - anchors[j]).norm());
       const int parts = 1 + static_cast<int>(rng() % 5);
+      bool every_point_kept = true;
+      for (std::size_t j = 0; j < n; ++j) every_point_kept = every_point_kept && checked.keeps(j, points[j]);
       const bool rebuild = lists.start_instant(points, parts);
+      EXPECT_EQ(checked.start_instant(points, parts, every_point_kept), rebuild) << "instant " << instant;
       if (moved > 0.5 * skin) {
         EXPECT_TRUE(rebuild) << "moved " << moved << " > s/2 = " << 0.5 * skin;
       } else if (moved < 0.5 * skin - 1e-6 * (radius + skin) - 1e-9) {
@@ -209,6 +215,8 @@ TEST(NeighborLists, KeptCandidatesGiveTheBruteForceAtEveryInstant) {
       (rebuild ? rebuilt : kept) += 1;
       fill_in_parts(lists, n, parts);
       expect_brute_force(lists, points, radius, "instant " + std::to_string(instant));
+      fill_in_parts(checked, n, parts);
+      expect_brute_force(checked, points, radius, "instant " + std::to_string(instant) + ", checked");
     }
   }
   // Both paths were taken, many times.
@@ -216,17 +224,22 @@ TEST(NeighborLists, KeptCandidatesGiveTheBruteForceAtEveryInstant) {
   EXPECT_GT(kept, 300);
 }
 
-TEST(NeighborLists, ChangingTheNumberOfPointsRebuilds) {
+TEST(NeighborLists, RebuildsFirstWhenTheCountChangesAndWhenTold) {
   std::vector<Vector2> points{{0, 0}, {1, 0}, {5, 0}};
   NeighborLists lists;
   lists.configure(2.0, 10.0);
-  EXPECT_TRUE(lists.start_instant(points, 1));
+  EXPECT_FALSE(lists.keeps(0, points[0]));  // nothing built yet
+  EXPECT_TRUE(lists.start_instant(points, 1, true));
+  EXPECT_TRUE(lists.keeps(0, points[0]));
+  EXPECT_FALSE(lists.keeps(3, points[0]));  // no such point at the last rebuild
+  EXPECT_FALSE(lists.keeps(0, Vector2(std::numeric_limits<double>::quiet_NaN(), 0.0)));
   EXPECT_FALSE(lists.start_instant(points, 1));
+  EXPECT_TRUE(lists.start_instant(points, 1, false));  // told that a point left
   points.emplace_back(0.5, 0.5);
   EXPECT_TRUE(lists.start_instant(points, 2));
   fill_in_parts(lists, points.size(), 2);
   expect_brute_force(lists, points, 2.0, "four points");
-  EXPECT_EQ(lists.rebuilds(), 2);
+  EXPECT_EQ(lists.rebuilds(), 3);
 }
 
 TEST(NeighborLists, RefusesBadRadiusOrSkin) {

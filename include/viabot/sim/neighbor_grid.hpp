@@ -131,6 +131,17 @@ class NeighborLists {
   /// first call, when the number of points changed or when a point is more
   /// than s/2 from its anchor. O(N).
   bool start_instant(std::span<const Vector2> points, int parts);
+  /// Whether point j at p keeps its candidates: it is within s/2 (less the
+  /// margin) of its anchor. Const: threads may ask for their own points
+  /// while they move them, and then hand the answer to the overload below.
+  bool keeps(std::size_t j, const Vector2& p) const {
+    // Negated so that a NaN does not keep them.
+    return !stale_ && j < anchor_count_ && (p - grid_.point(static_cast<int>(j))).squaredNorm() <= moved_limit2_;
+  }
+  /// start_instant() for a caller that has asked keeps(j, points[j]) for
+  /// every point since the points last changed: `every_point_kept` is the
+  /// conjunction of the answers, and replaces the O(N) scan.
+  bool start_instant(std::span<const Vector2> points, int parts, bool every_point_kept);
   /// Fills the lists of points [begin, end) into part `part`.
   void fill(std::size_t begin, std::size_t end, int part);
   std::span<const std::uint32_t> of(std::size_t i) const { return {begin_[i], count_[i]}; }
@@ -159,6 +170,7 @@ class NeighborLists {
   double skin_ = 0.0;
   double moved_limit2_ = -1.0;  // a squared distance from the anchor that forces a rebuild, < 0: any move
   std::span<const Vector2> points_;
+  std::size_t anchor_count_ = 0;
   std::int64_t rebuilds_ = 0;
   bool stale_ = true;
   std::vector<Part> parts_;
