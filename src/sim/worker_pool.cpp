@@ -39,9 +39,14 @@ WorkerPool::WorkerPool(int threads)
     const int count = size();
     for (int k = 0; k < count; ++k) {
       Cursor& c = cursors_[static_cast<std::size_t>((t + k) % count)];
+      const bool own = k == 0;
+      std::uint64_t left = c.left.load(std::memory_order_relaxed);
       for (;;) {
-        const int b = c.next.fetch_add(1, std::memory_order_relaxed);
-        if (b >= c.end) break;
+        const auto front = static_cast<std::uint32_t>(left), back = static_cast<std::uint32_t>(left >> 32);
+        if (front >= back) break;
+        const std::uint64_t rest = own ? (std::uint64_t{back} << 32 | (front + 1)) : (std::uint64_t{back - 1} << 32 | front);
+        if (!c.left.compare_exchange_weak(left, rest, std::memory_order_relaxed)) continue;
+        const int b = static_cast<int>(own ? front : back - 1);
         try {
           (*block_fn_)(b);
         } catch (...) {
@@ -51,6 +56,7 @@ WorkerPool::WorkerPool(int threads)
             block_error_ = std::current_exception();
           }
         }
+        left = c.left.load(std::memory_order_relaxed);
       }
     }
   };
@@ -91,9 +97,9 @@ void WorkerPool::run(const std::function<void(int)>& job) {
 void WorkerPool::run_blocks(int blocks, const std::function<void(int)>& fn) {
   const int count = size();
   for (int t = 0; t < count; ++t) {
-    Cursor& c = cursors_[static_cast<std::size_t>(t)];
-    c.next.store(static_cast<int>(static_cast<long>(blocks) * t / count), std::memory_order_relaxed);
-    c.end = static_cast<int>(static_cast<long>(blocks) * (t + 1) / count);
+    const auto front = static_cast<std::uint64_t>(static_cast<long>(blocks) * t / count);
+    const auto back = static_cast<std::uint64_t>(static_cast<long>(blocks) * (t + 1) / count);
+    cursors_[static_cast<std::size_t>(t)].left.store(back << 32 | front, std::memory_order_relaxed);
   }
   block_fn_ = &fn;
   failed_block_.store(blocks, std::memory_order_relaxed);

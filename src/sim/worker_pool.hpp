@@ -44,11 +44,15 @@ class WorkerPool {
   /// Calls fn(b) once for every block b = 0 … blocks − 1, spread over the
   /// threads, and returns when all are done. Thread t first takes the blocks
   /// of its own share, [t·B/T, (t+1)·B/T), in order, then helps the others
-  /// with what is left of theirs, from their cursors. So a thread keeps
+  /// with what is left of theirs, taking it from the back. So a thread keeps
   /// mostly the same robots from phase to phase (their data stays in its
   /// cache), and a faster core is not left waiting for a slower one: the
   /// two cores of a virtual machine often run at different speeds (1.3×
-  /// apart was measured here). Which thread runs a block varies from run to
+  /// apart was measured here, 1.8× at times). Helping from the back keeps
+  /// the blocks a helper takes at the far end of the share, the same ones
+  /// from phase to phase while the speeds hold; taken from the front, next
+  /// to the block the owner was running, they changed hands at every phase
+  /// (two threads: 0.94× the time at N = 1000 and 0.95× at N = 10000). Which thread runs a block varies from run to
   /// run; callers keep results independent of it (one buffer per block).
   /// Every block runs even when some throw; the exception of the lowest
   /// block is rethrown, whatever the timing. Allocates nothing once the
@@ -63,9 +67,10 @@ class WorkerPool {
 
   // One cache line each: the cursors are the only words the threads share
   // while they work.
+  // The blocks a share has left, [front, back), in one word: its owner
+  // takes them from the front, a helper from the back.
   struct alignas(64) Cursor {
-    std::atomic<int> next{0};
-    int end = 0;
+    std::atomic<std::uint64_t> left{0};
   };
   std::vector<Cursor> cursors_;
   const std::function<void(int)>* block_fn_ = nullptr;
