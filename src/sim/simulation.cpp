@@ -198,8 +198,16 @@ std::int64_t SimulationOptions::supervisor_every() const {
 }
 
 struct Simulation::Impl {
+  // What a few robots need and most do not: kept apart, so that a fleet's
+  // records stay small (a pointer each instead of 96 bytes).
+  struct Clearances {
+    std::vector<DiskObstacle> points;  // everything it avoids
+    std::vector<ConvexObstacle> polygons;
+  };
+
+  // Members in the order of their alignment, flags together. Its name is
+  // stats.name.
   struct Robot {
-    std::string name;
     std::shared_ptr<const RobotModel> model;
     StateVector q;
     Behavior base;
@@ -207,34 +215,33 @@ struct Simulation::Impl {
     std::unique_ptr<BehaviorAutomaton> automaton;
     std::string label;
     Polytope applied_soft{2}, applied_hard{2};
-    bool applied = false;
-    bool profile_is_base = true;  // the automaton's profile is base.profile
-    bool applied_is_base = false; // applied_soft/hard equal base.soft_set/hard_set
     // Its only task, when that is robot avoidance: composed in place.
     AvoidRobotsTask* avoid_only = nullptr;
     VelocityProfile composed;  // its composed profile's buffer, exchanged with the automaton's
     // Which of the two buffers (this one, the automaton's) already hold
     // base.profile + a constant, and where each one's constant is: then only
     // it is rewritten (VelocityProfile::replace_added_constant).
-    bool composed_has_base = false, automaton_has_base = false;
     std::size_t composed_constant = 0, automaton_constant = 0;
-    std::uint32_t set_status = 0;
-    bool outside_window = false;
     double remedy_until = -1.0;
-    Polytope remedy_set{2};
+    std::unique_ptr<Polytope> remedy_set;  // the remedy's octagon, from its first remedy on
     // A set changed while output was not being recorded: reported at the
     // next recorded sample, with the time it was set.
-    bool soft_pending = false, hard_pending = false;
     double soft_time = 0.0, hard_time = 0.0;
-    std::vector<DiskObstacle> point_obstacles;      // everything it avoids, for clearances
-    std::vector<ConvexObstacle> polygon_obstacles;
+    std::unique_ptr<Clearances> clearances;  // only with obstacles to avoid
     // Deadlock detection (DeadlockOptions).
     std::optional<Vector2> goal;
     double goal_tolerance = 0.0;
     double best_goal_distance = std::numeric_limits<double>::infinity();
     double last_progress = 0.0;
-    bool deadlock_reported = false;
     RobotStats stats;
+    std::uint32_t set_status = 0;
+    bool applied = false;
+    bool profile_is_base = true;   // the automaton's profile is base.profile
+    bool applied_is_base = false;  // applied_soft/hard equal base.soft_set/hard_set
+    bool composed_has_base = false, automaton_has_base = false;
+    bool outside_window = false;
+    bool soft_pending = false, hard_pending = false;
+    bool deadlock_reported = false;
   };
 
   // The supervisor's view for one block: its own `self`, its own sink.
@@ -382,7 +389,7 @@ struct Simulation::Impl {
     }
     if (label != &r.label && r.label != *label) r.label = *label;
     if (remedy_active) {
-      soft = r.remedy_set;
+      soft = *r.remedy_set;
     } else if (r.remedy_until >= 0) {
       r.remedy_until = -1.0;  // expired: the task's set returns
       sink.event(t, self, "remedy_end", "the behavior's own set is back");
@@ -466,15 +473,15 @@ struct Simulation::Impl {
                               ? options_.remedy.radius
                               : std::max(10.0 * r_min, r.model->max_speed() * options_.automaton.stuck_time);
     const double duration = options_.remedy.duration > 0 ? options_.remedy.duration : options_.automaton.stuck_time;
-    r.remedy_set = Polytope::regular_polygon(8, radius, x);
+    r.remedy_set = std::make_unique<Polytope>(Polytope::regular_polygon(8, radius, x));
     r.remedy_until = t + duration;
     ++r.stats.remedies;
     std::ostringstream detail;
     detail << "new set C' = octagon of radius " << format_value(radius) << " m about (" << format_value(x.x())
            << ", " << format_value(x.y()) << ") for " << format_value(duration) << " s";
     sink.event(t, self, "remedy", detail.str());
-    r.automaton->update_sets(r.remedy_set, r.applied_hard, t, Vector2::Zero());
-    r.applied_soft = r.remedy_set;
+    r.automaton->update_sets(*r.remedy_set, r.applied_hard, t, Vector2::Zero());
+    r.applied_soft = *r.remedy_set;
     r.applied_is_base = false;
     set_changed(r, self, true, t, record_now, sink);
   }
@@ -526,7 +533,7 @@ struct Simulation::Impl {
       r.deadlock_reported = true;
       ++r.stats.deadlock_events;
       sink.event(t, self, "deadlock",
-                 "robot '" + r.name + "' has not come closer to its goal (" + format_value(r.goal->x()) + ", " +
+                 "robot '" + r.stats.name + "' has not come closer to its goal (" + format_value(r.goal->x()) + ", " +
                      format_value(r.goal->y()) + ") for " + format_value(t - r.last_progress) + " s; " +
                      format_value(d) + " m away");
     }
@@ -552,19 +559,22 @@ struct Simulation::Impl {
     if (hard_excess > options_.viability_tolerance) ++st.hard_violations;
     st.max_hard_exit = std::max(st.max_hard_exit, hard_excess);
     if (!model.input_set().contains(s.u, 1e-12)) ++st.input_violations;
-    for (std::size_t i = 0; i < r.point_obstacles.size(); ++i) {
-      const auto& o = r.point_obstacles[i];
-      const double d = min_distance_along_arc(q, s.u, dt, model, o.center, o.safety_distance + reach);
-      st.clearances[i].min_distance = std::min(st.clearances[i].min_distance, d);
-      st.clearances[i].min_clearance = std::min(st.clearances[i].min_clearance, d - o.safety_distance);
-    }
-    for (std::size_t i = 0; i < r.polygon_obstacles.size(); ++i) {
-      const auto& o = r.polygon_obstacles[i];
-      double d = distance_to(o, x0);
-      for (const Vector2& x : path) d = std::min(d, distance_to(o, x));
-      auto& c = st.clearances[r.point_obstacles.size() + i];
-      c.min_distance = std::min(c.min_distance, d);
-      c.min_clearance = std::min(c.min_clearance, d - o.safety_distance);
+    if (r.clearances != nullptr) {
+      const Clearances& obstacles = *r.clearances;
+      for (std::size_t i = 0; i < obstacles.points.size(); ++i) {
+        const auto& o = obstacles.points[i];
+        const double d = min_distance_along_arc(q, s.u, dt, model, o.center, o.safety_distance + reach);
+        st.clearances[i].min_distance = std::min(st.clearances[i].min_distance, d);
+        st.clearances[i].min_clearance = std::min(st.clearances[i].min_clearance, d - o.safety_distance);
+      }
+      for (std::size_t i = 0; i < obstacles.polygons.size(); ++i) {
+        const auto& o = obstacles.polygons[i];
+        double d = distance_to(o, x0);
+        for (const Vector2& x : path) d = std::min(d, distance_to(o, x));
+        auto& c = st.clearances[obstacles.points.size() + i];
+        c.min_distance = std::min(c.min_distance, d);
+        c.min_clearance = std::min(c.min_clearance, d - o.safety_distance);
+      }
     }
     st.path_length += (path.back() - x0).norm();
   }
@@ -664,7 +674,7 @@ int Simulation::add_robot(RobotSetup setup) {
     throw InputError(who + ": start must be " + std::to_string(setup.model->state_size()) + " finite numbers");
   }
   Impl::Robot r;
-  r.name = setup.name;
+  r.stats.name = setup.name;
   r.model = std::move(setup.model);
   r.q = setup.start;
   r.q[2] = wrap_angle(r.q[2]);
@@ -676,21 +686,24 @@ int Simulation::add_robot(RobotSetup setup) {
   } catch (const BehaviorError& e) {
     throw BehaviorError(who + ": " + e.what());
   }
+  Impl::Clearances obstacles;
   for (const auto& task : r.tasks) {
     if (const auto* oa = dynamic_cast<const ObstacleAvoidanceTask*>(task.get())) {
-      r.point_obstacles.insert(r.point_obstacles.end(), oa->points().begin(), oa->points().end());
-      r.polygon_obstacles.insert(r.polygon_obstacles.end(), oa->polygons().begin(), oa->polygons().end());
+      obstacles.points.insert(obstacles.points.end(), oa->points().begin(), oa->points().end());
+      obstacles.polygons.insert(obstacles.polygons.end(), oa->polygons().begin(), oa->polygons().end());
     }
   }
-  for (std::size_t i = 0; i < r.point_obstacles.size(); ++i) {
-    const Vector2 c = r.point_obstacles[i].center;
+  for (std::size_t i = 0; i < obstacles.points.size(); ++i) {
+    const Vector2 c = obstacles.points[i].center;
     r.stats.clearances.push_back({"point " + std::to_string(i) + " (" + format_value(c.x()) + ", " +
                                   format_value(c.y()) + ")"});
   }
-  for (std::size_t i = 0; i < r.polygon_obstacles.size(); ++i) {
+  for (std::size_t i = 0; i < obstacles.polygons.size(); ++i) {
     r.stats.clearances.push_back({"polygon " + std::to_string(i)});
   }
-  r.stats.name = r.name;
+  if (!obstacles.points.empty() || !obstacles.polygons.empty()) {
+    r.clearances = std::make_unique<Impl::Clearances>(std::move(obstacles));
+  }
   for (const auto& term : r.base.profile.terms()) {
     if (term.kind == VelocityProfile::Kind::kGoTo) {
       r.goal = term.goal;
@@ -702,7 +715,7 @@ int Simulation::add_robot(RobotSetup setup) {
                          ? s.options_.deadlock.goal_tolerance
                          : std::max(0.1, r.model->max_speed() * s.options_.dt);
   s.robots_.push_back(std::move(r));
-  s.index_of_.emplace(s.robots_.back().name, static_cast<int>(s.robots_.size() - 1));
+  s.index_of_.emplace(s.robots_.back().stats.name, static_cast<int>(s.robots_.size() - 1));
   RobotSnapshot snap;
   const auto& added = s.robots_.back();
   snap.q = added.q;
@@ -717,7 +730,9 @@ int Simulation::robot_index(const std::string& name) const {
   const auto it = impl_->index_of_.find(name);
   return it == impl_->index_of_.end() ? -1 : it->second;
 }
-const std::string& Simulation::robot_name(int i) const { return impl_->robots_.at(static_cast<std::size_t>(i)).name; }
+const std::string& Simulation::robot_name(int i) const {
+  return impl_->robots_.at(static_cast<std::size_t>(i)).stats.name;
+}
 const RobotModel& Simulation::robot_model(int i) const {
   return *impl_->robots_.at(static_cast<std::size_t>(i)).model;
 }
@@ -802,7 +817,7 @@ RunStats Simulation::run(RunObserver& observer) {
   for (std::size_t j = 0; j < s.world_.intruders.size(); ++j) {
     IntruderStats is;
     is.name = s.world_.intruders[j].name;
-    for (int i : interceptors[j]) is.interceptors.push_back(s.robots_[static_cast<std::size_t>(i)].name);
+    for (int i : interceptors[j]) is.interceptors.push_back(s.robots_[static_cast<std::size_t>(i)].stats.name);
     stats.intruders.push_back(std::move(is));
   }
   std::vector<double> time_after_reached(s.world_.intruders.size(), 0.0);
@@ -953,7 +968,7 @@ RunStats Simulation::run(RunObserver& observer) {
         ++stats.robots_at_goal;
       } else {
         observer.on_event(stats.simulated_time, static_cast<int>(i), "goal_not_reached",
-                          "robot '" + r.name + "' is " +
+                          "robot '" + r.stats.name + "' is " +
                               format_value((RobotModel::position(r.q) - *r.goal).norm()) +
                               " m from its goal at the end of the run");
       }
