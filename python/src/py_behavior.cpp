@@ -93,7 +93,7 @@ py::dict term_dict(const VelocityProfile::Term& t) {
       d["turn_rate"] = t.speed;
       d["heading_gain"] = t.heading_gain;
       break;
-    case VelocityProfile::Kind::kCallable: d["name"] = t.name; break;
+    case VelocityProfile::Kind::kCallable: d["name"] = t.callable->name; break;
     default: break;
   }
   return d;

@@ -38,7 +38,7 @@ bool parameters_less(const VelocityProfile::Term& x, const VelocityProfile::Term
       return std::tie(x.goal.x(), x.goal.y(), x.speed, x.heading_gain, x.slow_radius) <
              std::tie(y.goal.x(), y.goal.y(), y.speed, y.heading_gain, y.slow_radius);
     case K::kCallable:
-      return x.name < y.name;
+      return x.callable->name < y.callable->name;
     case K::kForward:
     case K::kTurnLeft:
       return false;
@@ -142,8 +142,7 @@ VelocityProfile VelocityProfile::callable(std::string name, Function f) {
   VelocityProfile p;
   Term t;
   t.kind = Kind::kCallable;
-  t.name = std::move(name);
-  t.function = std::move(f);
+  t.callable = std::make_shared<const Term::Callable>(Term::Callable{std::move(name), std::move(f)});
   p.terms_.push_back(std::move(t));
   return p;
 }
@@ -198,8 +197,8 @@ void VelocityProfile::canonicalize() {
   std::stable_sort(terms_.begin(), terms_.end(), term_less);
   for (std::size_t i = 1; i < terms_.size(); ++i) {
     if (terms_[i].kind == Kind::kCallable && terms_[i - 1].kind == Kind::kCallable &&
-        terms_[i].name == terms_[i - 1].name) {
-      throw BehaviorError("velocity profile: two callable profiles are both named '" + terms_[i].name +
+        terms_[i].callable->name == terms_[i - 1].callable->name) {
+      throw BehaviorError("velocity profile: two callable profiles are both named '" + terms_[i].callable->name +
                           "'; callable names must be unique within a sum");
     }
   }
@@ -247,7 +246,7 @@ StateVector VelocityProfile::evaluate(double t, const StateVector& q) const {
         break;
       }
       case Kind::kCallable: {
-        const StateVector v = term.function(t, q);
+        const StateVector v = term.callable->function(t, q);
         for (int i = 0; i < n && i < v.size(); ++i) p[i] += term.weight * v[i];
         break;
       }
@@ -277,7 +276,7 @@ std::string VelocityProfile::to_string() const {
  case Kind::kTrack:
         out << "track(" << t.goal.x() << ", " << t.goal.y() << ", " << t.speed << ")";
         break;
-      case Kind::kCallable: out << "callable(" << t.name << ")"; break;
+      case Kind::kCallable: out << "callable(" << t.callable->name << ")"; break;
     }
   }
   return out.str();

@@ -31,6 +31,7 @@
 // requires, except goto at its goal, where the heading term is 0 by
 // definition.
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -53,8 +54,14 @@ class VelocityProfile {
     double speed = 0.0;          // kGoTo [m/s]; kTrack: ω_ff [rad/s]
     double heading_gain = 1.0;   // kGoTo, kTrack [1/s]
     double slow_radius = 0.0;    // kGoTo [m]
-    std::string name;            // kCallable
-    Function function;           // kCallable
+    /// kCallable: the user's function and its name, shared by every copy of
+    /// the term. Composition copies terms into robots' profiles, and most
+    /// terms are not callables: a term is 144 bytes instead of 192.
+    struct Callable {
+      std::string name;
+      Function function;
+    };
+    std::shared_ptr<const Callable> callable;  // kCallable; null otherwise
   };
 
   /// The zero profile (the identity of the sum).
