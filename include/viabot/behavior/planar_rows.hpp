@@ -11,6 +11,7 @@
 // remainder loop; a copy changes no minimum. For finite x the result is
 // the minimum of the real rows' slacks, bit for bit, whatever the order.
 #include <algorithm>
+#include <cstdint>
 #include <limits>
 #include <vector>
 #if defined(__SSE2__)
@@ -29,19 +30,19 @@ class PlanarRows {
   explicit PlanarRows(const Polytope& p);
 
   int size() const { return size_; }
-  double a0(int i) const { return a0_[static_cast<std::size_t>(i)]; }
-  double a1(int i) const { return a1_[static_cast<std::size_t>(i)]; }
-  double b(int i) const { return b_[static_cast<std::size_t>(i)]; }
+  double a0(int i) const { return columns_[static_cast<std::size_t>(i)]; }
+  double a1(int i) const { return columns_[padded_ + static_cast<std::size_t>(i)]; }
+  double b(int i) const { return columns_[2 * padded_ + static_cast<std::size_t>(i)]; }
   /// sᵢ(x), with the same expression as least_slack().
   double slack(int i, const Vector2& x) const { return b(i) - (a0(i) * x.x() + a1(i) * x.y()); }
 
   /// minᵢ sᵢ(x): the slack of the nearest facet; +∞ without rows.
   double least_slack(const Vector2& x) const {
     constexpr double kInf = std::numeric_limits<double>::infinity();
-    const double* a0 = a0_.data();
-    const double* a1 = a1_.data();
-    const double* b = b_.data();
-    const std::size_t n = b_.size();  // a multiple of kLanes
+    const double* a0 = columns_.data();
+    const double* a1 = a0 + padded_;
+    const double* b = a1 + padded_;
+    const std::size_t n = padded_;  // a multiple of kLanes
 #if defined(__SSE2__)
     // Two rows per register, two registers per round: the compiler does not
     // vectorize the minimum by itself (measured: four rows cost 38
@@ -72,10 +73,10 @@ class PlanarRows {
   /// many, and a scalar pass costs about ten instructions per row.
   template <class Visit>
   void for_each_within(const Vector2& x, double reach, Visit&& visit) const {
-    const double* a0 = a0_.data();
-    const double* a1 = a1_.data();
-    const double* b = b_.data();
-    const std::size_t n = b_.size();
+    const double* a0 = columns_.data();
+    const double* a1 = a0 + padded_;
+    const double* b = a1 + padded_;
+    const std::size_t n = padded_;
     const std::size_t real = static_cast<std::size_t>(size_);
 #if defined(__SSE2__)
     const __m128d x0 = _mm_set1_pd(x.x()), x1 = _mm_set1_pd(x.y()), r = _mm_set1_pd(reach);
@@ -104,16 +105,19 @@ class PlanarRows {
   double violation(const Vector2& x) const { return -least_slack(x); }
 
   void swap(PlanarRows& other) noexcept {
-    a0_.swap(other.a0_);
-    a1_.swap(other.a1_);
-    b_.swap(other.b_);
+    columns_.swap(other.columns_);
+    std::swap(padded_, other.padded_);
     std::swap(size_, other.size_);
   }
 
  private:
   static constexpr std::size_t kLanes = 4;  // least_slack() keeps four minima
-  std::vector<double> a0_, a1_, b_;  // padded to a multiple of kLanes
-  int size_ = 0;                     // the real rows
+  // a₀, then a₁, then b, each padded_ long (a multiple of kLanes), in one
+  // buffer: one allocation instead of three, and 32 bytes instead of 80
+  // (an automaton keeps three sets of rows).
+  std::vector<double> columns_;
+  std::uint32_t padded_ = 0;
+  int size_ = 0;  // the real rows
 };
 
 }  // namespace viabot
