@@ -1,18 +1,23 @@
 // Fleets (issue 5): RVO2's Circle for unicycles, N robots 5 m apart on a
 // circle heading for their antipodes (scenarios/bench/circle_N.yaml, built
 // in code by make_circle_fleet, sim/circle_fleet.hpp), with robot avoidance through the
-// neighbour grid. Each iteration is one whole step of the simulator (the
-// supervisor's robot avoidance for every robot, every automaton's step and
-// motion, the interval counters and the grid separation check), so the
-// counter ns_per_robot_step = time / (iterations · N).
+// neighbour lists. A robot-step is the robot's share of a whole step of the
+// simulator (the supervisor's robot avoidance for every robot, every
+// automaton's step and motion, the interval counters and the separation
+// check).
 //
 //   viabot_bench --benchmark_filter=BM_FleetCircle
 //
 // BM_FleetCircleCrowd (below) times 200 steps of the crowd in the middle.
 //
-// Each iteration builds a fresh fleet (untimed) and times its first 200
-// steps, 50 s (robots converging; the crowd in the middle comes later,
-// after R/1 m/s ≈ 0.8·N s). Threads: the second argument.
+// Each iteration builds a fresh fleet (untimed) and runs it for 201 steps.
+// ns_per_robot_step is over steps 1 … 200 (50 s; robots converging, the
+// crowd in the middle comes later, after R/1 m/s ≈ 0.8·N s), read by the
+// observer: the steps alone. ns_per_robot_step_whole_run is over the whole
+// run() call, which also holds its set-up, step 0 and the end of the run
+// (outside_steps_ms per run; at N = 1000 about 2 ms, mostly the N
+// goal_not_reached events of robots still on their way). Threads: the
+// second argument.
 //
 // Memory per robot (counter bytes_per_robot): the heap bytes in use when the
 // run has returned (the simulation keeps every buffer it grew: the history,
@@ -56,30 +61,54 @@ std::unique_ptr<Simulation> make_circle(int n, double duration) {
   return std::make_unique<Simulation>(make_circle_fleet(fleet));
 }
 
+// Reads the clock after step begin_ − 1 and after step end_ − 1 (the
+// observer's progress calls), and stops the run there: the window is the
+// steps begin_ … end_ − 1.
+class WindowTimer final : public RunObserver {
+ public:
+  bool on_progress(double) override {
+    ++done_;
+    if (done_ == begin_) start_ = std::chrono::steady_clock::now();
+    if (done_ == end_) seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    return done_ < end_;
+  }
+  std::int64_t begin_ = 0, end_ = 0, done_ = 0;
+  std::chrono::steady_clock::time_point start_;
+  double seconds_ = 0.0;
+};
+
 void BM_FleetCircle(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
   const int threads = static_cast<int>(state.range(1));
   constexpr std::int64_t kSteps = 200;  // 50 s of the Circle
-  double seconds = 0.0;
+  double window = 0.0, whole = 0.0;
   double bytes = 0.0;
   for (auto _ : state) {
     state.PauseTiming();
     const long before = heap_bytes_in_use();
     auto sim = make_circle(n, 1e5);
     sim->set_execution({threads, 1, false});
-    Stepper stepper;
-    stepper.limit_ = kSteps;
+    WindowTimer timer;  // steps 1 … kSteps; step 0 and the end of the run outside
+    timer.begin_ = 1;
+    timer.end_ = 1 + kSteps;
     state.ResumeTiming();
     const auto start = std::chrono::steady_clock::now();
-    sim->run(stepper);
-    seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    sim->run(timer);
+    whole += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    window += timer.seconds_;
     state.PauseTiming();
     bytes = static_cast<double>(heap_bytes_in_use() - before);
     sim.reset();
     state.ResumeTiming();
   }
-  const double robot_steps = static_cast<double>(state.iterations()) * static_cast<double>(kSteps) * n;
-  state.counters["ns_per_robot_step"] = 1e9 * seconds / robot_steps;
+  const double iterations = static_cast<double>(state.iterations());
+  const double robot_steps = iterations * static_cast<double>(kSteps) * n;
+  state.counters["ns_per_robot_step"] = 1e9 * window / robot_steps;
+  // The whole run(): also its set-up, step 0 and the end of the run (the
+  // summary, and a goal_not_reached event for each of the N robots, which
+  // are all on their way after 50 s).
+  state.counters["ns_per_robot_step_whole_run"] = 1e9 * whole / (iterations * static_cast<double>(kSteps + 1) * n);
+  state.counters["outside_steps_ms"] = 1e3 * (whole - window) / iterations;
   state.counters["robot_steps"] = robot_steps;
   state.counters["bytes_per_robot"] = bytes / n;
   state.counters["threads"] = threads;
@@ -93,18 +122,6 @@ void BM_FleetCircle(benchmark::State& state) {
 // window, and hands that to the benchmark as the iteration's time).
 // ns_per_robot_step is over the window only. A fleet of 100 runs on one
 // thread whatever T is (ExecutionOptions::min_robots_per_thread).
-class WindowTimer final : public RunObserver {
- public:
-  bool on_progress(double) override {
-    ++done_;
-    if (done_ == begin_) start_ = std::chrono::steady_clock::now();
-    if (done_ == end_) seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-    return done_ < end_;
-  }
-  std::int64_t begin_ = 0, end_ = 0, done_ = 0;
-  std::chrono::steady_clock::time_point start_;
-  double seconds_ = 0.0;
-};
 
 void BM_FleetCircleCrowd(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
