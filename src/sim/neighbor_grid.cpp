@@ -62,11 +62,12 @@ void NeighborLists::configure(double radius, double skin) {
   skin_ = skin;
   grid_.set_cell_size(radius + skin);
   // A point may move s/2 less a margin before the candidates are rebuilt.
-  // The margin is far above the rounding of distances between coordinates
-  // up to kMaxCoordinate (about 10⁻¹⁰ m), so the triangle inequality the
+  // The margin, 10⁻⁶ of the candidates' radius plus 10⁻⁸ m, is far above
+  // the rounding of distances between coordinates up to kMaxCoordinate
+  // (an ulp there is 1.2·10⁻¹⁰ m), so the triangle inequality the
   // candidates rest on holds for the computed distances too. A skin no
   // wider than the margin rebuilds at every move.
-  const double half = 0.5 * skin - 1e-6 * (radius + skin);
+  const double half = 0.5 * skin - (1e-6 * (radius + skin) + 1e-8);
   moved_limit2_ = half > 0 ? half * half : -1.0;
   stale_ = true;
 }

@@ -104,6 +104,14 @@ class alignas(64) Sink {
     events_.clear();
     sets_.clear();
   }
+  /// Gives the buffers' memory back (swapped with empty ones: clear() and
+  /// assigning {} keep the capacity).
+  void release() {
+    std::vector<Entry>().swap(order_);
+    std::vector<SampleRecord>().swap(samples_);
+    std::vector<EventRecord>().swap(events_);
+    std::vector<SetRecord>().swap(sets_);
+  }
 
  private:
   enum class Kind : std::uint8_t { kSample, kEvent, kSet };
@@ -922,6 +930,13 @@ RunStats Simulation::run(RunObserver& observer) {
     s.now_ = t;
     pool.run_blocks(blocks, step_job);
     flush();
+    // Without a trajectory the sets of t = 0 are the last sets written, and
+    // the blocks' buffers that held them on their way (two records per
+    // robot, 0.3 KiB per robot) are given back; what the blocks report
+    // later is a few events.
+    if (k == 0 && !s.record_trajectory_) {
+      for (auto& sink : s.sinks_) sink.release();
+    }
     // Separation between robots over [t_k, t_k+1] (the grid is still that
     // of the positions at t_k).
     if (n > 1) {

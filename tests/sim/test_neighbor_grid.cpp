@@ -167,7 +167,7 @@ TEST(NeighborLists, ReusedCellBlocksGiveTheBruteForce) {
 // border), with a split that changes between instants. At every instant the
 // lists are the brute force's; candidates are rebuilt exactly when a point
 // is more than s/2 from where it was at the last rebuild (or, within the
-// margin of 10⁻⁶·(ρ + s) below that, may be).
+// margin of 10⁻⁶·(ρ + s) + 10⁻⁸ m below that, may be).
 TEST(NeighborLists, KeptCandidatesGiveTheBruteForceAtEveryInstant) {
   std::mt19937_64 rng(2026);
   int rebuilt = 0, kept = 0;
@@ -208,7 +208,7 @@ TEST(NeighborLists, KeptCandidatesGiveTheBruteForceAtEveryInstant) {
       EXPECT_EQ(checked.start_instant(points, parts, every_point_kept), rebuild) << "instant " << instant;
       if (moved > 0.5 * skin) {
         EXPECT_TRUE(rebuild) << "moved " << moved << " > s/2 = " << 0.5 * skin;
-      } else if (moved < 0.5 * skin - 1e-6 * (radius + skin) - 1e-9) {
+      } else if (moved < 0.5 * skin - (1e-6 * (radius + skin) + 1e-8) - 1e-9) {
         EXPECT_FALSE(rebuild) << "moved " << moved;
       }
       if (rebuild) anchors = points;

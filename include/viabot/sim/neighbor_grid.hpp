@@ -168,7 +168,7 @@ class NeighborLists {
   NeighborGrid grid_;  // over the anchors
   double radius_ = 1.0;
   double skin_ = 0.0;
-  double moved_limit2_ = -1.0;  // a squared distance from the anchor that forces a rebuild, < 0: any move
+  double moved_limit2_ = -1.0;  // the largest squared move from its anchor that keeps a point's candidates; < 0: none
   std::span<const Vector2> points_;
   std::size_t anchor_count_ = 0;
   std::int64_t rebuilds_ = 0;
