@@ -15,7 +15,7 @@
 // crowd in the middle comes later, after R/1 m/s ≈ 0.8·N s), read by the
 // observer: the steps alone. ns_per_robot_step_whole_run is over the whole
 // run() call, which also holds its set-up, step 0 and the end of the run
-// (outside_steps_ms per run; at N = 1000 about 2 ms, mostly the N
+// (outside_steps_ms per run; at N = 1000 on one thread 2.8 ms, mostly the N
 // goal_not_reached events of robots still on their way). Threads: the
 // second argument.
 //

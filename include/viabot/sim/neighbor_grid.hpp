@@ -148,7 +148,6 @@ class NeighborLists {
   /// The position of point j at this instant.
   const Vector2& point(std::size_t j) const { return points_[j]; }
   double radius() const { return radius_; }
-  double skin() const { return skin_; }
   /// How many times start_instant() has rebuilt the candidates.
   std::int64_t rebuilds() const { return rebuilds_; }
 
