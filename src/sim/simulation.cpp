@@ -417,7 +417,9 @@ struct Simulation::Impl {
   // directly, and while no row is within reach and the sets in force are
   // the fixed ones, no set is built or compared at all.
   void supervise_avoiding(Robot& r, int self, double t, bool record_now, BlockView& view, Sink& sink) {
-    if (r.label != r.base.name) r.label = r.base.name;
+    // Its label is its behavior's name (robot avoidance gives none), as
+    // add_robot() and supervise_robot() leave it: not compared, which cost
+    // two cache lines of the record per robot-step.
     if (r.avoid_only->update_rows(view, view.profile)) {
       if (!r.composed_has_base || !r.composed.replace_added_constant(r.composed_constant, view.profile)) {
         r.composed_constant = r.composed.assign_sum_with_constant(r.base.profile, view.profile);
