@@ -656,6 +656,11 @@ struct Simulation::Impl {
     st.min_robot_distance = std::min(st.min_robot_distance, d);
     return d;
   }
+  double block_separation(std::size_t begin, std::size_t end) {
+    double m = std::numeric_limits<double>::infinity();
+    for (std::size_t i = begin; i < end; ++i) m = std::min(m, separation_of(i));
+    return m;
+  }
 };
 
 Simulation::Simulation(World world, SimulationOptions options) : impl_(std::make_unique<Impl>()) {
@@ -868,14 +873,26 @@ RunStats Simulation::run(RunObserver& observer) {
 
   double t = 0.0;
   bool interval = false, record_now = false, supervise_now = false;
-  // The neighbour lists of a step are filled by the first job of that step,
-  // each block its own robots' (every reader reads only its own robot's).
-  bool fill_lists = false;
+  // A step has two phases, so two barriers: the first measures the previous
+  // interval's separation, fills the lists of this instant and supervises;
+  // the second steps. Each part of the first reads only what the previous
+  // second phase wrote (the paths, the positions, the snapshots) and writes
+  // only its own robots' lists, records and tasks, so no part waits for
+  // another. Measuring the separation in a phase of its own cost a third
+  // barrier per step.
+  // The neighbour lists of a step are filled by the first phase of that step,
+  // each block its own robots' (every reader reads only its own robot's);
+  // the separation reads them before, so they are still those of the
+  // previous instant.
+  bool fill_lists = false, separation_pending = false;
   const bool uses_lists = n > kBruteForceRobots;
   const std::function<void(int)> supervise_job = [&](int c) {
+    const std::size_t begin = s.block_begin(c), end = s.block_begin(c + 1);
+    if (separation_pending) s.block_min_[static_cast<std::size_t>(c)] = s.block_separation(begin, end);
+    if (fill_lists) s.lists_.fill(begin, end, c);
+    if (!supervise_now) return;
     Impl::BlockView& view = s.views_[static_cast<std::size_t>(c)];
-    if (fill_lists) s.lists_.fill(s.block_begin(c), s.block_begin(c + 1), c);
-    for (std::size_t i = s.block_begin(c), end = s.block_begin(c + 1); i < end; ++i) {
+    for (std::size_t i = begin; i < end; ++i) {
       if (i + 2 < end) s.prefetch_automaton_and_task(i + 2);
       s.supervise_robot(i, t, record_now, view, *view.sink);
     }
@@ -892,11 +909,13 @@ RunStats Simulation::run(RunObserver& observer) {
     s.block_kept_[static_cast<std::size_t>(c)] = kept;
   };
   const std::function<void(int)> separation_job = [&](int c) {
-    double m = std::numeric_limits<double>::infinity();
-    for (std::size_t i = s.block_begin(c), end = s.block_begin(c + 1); i < end; ++i) {
-      m = std::min(m, s.separation_of(i));
-    }
-    s.block_min_[static_cast<std::size_t>(c)] = m;
+    s.block_min_[static_cast<std::size_t>(c)] = s.block_separation(s.block_begin(c), s.block_begin(c + 1));
+  };
+  // The separation over the interval that the last step phase moved the
+  // robots through (the lists are still those of its start).
+  auto take_separation = [&] {
+    for (double m : s.block_min_) stats.min_robot_separation = std::min(stats.min_robot_separation, m);
+    separation_pending = false;
   };
 
   bool stopped = false;
@@ -918,10 +937,11 @@ RunStats Simulation::run(RunObserver& observer) {
       for (const char kept : s.block_kept_) every_point_kept = every_point_kept && kept != 0;
       s.lists_.start_instant(s.positions_, blocks, every_point_kept);
     }
-    if (supervise_now) {
+    if (supervise_now || separation_pending) {
       pool.run_blocks(blocks, supervise_job);
       flush();
       fill_lists = false;
+      if (separation_pending) take_separation();
     }
     if (k == 0) {
       for (auto& r : s.robots_) {
@@ -939,12 +959,9 @@ RunStats Simulation::run(RunObserver& observer) {
     if (k == 0 && !s.record_trajectory_) {
       for (auto& sink : s.sinks_) sink.release();
     }
-    // Separation between robots over [t_k, t_k+1] (the grid is still that
-    // of the positions at t_k).
-    if (n > 1) {
-      pool.run_blocks(blocks, separation_job);
-      for (double m : s.block_min_) stats.min_robot_separation = std::min(stats.min_robot_separation, m);
-    }
+    // Separation between robots over [t_k, t_k+1], measured in the next
+    // step's first phase (the lists are still those of t_k there).
+    separation_pending = n > 1;
     // Interception metrics, on the samples.
     for (std::size_t j = 0; j < interceptors.size(); ++j) {
       if (interceptors[j].empty() || k == steps) continue;
@@ -966,6 +983,10 @@ RunStats Simulation::run(RunObserver& observer) {
       ++k;
       break;
     }
+  }
+  if (separation_pending) {
+    pool.run_blocks(blocks, separation_job);
+    take_separation();
   }
   for (std::size_t j = 0; j < stats.intruders.size(); ++j) {
     auto& is = stats.intruders[j];

@@ -13,7 +13,7 @@
 //   - run() allocates nothing.
 //
 // Why it spins: a fleet step is a few hundred microseconds, and it has
-// three phases. Waking a thread blocked in the kernel costs tens of
+// two phases. Waking a thread blocked in the kernel costs tens of
 // microseconds on a virtual machine, which cut the 2-thread speed-up to
 // 1.4×. A waiting thread first polls for about kSpinRounds pauses, then
 // blocks (std::atomic::wait, a futex): a short gap between phases costs no

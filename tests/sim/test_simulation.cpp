@@ -222,14 +222,29 @@ TEST(SimulationFleet, DeadlockEventNamesTheRobot) {
 // avoidance cross one another, so the distances span contact to the cutoff;
 // 40 and 120 robots take the all-pairs and the grid paths.
 TEST(SimulationFleet, SeparationCounterMatchesBruteForce) {
-  for (const int n : {40, 120}) {
-    SCOPED_TRACE("robots " + std::to_string(n));
+  // The separation of an interval is measured in the next step's first
+  // phase, or after the loop for the last one: runs that end, that an
+  // observer stops, that supervise every third step, on one thread and on
+  // three.
+  struct Case {
+    int n;
+    double supervisor_period;
+    int stop_after;  // progress calls before the observer stops the run; 0: never
+    int threads;
+  };
+  for (const Case c : {Case{40, 0.0, 0, 1}, Case{120, 0.0, 0, 1}, Case{120, 0.75, 0, 3}, Case{120, 0.0, 17, 3},
+                       Case{40, 0.75, 23, 2}}) {
+    const int n = c.n;
+    SCOPED_TRACE("robots " + std::to_string(n) + ", supervisor period " + std::to_string(c.supervisor_period) +
+                 ", stopped after " + std::to_string(c.stop_after) + ", threads " + std::to_string(c.threads));
     std::mt19937_64 rng(20261217 + n);
     auto uniform = [&](double lo, double hi) { return lo + (hi - lo) * static_cast<double>(rng() >> 11) * 0x1.0p-53; };
     SimulationOptions options;
     options.dt = 0.25;
     options.duration = 10.0;
+    options.supervisor_period = c.supervisor_period;
     Simulation sim(World{}, options);
+    sim.set_execution({c.threads, 1, true, 1});
     const auto model = std::make_shared<Unicycle>(2.0, 2.0);
     for (int i = 0; i < n; ++i) {
       RobotSetup setup;
@@ -251,15 +266,22 @@ TEST(SimulationFleet, SeparationCounterMatchesBruteForce) {
         if (robot == 0) rows.emplace_back();
         rows.back().push_back({q, u});
       }
+      bool on_progress(double) override { return stop_after == 0 || ++calls < stop_after; }
       std::vector<std::vector<Sample>> rows;  // [sample][robot]
+      int stop_after = 0, calls = 0;
     } recorder;
+    recorder.stop_after = c.stop_after;
     const RunStats stats = sim.run(recorder);
+    // A stopped run's last sample starts an interval that was stepped.
+    if (c.stop_after > 0) {
+      ASSERT_EQ(recorder.rows.size(), static_cast<std::size_t>(c.stop_after));
+    }
     const double cutoff = sim.separation_cutoff();
     std::vector<double> want(static_cast<std::size_t>(n), std::numeric_limits<double>::infinity());
     int near_pairs = 0;
     for (std::size_t k = 0; k < recorder.rows.size(); ++k) {
       const auto& row = recorder.rows[k];
-      const bool interval = k + 1 < recorder.rows.size();
+      const bool interval = k + 1 < recorder.rows.size() || c.stop_after > 0;
       std::vector<std::array<Vector2, 5>> path(static_cast<std::size_t>(n));
       for (int i = 0; i < n; ++i) {
         const Sample& s = row[static_cast<std::size_t>(i)];
@@ -287,7 +309,9 @@ TEST(SimulationFleet, SeparationCounterMatchesBruteForce) {
       overall = std::min(overall, want[static_cast<std::size_t>(i)]);
     }
     EXPECT_EQ(stats.min_robot_separation, overall);
-    EXPECT_GT(near_pairs, 10);  // pairs did come within 2 m
+    if (c.stop_after == 0) {
+      EXPECT_GT(near_pairs, 10);  // pairs did come within 2 m
+    }
   }
 }
 
