@@ -337,6 +337,13 @@ struct Simulation::Impl {
   void prefetch_automaton(std::size_t i) const {
     prefetch_bytes(robots_[i].automaton.get(), sizeof(BehaviorAutomaton));
   }
+  // The profile's terms, on the heap behind the automaton: asked for one
+  // robot ahead, when the automaton that points to them, asked for two
+  // ahead, is in the cache.
+  void prefetch_profile(std::size_t i) const {
+    const auto& terms = robots_[i].automaton->behavior().profile.terms();
+    prefetch_bytes(terms.data(), terms.size() * sizeof(VelocityProfile::Term));
+  }
   void prefetch_automaton_and_task(std::size_t i) const {
     const Robot& r = robots_[i];
     if (r.avoid_only != nullptr) prefetch_bytes(r.avoid_only, sizeof(AvoidRobotsTask));
@@ -903,6 +910,7 @@ RunStats Simulation::run(RunObserver& observer) {
     bool kept = uses_lists;
     for (std::size_t i = s.block_begin(c), end = s.block_begin(c + 1); i < end; ++i) {
       if (i + 2 < end) s.prefetch_automaton(i + 2);
+      if (i + 1 < end) s.prefetch_profile(i + 1);
       s.step_robot(i, t, interval, record_now, sink);
       kept = kept && s.lists_.keeps(i, s.positions_[i]);
     }
