@@ -204,7 +204,7 @@ methods take a (k, dim()) array and loop in C++.
            "P and Q: the rows of both, in a canonical (lexicographic) order with exact duplicates removed, so the "
            "result is bit-identical whatever order the operands came in. Dimensions must agree.")
       .def("__and__", &Polytope::intersect)
-      .def("is_empty", &Polytope::is_empty,
+      .def("is_empty", py::overload_cast<>(&Polytope::is_empty, py::const_),
            "Exact emptiness test: no x satisfies A x <= b + tol (tol at rounding level). A set of zero width (a "
            "segment, a point) is not empty.")
       .def("chebyshev_ball", &Polytope::chebyshev_ball,

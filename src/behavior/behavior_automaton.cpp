@@ -107,11 +107,16 @@ std::uint32_t BehaviorAutomaton::update_sets(const Polytope& soft, const Polytop
   // computed here, at the supervisor's rate, it stays valid across reset()
   // and z1 entries, so that step() never builds polytopes (which allocates).
   target_valid_ = false;
-  if (soft_bounded_ && !soft.is_empty()) compute_target(Vector2::Zero());
   std::uint32_t status = StepStatus::kNone;
   if (viable_set_empty_) status |= StepStatus::kEmptySet;
-  if (soft_bounded_ && !soft.is_empty() && soft.chebyshev_ball().radius < model_->min_reachable_radius(dt_)) {
-    status |= StepStatus::kThinSet;
+  if (soft_bounded_) {
+    // One Chebyshev ball of C_s answers both whether it is empty and whether
+    // it is thin (each asked for its own before).
+    const Polytope::Ball ball = soft.chebyshev_ball();
+    if (!soft.is_empty(ball)) {
+      compute_target(Vector2::Zero());
+      if (ball.radius < model_->min_reachable_radius(dt_)) status |= StepStatus::kThinSet;
+    }
   }
   return status;
 }
@@ -134,7 +139,9 @@ void BehaviorAutomaton::compute_target(const Vector2& x) {
   // DESIGN point 4: the center of C. Prefer C = C_s ∩ C_h so that the target
   // is safe; fall back to C_s when that intersection is empty.
   Polytope c = viable_set_empty_ ? behavior_.soft_set : behavior_.soft_set.intersect(behavior_.hard_set);
-  if (c.is_bounded()) {
+  // c has every row of C_s: a bounded C_s (no d ≠ 0 with A_s d ≤ 0) leaves
+  // c no recession direction either, and is_bounded() reads the rows only.
+  if (soft_bounded_ || c.is_bounded()) {
     target_ = c.chebyshev_ball().center.head<2>();
   } else {
     const Vector p = c.project(x);

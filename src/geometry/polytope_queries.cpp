@@ -1,8 +1,13 @@
 // Polytope queries answered by linear programs (linear_program.hpp):
 // Chebyshev ball, emptiness, containment of a polytope, redundancy,
 // boundedness.
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
+#include <numbers>
+#include <optional>
+#include <vector>
 
 #include "viabot/core/error.hpp"
 #include "viabot/geometry/linear_program.hpp"
@@ -27,6 +32,35 @@ LpSolution chebyshev_lp(const Polytope::Matrix& A, const Vector& b, double cap) 
   Vector x0 = Vector::Zero(n + 1);
   x0[n] = std::min(cap, b.minCoeff());
   return maximize_linear(M, rhs, c, x0);
+}
+
+// Gaps between normal directions within this of π [rad] are left to the
+// linear programs (see bounded_by_normal_gaps).
+constexpr double kGapMargin = 1e-6;
+
+// Boundedness of a planar set from the directions of its normals alone: P
+// is bounded iff they leave no angular gap of π or more, since a gap of π
+// or more holds a direction d with a·d ≤ 0 for every row a (a recession
+// direction). Answers only where the widest gap is more than kGapMargin
+// from π. There every unit d has a row with a·d ≥ sin(kGapMargin/2) ≈ 5e-7,
+// or some d has a·d ≤ −5e-7 for every row: five orders of magnitude beyond
+// the LP's own tolerances (1e-12), so the LP gives the same answer. Nearer
+// to π, it leaves the answer to the LP (nullopt).
+std::optional<bool> bounded_by_normal_gaps(const Polytope::Matrix& A) {
+  const auto m = static_cast<std::size_t>(A.rows());
+  constexpr std::size_t kSmall = 32;  // the angles of up to this many rows stay on the stack
+  std::array<double, kSmall> small{};
+  std::vector<double> large;
+  double* const angle = m <= kSmall ? small.data() : (large.resize(m), large.data());
+  for (std::size_t i = 0; i < m; ++i) {
+    angle[i] = std::atan2(A(static_cast<Eigen::Index>(i), 1), A(static_cast<Eigen::Index>(i), 0));
+  }
+  std::sort(angle, angle + m);
+  double widest = angle[0] + 2.0 * std::numbers::pi - angle[m - 1];
+  for (std::size_t i = 1; i < m; ++i) widest = std::max(widest, angle[i] - angle[i - 1]);
+  if (widest < std::numbers::pi - kGapMargin) return true;
+  if (widest > std::numbers::pi + kGapMargin) return false;
+  return std::nullopt;
 }
 
 // Emptiness from a Chebyshev ball of P: its radius below minus the
@@ -71,6 +105,10 @@ Polytope::Ball Polytope::chebyshev_ball() const {
 bool Polytope::is_empty() const {
   if (is_whole_space()) return false;
   return ball_says_empty(chebyshev_ball(), scale_);
+}
+
+bool Polytope::is_empty(const Ball& own_ball) const {
+  return !is_whole_space() && ball_says_empty(own_ball, scale_);
 }
 
 bool Polytope::contains(const Polytope& other, double tol) const {
@@ -126,6 +164,12 @@ bool Polytope::is_bounded() const {
   const int n = dim();
   const int m = num_facets();
   if (m <= n) return false;  // fewer than n + 1 half-spaces cannot bound Rⁿ
+  // In the plane the normals' directions answer without the 4 LPs (a
+  // formation slot's set is asked at every supervisor tick), except near a
+  // gap of π.
+  if (n == 2) {
+    if (const std::optional<bool> bounded = bounded_by_normal_gaps(A_)) return *bounded;
+  }
   LpMatrix M = LpMatrix::Zero(m + 2 * n, n);
   Vector rhs = Vector::Zero(m + 2 * n);
   M.topRows(m) = A_;

@@ -277,6 +277,58 @@ TEST(Queries, BoundednessAgainstNormalGaps) {
   EXPECT_GT(unbounded, 800);
 }
 
+// The same rows in 3-D with |z| ≤ 1 added: bounded iff the planar set is,
+// and in 3-D is_bounded() is decided by its linear programs alone.
+Polytope lifted_to_3d(const Polytope& P) {
+  const int m = P.num_facets();
+  Polytope::Matrix A = Polytope::Matrix::Zero(m + 2, 3);
+  Vector b(m + 2);
+  A.topLeftCorner(m, 2) = P.A();
+  b.head(m) = P.b();
+  A(m, 2) = 1.0;
+  A(m + 1, 2) = -1.0;
+  b[m] = b[m + 1] = 1.0;
+  return Polytope::from_halfspaces(A, b);
+}
+
+TEST(Queries, PlanarBoundednessFromNormalsAgreesWithTheLinearPrograms) {
+  // In the plane is_bounded() reads the normals' angular gaps and leaves
+  // gaps within 1e-6 rad of π to the LPs: random sets, and sets built with a
+  // widest gap of π ± δ for δ on both sides of that margin, against the LPs.
+  Rng g(20261218);
+  int bounded = 0, unbounded = 0;
+  for (int k = 0; k < 6000; ++k) {
+    SCOPED_TRACE("seed 20261218, case " + std::to_string(k));
+    const int m = test::uniform_int(g, 1, 12);
+    Polytope::Matrix A(m, 2);
+    Vector b(m);
+    const int family = k % 3;
+    // The widest gap for the built families: π ± δ, δ from 1e-1 down to 1e-9.
+    const double delta = std::pow(10.0, -test::uniform(g, 1.0, 9.0)) * (test::uniform01(g) < 0.5 ? -1.0 : 1.0);
+    const double start = test::uniform(g, -std::numbers::pi, std::numbers::pi);
+    for (int i = 0; i < m; ++i) {
+      double angle = test::uniform(g, -std::numbers::pi, std::numbers::pi);  // family 0: anywhere
+      if (family == 1) {
+        // Normals spread over an arc of 2π − (π + delta), its two ends
+        // included: the gap left is π + delta.
+        const double arc = std::numbers::pi - delta;
+        angle = start + (m == 1 ? 0.0 : (i == 0 ? 0.0 : i == 1 ? arc : test::uniform(g, 0.0, arc)));
+      } else if (family == 2) {
+        angle = start + 2.0 * std::numbers::pi * i / m;  // a regular polygon's normals, turned
+      }
+      A(i, 0) = std::cos(angle);
+      A(i, 1) = std::sin(angle);
+      b[i] = test::uniform(g, 0.5, 20.0);
+    }
+    const Polytope P = Polytope::from_halfspaces(A, b);
+    const bool expected = lifted_to_3d(P).is_bounded();
+    EXPECT_EQ(P.is_bounded(), expected) << P.to_string();
+    (expected ? bounded : unbounded)++;
+  }
+  EXPECT_GT(bounded, 1500);
+  EXPECT_GT(unbounded, 1500);
+}
+
 TEST(Queries, ClosedFormsInHigherDimensions) {
   Vector lo(5), hi(5);
   lo << 0, 1, 2, 3, 4;

@@ -174,6 +174,9 @@ class Polytope {
     double radius = 0.0;
   };
   Ball chebyshev_ball() const;
+  /// is_empty() from a ball that chebyshev_ball() returned for this same
+  /// set: the same answer, without solving the LP again.
+  bool is_empty(const Ball& own_ball) const;
 
   /// The same set with redundant rows (rows that do not touch the set, and
   /// duplicates) removed, remaining rows in their original order. Row i goes
@@ -192,7 +195,11 @@ class Polytope {
   std::vector<Vector2> vertices_2d() const;
   /// The vertices of P ∩ clip, counter-clockwise; empty if that is empty.
   std::vector<Vector2> vertices_2d(const Polytope& clip) const;
-  /// True if P is bounded (has no recession direction).
+  /// True if P is bounded (has no recession direction d ≠ 0, A d ≤ 0); it
+  /// depends on A only. In the plane it is read off the normals' directions
+  /// (bounded iff no angular gap between them reaches π), with no linear
+  /// program, unless the widest gap is within 1e-6 rad of π; then, and in
+  /// other dimensions, 2n linear programs decide.
   bool is_bounded() const;
 
   /// The magnitude of the coordinates this set deals in: max(1, max|bᵢ|).
