@@ -222,7 +222,6 @@ struct Simulation::Impl {
     std::vector<std::unique_ptr<SupervisorTask>> tasks;
     std::unique_ptr<BehaviorAutomaton> automaton;
     std::string label;
-    Polytope applied_soft{2}, applied_hard{2};
     // Its only task, when that is robot avoidance: composed in place.
     AvoidRobotsTask* avoid_only = nullptr;
     VelocityProfile composed;  // its composed profile's buffer, exchanged with the automaton's
@@ -245,11 +244,15 @@ struct Simulation::Impl {
     std::uint32_t set_status = 0;
     bool applied = false;
     bool profile_is_base = true;   // the automaton's profile is base.profile
-    bool applied_is_base = false;  // applied_soft/hard equal base.soft_set/hard_set
+    bool applied_is_base = false;  // applied_soft/hard() equal base.soft_set/hard_set
     bool composed_has_base = false, automaton_has_base = false;
     bool outside_window = false;
     bool soft_pending = false, hard_pending = false;
     bool deadlock_reported = false;
+    // The sets in force: the automaton's, the one copy kept (once applied;
+    // before, its behavior's own).
+    const Polytope& applied_soft() const { return automaton->behavior().soft_set; }
+    const Polytope& applied_hard() const { return automaton->behavior().hard_set; }
   };
 
   // The supervisor's view for one block: its own `self`, its own sink.
@@ -359,7 +362,7 @@ struct Simulation::Impl {
   void set_changed(Robot& r, int i, bool soft, double t, bool record_now, Sink& sink) {
     if (!record_trajectory_ && t > 0) return;
     if (record_now) {
-      sink.set(t, i, r.label, soft ? "soft" : "hard", soft ? r.applied_soft : r.applied_hard);
+      sink.set(t, i, r.label, soft ? "soft" : "hard", soft ? r.applied_soft() : r.applied_hard());
       (soft ? r.soft_pending : r.hard_pending) = false;
     } else {
       (soft ? r.soft_pending : r.hard_pending) = true;
@@ -454,16 +457,14 @@ struct Simulation::Impl {
   // The composed sets come into force if they differ from those applied.
   void apply_sets(Robot& r, int self, Polytope soft, Polytope hard, double t, const Vector2& set_velocity,
                   bool record_now, Sink& sink) {
-    const bool soft_changed = !r.applied || !(soft == r.applied_soft);
-    const bool hard_changed = !r.applied || !(hard == r.applied_hard);
+    const bool soft_changed = !r.applied || !(soft == r.applied_soft());
+    const bool hard_changed = !r.applied || !(hard == r.applied_hard());
     if (soft_changed || hard_changed) {
       const Vector2 x = RobotModel::position(r.q);
       const std::uint32_t status = r.automaton->update_sets(soft, hard, t, set_velocity, &x);
       report_set_status(r, self, status, t, sink);
-      if (soft_changed) r.applied_soft = std::move(soft);
-      if (hard_changed) r.applied_hard = std::move(hard);
       r.applied = true;
-      r.applied_is_base = r.applied_soft == r.base.soft_set && r.applied_hard == r.base.hard_set;
+      r.applied_is_base = r.applied_soft() == r.base.soft_set && r.applied_hard() == r.base.hard_set;
       if (soft_changed) set_changed(r, self, true, t, record_now, sink);
       if (hard_changed) set_changed(r, self, false, t, record_now, sink);
     }
@@ -497,8 +498,7 @@ struct Simulation::Impl {
     detail << "new set C' = octagon of radius " << format_value(radius) << " m about (" << format_value(x.x())
            << ", " << format_value(x.y()) << ") for " << format_value(duration) << " s";
     sink.event(t, self, "remedy", detail.str());
-    r.automaton->update_sets(*r.remedy_set, r.applied_hard, t, Vector2::Zero());
-    r.applied_soft = *r.remedy_set;
+    r.automaton->update_sets(*r.remedy_set, r.applied_hard(), t, Vector2::Zero());
     r.applied_is_base = false;
     set_changed(r, self, true, t, record_now, sink);
   }
@@ -567,9 +567,9 @@ struct Simulation::Impl {
     for (int k = 0; k < kSubSamples; ++k) path_out[k + 1] = sub[static_cast<std::size_t>(k)];
     const std::span<const Vector2> path(sub);
     const double reach = model.max_speed() * dt + options_.viability_tolerance;
-    const double hard_excess = interval_excess(r.applied_hard, x0, path, reach);
+    const double hard_excess = interval_excess(r.applied_hard(), x0, path, reach);
     if (s.mode == Mode::kViable && !s.has(StepStatus::kOutsideWindow) && !s.has(StepStatus::kEmptySet)) {
-      const double excess = std::max(interval_excess(r.applied_soft, x0, path, reach), hard_excess);
+      const double excess = std::max(interval_excess(r.applied_soft(), x0, path, reach), hard_excess);
       if (excess > options_.viability_tolerance) ++st.viability_violations;
       st.max_viability_exit = std::max(st.max_viability_exit, excess);
     }
@@ -604,8 +604,8 @@ struct Simulation::Impl {
     handle_status(r, self, res, t, x, record_now, sink);
     track_goal(r, self, t, x, sink);
     if (record_now) {
-      if (r.soft_pending) sink.set(r.soft_time, self, r.label, "soft", r.applied_soft);
-      if (r.hard_pending) sink.set(r.hard_time, self, r.label, "hard", r.applied_hard);
+      if (r.soft_pending) sink.set(r.soft_time, self, r.label, "soft", r.applied_soft());
+      if (r.hard_pending) sink.set(r.hard_time, self, r.label, "hard", r.applied_hard());
       r.soft_pending = r.hard_pending = false;
       if (record_trajectory_) sink.sample(t, self, r.q, res.u, res.mode, &r.label);
     }
