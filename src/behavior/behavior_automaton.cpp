@@ -110,12 +110,24 @@ std::uint32_t BehaviorAutomaton::update_sets(const Polytope& soft, const Polytop
   std::uint32_t status = StepStatus::kNone;
   if (viable_set_empty_) status |= StepStatus::kEmptySet;
   if (soft_bounded_) {
-    // One Chebyshev ball of C_s answers both whether it is empty and whether
-    // it is thin (each asked for its own before).
-    const Polytope::Ball ball = soft.chebyshev_ball();
-    if (!soft.is_empty(ball)) {
+    const double r_min = model_->min_reachable_radius(dt_);
+    // A point at least r_min inside every facet of C_s (beyond rounding) is
+    // the center of a ball of radius r_min in C_s: C_s is then neither empty
+    // nor thin, with no linear program. Tried: the last target (the center
+    // of the last C, which stays deep inside a set that moves a little at
+    // every tick, a formation slot's) and the witness. Otherwise one
+    // Chebyshev ball of C_s answers both questions.
+    auto deep_inside = [&](const Vector2& p) {
+      return -soft.max_violation(p) >= r_min + scaled_tolerance(std::max(soft.scale(), p.cwiseAbs().maxCoeff()));
+    };
+    if (deep_inside(target_) || (witness != nullptr && deep_inside(*witness))) {
       compute_target(Vector2::Zero());
-      if (ball.radius < model_->min_reachable_radius(dt_)) status |= StepStatus::kThinSet;
+    } else {
+      const Polytope::Ball ball = soft.chebyshev_ball();
+      if (!soft.is_empty(ball)) {
+        compute_target(Vector2::Zero());
+        if (ball.radius < r_min) status |= StepStatus::kThinSet;
+      }
     }
   }
   return status;

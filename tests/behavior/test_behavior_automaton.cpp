@@ -518,6 +518,53 @@ TEST(SetJump, AWitnessChangesNoAnswer) {
   EXPECT_GT(witnessed, 500);  // the witness path was taken often
 }
 
+TEST(SetJump, SoftSetsProvedThickGiveTheLinearProgramsAnswers) {
+  // update_sets() skips C_s's Chebyshev ball when the last target or the
+  // witness lies at least r_min inside C_s. Along a walk of moving soft sets
+  // (inradius from below r_min to well above it, so that the last target
+  // is often deep inside the next set, and often inside a thin one), the
+  // status and the target must be those the linear programs give.
+  Random rng(20261218);
+  const Unicycle model(0.5, 2.0);
+  constexpr double kStep = 0.1;
+  const double r_min = model.min_reachable_radius(kStep);
+  BehaviorAutomaton automaton(model, behavior_in(Polytope::box(Vector2(-3, -3), Vector2(3, 3)), VelocityProfile::forward()),
+                              kStep);
+  Vector2 center = Vector2::Zero();
+  int proved = 0, thin = 0;
+  for (int c = 0; c < 3000; ++c) {
+    SCOPED_TRACE("seed 20261218, case " + std::to_string(c));
+    center += rng.coin(0.05) ? rng.point(3.0) : rng.point(0.3 * r_min);
+    const double inradius = rng.log_uniform(0.5 * r_min, 6.0 * r_min);
+    const int facets = rng.integer(3, 10);
+    const double circumradius = inradius / std::cos(std::numbers::pi / facets);
+    const Polytope soft = Polytope::regular_polygon(facets, circumradius, center, rng.uniform(0.0, 1.0));
+    Polytope hard(2);
+    if (rng.coin(0.3)) {
+      const double a = rng.uniform(-std::numbers::pi, std::numbers::pi);
+      const Vector2 n(std::cos(a), std::sin(a));
+      hard = Polytope::from_halfplanes(std::vector<Eigen::Vector3d>{{n.x(), n.y(), n.dot(center) + rng.uniform(-0.5, 1.0) * inradius}});
+    }
+    const Vector2 witness = rng.coin(0.5) ? Vector2(center + rng.point(inradius)) : rng.point(4.0);
+    const bool give_witness = rng.coin(0.7);
+    auto deep = [&](const Vector2& p) { return -soft.max_violation(p) >= r_min + 1e-9; };
+    proved += deep(automaton.target()) || (give_witness && deep(witness));
+    const std::uint32_t status =
+        automaton.update_sets(soft, hard, 0.1 * c, Vector2::Zero(), give_witness ? &witness : nullptr);
+    const Polytope::Ball ball = soft.chebyshev_ball();
+    const bool want_thin = !soft.is_empty() && ball.radius < r_min;
+    thin += want_thin;
+    ASSERT_EQ((status & StepStatus::kThinSet) != 0, want_thin) << "inradius " << inradius << ", r_min " << r_min;
+    const bool viable_empty = soft.intersect(hard).is_empty();
+    ASSERT_EQ((status & StepStatus::kEmptySet) != 0, viable_empty);
+    const Polytope c_set = viable_empty ? soft : soft.intersect(hard);
+    const Vector2 want_target = c_set.chebyshev_ball().center.head<2>();
+    ASSERT_EQ(automaton.target(), want_target);
+  }
+  EXPECT_GT(proved, 1000);  // the ball was skipped often
+  EXPECT_GT(thin, 300);     // and thin sets came often
+}
+
 TEST(RunTimeEmptySet, IsAStatusWithTheDocumentedFallback) {
   const Unicycle model(0.5, 2.0);
   BehaviorAutomaton automaton(model, behavior_in(Polytope::box(Vector2(-1, -1), Vector2(1, 1)),
