@@ -13,10 +13,13 @@ set(VIABOT_BENCH_SOURCES
   bench_geometry.cpp
   bench_step.cpp
   bench_fleet.cpp
+  bench_formation.cpp
 )
 
 add_executable(viabot_bench ${VIABOT_BENCH_SOURCES})
 target_include_directories(viabot_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# BM_FormationPatrol reads scenarios/bench/formation_patrol_1000.yaml.
+target_compile_definitions(viabot_bench PRIVATE VIABOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(viabot_bench PRIVATE viabot::viabot benchmark::benchmark)
 
 # A smoke run in the test suite keeps the benchmarks building and running;

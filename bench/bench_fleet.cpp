@@ -36,6 +36,7 @@
 #include <numbers>
 
 #include "bench_support.hpp"
+#include "window_timer.hpp"
 #include "viabot/sim/circle_fleet.hpp"
 #include "viabot/sim/simulation.hpp"
 
@@ -47,13 +48,6 @@ long heap_bytes_in_use() {
   return static_cast<long>(m.uordblks + m.hblkhd);
 }
 
-// Stops the run after `limit_` steps (the observer's progress callback).
-class Stepper final : public RunObserver {
- public:
-  bool on_progress(double) override { return ++done_ < limit_; }
-  std::int64_t limit_ = 0, done_ = 0;
-};
-
 std::unique_ptr<Simulation> make_circle(int n, double duration) {
   CircleFleet fleet;
   fleet.robots = n;
@@ -61,21 +55,7 @@ std::unique_ptr<Simulation> make_circle(int n, double duration) {
   return std::make_unique<Simulation>(make_circle_fleet(fleet));
 }
 
-// Reads the clock after step begin_ − 1 and after step end_ − 1 (the
-// observer's progress calls), and stops the run there: the window is the
-// steps begin_ … end_ − 1.
-class WindowTimer final : public RunObserver {
- public:
-  bool on_progress(double) override {
-    ++done_;
-    if (done_ == begin_) start_ = std::chrono::steady_clock::now();
-    if (done_ == end_) seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-    return done_ < end_;
-  }
-  std::int64_t begin_ = 0, end_ = 0, done_ = 0;
-  std::chrono::steady_clock::time_point start_;
-  double seconds_ = 0.0;
-};
+using bench::WindowTimer;
 
 void BM_FleetCircle(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
