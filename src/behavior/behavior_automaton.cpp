@@ -111,14 +111,18 @@ std::uint32_t BehaviorAutomaton::update_sets(const Polytope& soft, const Polytop
   if (viable_set_empty_) status |= StepStatus::kEmptySet;
   if (soft_bounded_) {
     const double r_min = model_->min_reachable_radius(dt_);
-    // A point at least r_min inside every facet of C_s (beyond rounding) is
-    // the center of a ball of radius r_min in C_s: C_s is then neither empty
-    // nor thin, with no linear program. Tried: the last target (the center
-    // of the last C, which stays deep inside a set that moves a little at
-    // every tick, a formation slot's) and the witness. Otherwise one
-    // Chebyshev ball of C_s answers both questions.
+    // A point at least r_min inside every facet of C_s is the center of a
+    // ball of radius r_min in C_s: C_s is then neither empty nor thin, with
+    // no linear program. Tried: the last target (the center of the last C,
+    // which stays deep inside a set that moves a little at every tick, a
+    // formation slot's) and the witness. The margin beyond r_min, 10⁻⁶ of
+    // it plus 10⁻⁹ of the coordinates' size, is far above the Chebyshev
+    // LP's own error (10⁻¹² on slivers), so that the LP, asked instead,
+    // would not call the set thin. Otherwise one Chebyshev ball of C_s
+    // answers both questions.
     auto deep_inside = [&](const Vector2& p) {
-      return -soft.max_violation(p) >= r_min + scaled_tolerance(std::max(soft.scale(), p.cwiseAbs().maxCoeff()));
+      const double margin = 1e-6 * r_min + 1e-9 * std::max(soft.scale(), p.cwiseAbs().maxCoeff());
+      return -soft.max_violation(p) >= r_min + margin;
     };
     if (deep_inside(target_) || (witness != nullptr && deep_inside(*witness))) {
       compute_target(Vector2::Zero());
