@@ -138,7 +138,11 @@ class BehaviorAutomaton {
   /// linear program is_empty() would solve is skipped: the answer is the
   /// same, since a set with a point in it has Chebyshev radius ≥ 0, which
   /// is_empty() never calls empty. A witness outside a set proves nothing
-  /// and changes nothing.
+  /// and changes nothing. Likewise a point at least min_reachable_radius(dt)
+  /// (plus a margin far above the LP's error) inside every facet of a
+  /// bounded soft set proves it neither empty nor thin, and its Chebyshev
+  /// ball is not solved for: the witness, or the last target (which stays
+  /// deep inside a set that moves a little between updates).
   std::uint32_t update_sets(const Polytope& soft, const Polytope& hard, double t,
                             const Vector2& set_velocity = Vector2::Zero(), const Vector2* witness = nullptr);
   /// Replaces the profile (e.g. a formation slot's motion). Takes effect at
