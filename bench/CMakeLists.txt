@@ -25,7 +25,8 @@ target_link_libraries(viabot_bench PRIVATE viabot::viabot benchmark::benchmark)
 # A smoke run in the test suite keeps the benchmarks building and running;
 # the numbers come from running the program on its own.
 if(VIABOT_BUILD_TESTS)
-  # Without the 1000-robot crowd (seconds per iteration, bench_fleet.cpp).
+  # Without the crowds of 1000 and 10000 robots (seconds and minutes per
+  # iteration, bench_fleet.cpp; the filter's pattern matches both).
   add_test(NAME bench.smoke COMMAND viabot_bench --benchmark_min_time=0.0001
            --benchmark_filter=-BM_FleetCircleCrowd/1000)
   set_tests_properties(bench.smoke PROPERTIES LABELS bench TIMEOUT 120

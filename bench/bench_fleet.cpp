@@ -131,10 +131,11 @@ void BM_FleetCircleCrowd(benchmark::State& state) {
 }  // namespace viabot
 
 // One iteration, whatever VIABOT_BENCH_ITERATIONS says: the 1000-robot
-// crowd comes after 3183 untimed steps, seconds of work per iteration (the
-// test suite's smoke run leaves it out, bench/CMakeLists.txt).
+// crowd comes after 3183 untimed steps, seconds of work per iteration, the
+// 10000-robot one after 31831, minutes (the test suite's smoke run leaves
+// both out, bench/CMakeLists.txt).
 VIABOT_BENCHMARK(viabot::BM_FleetCircleCrowd)
-    ->ArgsProduct({{100, 1000}, {1, 2}})
+    ->ArgsProduct({{100, 1000, 10000}, {1, 2}})
     ->UseManualTime()
     ->Iterations(1)
     ->Unit(benchmark::kMillisecond);
