@@ -547,7 +547,9 @@ TEST(SetJump, SoftSetsProvedThickGiveTheLinearProgramsAnswers) {
     }
     const Vector2 witness = rng.coin(0.5) ? Vector2(center + rng.point(inradius)) : rng.point(4.0);
     const bool give_witness = rng.coin(0.7);
-    auto deep = [&](const Vector2& p) { return -soft.max_violation(p) >= r_min + 1e-9; };
+    auto deep = [&](const Vector2& p) {  // update_sets' own test, its margin included
+      return -soft.max_violation(p) >= r_min + 1e-6 * r_min + 1e-9 * std::max(soft.scale(), p.cwiseAbs().maxCoeff());
+    };
     proved += deep(automaton.target()) || (give_witness && deep(witness));
     const std::uint32_t status =
         automaton.update_sets(soft, hard, 0.1 * c, Vector2::Zero(), give_witness ? &witness : nullptr);
