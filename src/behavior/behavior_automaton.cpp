@@ -124,15 +124,13 @@ std::uint32_t BehaviorAutomaton::update_sets(const Polytope& soft, const Polytop
       const double margin = 1e-6 * r_min + 1e-9 * std::max(soft.scale(), p.cwiseAbs().maxCoeff());
       return -soft.max_violation(p) >= r_min + margin;
     };
-    if (deep_inside(target_) || (witness != nullptr && deep_inside(*witness))) {
-      compute_target(Vector2::Zero());
-    } else {
+    bool soft_empty = false;
+    if (!deep_inside(target_) && !(witness != nullptr && deep_inside(*witness))) {
       const Polytope::Ball ball = soft.chebyshev_ball();
-      if (!soft.is_empty(ball)) {
-        compute_target(Vector2::Zero());
-        if (ball.radius < r_min) status |= StepStatus::kThinSet;
-      }
+      soft_empty = soft.is_empty(ball);
+      if (!soft_empty && ball.radius < r_min) status |= StepStatus::kThinSet;
     }
+    if (!soft_empty) compute_target(Vector2::Zero());
   }
   return status;
 }

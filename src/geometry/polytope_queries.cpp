@@ -1,6 +1,6 @@
 // Polytope queries answered by linear programs (linear_program.hpp):
 // Chebyshev ball, emptiness, containment of a polytope, redundancy,
-// boundedness.
+// boundedness (in the plane mostly from the normals' directions instead).
 #include <algorithm>
 #include <array>
 #include <cmath>

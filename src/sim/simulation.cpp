@@ -887,10 +887,10 @@ RunStats Simulation::run(RunObserver& observer) {
   // only its own robots' lists, records and tasks, so no part waits for
   // another. Measuring the separation in a phase of its own cost a third
   // barrier per step.
-  // The neighbour lists of a step are filled by the first phase of that step,
-  // each block its own robots' (every reader reads only its own robot's);
-  // the separation reads them before, so they are still those of the
-  // previous instant.
+  // The neighbour lists of a step are filled in its first phase, which runs
+  // whenever they are in use, each block its own robots' (every reader reads
+  // only its own robot's); the separation reads them before, so they are
+  // still those of the previous instant.
   bool fill_lists = false, separation_pending = false;
   const bool uses_lists = n > kBruteForceRobots;
   const std::function<void(int)> supervise_job = [&](int c) {
@@ -906,7 +906,6 @@ RunStats Simulation::run(RunObserver& observer) {
   };
   const std::function<void(int)> step_job = [&](int c) {
     Sink& sink = s.sinks_[static_cast<std::size_t>(c)];
-    if (fill_lists) s.lists_.fill(s.block_begin(c), s.block_begin(c + 1), c);
     bool kept = uses_lists;
     for (std::size_t i = s.block_begin(c), end = s.block_begin(c + 1); i < end; ++i) {
       if (i + 2 < end) s.prefetch_automaton(i + 2);
@@ -945,10 +944,9 @@ RunStats Simulation::run(RunObserver& observer) {
       for (const char kept : s.block_kept_) every_point_kept = every_point_kept && kept != 0;
       s.lists_.start_instant(s.positions_, blocks, every_point_kept);
     }
-    if (supervise_now || separation_pending) {
+    if (supervise_now || separation_pending || fill_lists) {
       pool.run_blocks(blocks, supervise_job);
       flush();
-      fill_lists = false;
       if (separation_pending) take_separation();
     }
     if (k == 0) {
