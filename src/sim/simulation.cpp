@@ -5,7 +5,6 @@
 #include <exception>
 #include <functional>
 #include <sstream>
-#include <unordered_map>
 
 #include "viabot/core/error.hpp"
 #include "viabot/core/format.hpp"
@@ -14,6 +13,7 @@
 #include "viabot/sim/neighbor_grid.hpp"
 #include "viabot/sim/obstacle_avoidance_task.hpp"
 #include "viabot/sim/path_clearance.hpp"
+#include "name_index.hpp"
 #include "worker_pool.hpp"
 
 namespace viabot {
@@ -279,7 +279,10 @@ struct Simulation::Impl {
   ExecutionOptions execution_;
   std::vector<Robot> robots_;
   // Name → index, so that adding N robots checks names in O(N), not O(N²).
-  std::unordered_map<std::string, int> index_of_;
+  NameIndex index_of_;
+  auto name_of() const {
+    return [this](int i) -> const std::string& { return robots_[static_cast<std::size_t>(i)].stats.name; };
+  }
   std::vector<RobotSnapshot> snapshots_;
   // Snapshots at past supervisor instants, for delayed links: entries
   // [0, history_count_) in time order; the ones beyond are spare buffers,
@@ -683,7 +686,7 @@ Simulation& Simulation::operator=(Simulation&&) noexcept = default;
 void Simulation::reserve(std::size_t robots) {
   impl_->robots_.reserve(robots);
   impl_->snapshots_.reserve(robots);
-  impl_->index_of_.reserve(robots);
+  impl_->index_of_.reserve(robots, impl_->name_of());
 }
 
 int Simulation::add_robot(RobotSetup setup) {
@@ -737,7 +740,7 @@ int Simulation::add_robot(RobotSetup setup) {
                          ? s.options_.deadlock.goal_tolerance
                          : std::max(0.1, r.model->max_speed() * s.options_.dt);
   s.robots_.push_back(std::move(r));
-  s.index_of_.emplace(s.robots_.back().stats.name, static_cast<int>(s.robots_.size() - 1));
+  s.index_of_.insert(static_cast<int>(s.robots_.size() - 1), s.name_of());
   RobotSnapshot snap;
   const auto& added = s.robots_.back();
   snap.q = added.q;
@@ -749,8 +752,7 @@ int Simulation::add_robot(RobotSetup setup) {
 
 int Simulation::robot_count() const { return static_cast<int>(impl_->robots_.size()); }
 int Simulation::robot_index(const std::string& name) const {
-  const auto it = impl_->index_of_.find(name);
-  return it == impl_->index_of_.end() ? -1 : it->second;
+  return impl_->index_of_.find(name, impl_->name_of());
 }
 const std::string& Simulation::robot_name(int i) const {
   return impl_->robots_.at(static_cast<std::size_t>(i)).stats.name;

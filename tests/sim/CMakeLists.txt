@@ -5,3 +5,5 @@ viabot_add_test(test_simulation SOURCES test_simulation.cpp LAYERS geometry mode
 # The pool is internal to the sim layer: its header is in src/.
 viabot_add_test(test_worker_pool SOURCES test_worker_pool.cpp LAYERS geometry models behavior sim)
 target_include_directories(test_worker_pool PRIVATE ${PROJECT_SOURCE_DIR}/src)
+viabot_add_test(test_name_index SOURCES test_name_index.cpp LAYERS geometry models behavior sim)
+target_include_directories(test_name_index PRIVATE ${PROJECT_SOURCE_DIR}/src)
