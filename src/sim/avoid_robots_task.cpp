@@ -130,6 +130,11 @@ AvoidRobotsTask::AvoidRobotsTask(double radius, double range, double pass_gain, 
   }
 }
 
+double AvoidRobotsTask::rounding_margin(const Vector2& x, const Vector2& other) const {
+  const double largest = std::max(std::max(std::abs(x.x()), std::abs(x.y())), std::max(std::abs(other.x()), std::abs(other.y())));
+  return scaled_tolerance(2.0 * largest + range_);
+}
+
 AvoidRobotsTask::Liveness AvoidRobotsTask::compute(const SupervisorView& view, std::vector<Eigen::Vector3d>& rows,
                                                    int side) const {
   rows.clear();
@@ -164,7 +169,7 @@ AvoidRobotsTask::Liveness AvoidRobotsTask::compute(const SupervisorView& view, s
     const Vector2 n = d > 0 ? Vector2(gap / d) : Vector2(j > self ? 1.0 : -1.0, 0.0);
     const double contact_gap = d - 2.0 * radius_;
     const double slack = 0.5 * contact_gap;
-    if (slack <= reach_) rows.emplace_back(n.x(), n.y(), n.dot(x) + slack);
+    if (slack <= reach_) rows.emplace_back(n.x(), n.y(), n.dot(x) + slack - rounding_margin(x, other));
     const double along = n.dot(heading);
     if (along > 0 && priority(j) > mine && closing_speed(robots[static_cast<std::size_t>(j)], n) > kRestSpeed)
       yield = std::max(yield, std::min(1.0, (range_ - d) / (range_ - 2.0 * radius_)));

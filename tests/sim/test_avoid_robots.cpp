@@ -50,14 +50,21 @@ TEST(AvoidRobotsTask, RowsSplitTheGapEvenlyAndMirror) {
   task.compute(view, b);
   ASSERT_EQ(a.size(), 1u);
   ASSERT_EQ(b.size(), 1u);
-  // d = 5, n = (0.8, 0.6): n·y ≤ 0 + (5 − 2)/2.
+  // d = 5, n = (0.8, 0.6): n·y ≤ 0 + (5 − 2)/2 − μ, μ the rounding margin
+  // of coordinates up to 4 m and range 10 m.
+  const double margin = scaled_tolerance(2 * 4.0 + 10.0);
+  EXPECT_EQ(task.rounding_margin(Vector2(0, 0), Vector2(4, 3)), margin);
+  EXPECT_EQ(task.rounding_margin(Vector2(4, 3), Vector2(0, 0)), margin);
   EXPECT_DOUBLE_EQ(a[0][0], 0.8);
   EXPECT_DOUBLE_EQ(a[0][1], 0.6);
-  EXPECT_DOUBLE_EQ(a[0][2], 1.5);
+  EXPECT_DOUBLE_EQ(a[0][2] + margin, 1.5);
+  EXPECT_LT(a[0][2], 1.5);
   EXPECT_EQ(b[0][0], -a[0][0]);
   EXPECT_EQ(b[0][1], -a[0][1]);
-  // Both halves together keep 2r between any two points of them.
-  EXPECT_DOUBLE_EQ(-b[0][2] - a[0][2], 2.0);
+  // Both halves together keep 2r between any two points of them, and the
+  // two margins more: rounding cannot eat into 2r.
+  EXPECT_GT(-b[0][2] - a[0][2], 2.0);
+  EXPECT_DOUBLE_EQ(-b[0][2] - a[0][2], 2.0 + 2 * margin);
 }
 
 TEST(AvoidRobotsTask, NeighborListsGiveTheRowsOfTheFullScan) {
@@ -260,8 +267,9 @@ TEST(AvoidRobotsTask, CoincidentRobotsGetMirroredRows) {
   view.self_ = 1;
   task.compute(view, b);
   ASSERT_EQ(a.size(), 1u);
-  EXPECT_EQ(a[0], Eigen::Vector3d(1, 0, 0));   // n·y ≤ 1 + (0 − 2)/2
-  EXPECT_EQ(b[0], Eigen::Vector3d(-1, 0, -2));
+  const double margin = task.rounding_margin(Vector2(1, 1), Vector2(1, 1));
+  EXPECT_EQ(a[0], Eigen::Vector3d(1, 0, 0 - margin));  // n·y ≤ 1 + (0 − 2)/2 − μ
+  EXPECT_EQ(b[0], Eigen::Vector3d(-1, 0, -2 - margin));
 }
 
 TEST(AvoidRobotsTask, RefusesBadParameters) {

@@ -84,7 +84,7 @@ TEST(SimulationFleet, Circle100KeepsSeparationAndNamesDeadlocks) {
   TextObserver obs;
   const RunStats stats = sim.run(obs);
   ASSERT_TRUE(stats.completed);
-  EXPECT_GE(stats.min_robot_separation, 2 * kRadius - 1e-9);
+  EXPECT_GE(stats.min_robot_separation, 2 * kRadius);  // to the last bit (the rows' rounding margin)
   std::int64_t hard = 0;
   for (const auto& r : stats.robots) hard += r.hard_violations;
   EXPECT_EQ(hard, 0);
@@ -122,7 +122,7 @@ TEST(SimulationFleet, Circle1000FewStepsNoCollision) {
   Simulation sim = make_circle(1000, 2.5);
   RunObserver quiet;
   const RunStats stats = sim.run(quiet);
-  EXPECT_GE(stats.min_robot_separation, 2 * kRadius - 1e-9);
+  EXPECT_GE(stats.min_robot_separation, 2 * kRadius);  // to the last bit (the rows' rounding margin)
   EXPECT_LE(stats.min_robot_separation, 5.0 + 1e-9);  // the neighbours on the circle are seen
 }
 
@@ -208,7 +208,7 @@ TEST(SimulationFleet, DeadlockEventNamesTheRobot) {
   TextObserver obs;
   const RunStats stats = sim.run(obs);
   EXPECT_EQ(stats.robots_at_goal, 0);
-  EXPECT_GE(stats.min_robot_separation, 2 * kRadius - 1e-9);
+  EXPECT_GE(stats.min_robot_separation, 2 * kRadius);  // to the last bit (the rows' rounding margin)
   EXPECT_EQ(obs.deadlocks(), 2);
   EXPECT_NE(obs.text().find("robot 'west' has not come closer to its goal (10, 0)"), std::string::npos);
   EXPECT_NE(obs.text().find("robot 'east' has not come closer to its goal (-10, 0)"), std::string::npos);
@@ -313,6 +313,57 @@ TEST(SimulationFleet, SeparationCounterMatchesBruteForce) {
       EXPECT_GT(near_pairs, 10);  // pairs did come within 2 m
     }
   }
+}
+
+// The avoidance's guarantee in floating point, not only in real numbers:
+// the minimum distance the counters measure (at the samples and between
+// them) is ≥ 2r to the last bit. Crowds that must squeeze past each other
+// (Circles, every robot heading for its antipode) far from the origin,
+// where one ulp of a coordinate is up to 1.5e-11 m, with random radii,
+// spacings, speeds and time steps, on the full scan (≤ 64 robots) and on
+// the neighbour lists (more).
+TEST(SimulationFleet, SeparationHoldsToTheLastBitFarFromTheOrigin) {
+  std::mt19937_64 rng(20261218);
+  auto uniform = [&](double lo, double hi) { return lo + (hi - lo) * static_cast<double>(rng() >> 11) * 0x1.0p-53; };
+  int touching = 0;
+  for (int trial = 0; trial < 24; ++trial) {
+    const int n = trial % 6 == 5 ? 70 + static_cast<int>(rng() % 30) : 6 + static_cast<int>(rng() % 30);
+    const double r = uniform(0.3, 2.0), v_max = uniform(0.5, 3.0), dt = uniform(0.05, 0.4);
+    const double spacing = 2 * r + uniform(0.5, 3.0);
+    const double radius = spacing * n / (2 * std::numbers::pi);
+    const double range = 2 * r + 2 * v_max * dt + uniform(1.0, 8.0);
+    const Vector2 centre(uniform(-1e5, 1e5), uniform(-1e5, 1e5));
+    SCOPED_TRACE("trial " + std::to_string(trial) + ": " + std::to_string(n) + " robots, r " + std::to_string(r) +
+                 ", centre (" + std::to_string(centre.x()) + ", " + std::to_string(centre.y()) + ")");
+    SimulationOptions options;
+    options.dt = dt;
+    options.duration = std::ceil(1.5 * 2 * radius / (0.5 * v_max) / dt) * dt;
+    Simulation sim(World{}, options);
+    const auto model = std::make_shared<Unicycle>(v_max, v_max);
+    for (int i = 0; i < n; ++i) {
+      const double a = 2 * std::numbers::pi * i / n;
+      const Vector2 x = centre + radius * Vector2(std::cos(a), std::sin(a));
+      RobotSetup setup;
+      setup.name = std::string(1, 'r').append(std::to_string(i));
+      setup.model = model;
+      setup.start = StateVector(3);
+      setup.start << x.x(), x.y(), a + std::numbers::pi + uniform(-0.3, 0.3);
+      setup.behavior.name = "circle";
+      setup.behavior.profile = VelocityProfile::go_to(2 * centre - x, 0.5 * v_max, 1.0, 1.0);
+      setup.tasks.push_back(std::make_unique<AvoidRobotsTask>(r, range));
+      sim.add_robot(std::move(setup));
+    }
+    RunObserver quiet;
+    const RunStats stats = sim.run(quiet);
+    ASSERT_TRUE(stats.completed);
+    EXPECT_GE(stats.min_robot_separation, 2 * r);
+    for (const auto& robot : stats.robots) {
+      EXPECT_GE(robot.min_robot_distance, 2 * r) << robot.name;
+      EXPECT_EQ(robot.hard_violations, 0) << robot.name;
+    }
+    touching += stats.min_robot_separation < 2 * r * (1 + 1e-6);
+  }
+  EXPECT_GE(touching, 12);  // the crowds did press robots against each other
 }
 
 TEST(SimulationFleet, RefusesBadExecutionOptions) {

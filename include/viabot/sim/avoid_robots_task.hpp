@@ -15,6 +15,19 @@
 // from the new positions. A pair that is already closer than 2r (a bad
 // start) gets rows its robots may not cross further.
 //
+// In floating point. Each row is moved inwards by a rounding margin
+//     μ = scaled_tolerance(2·max(|x_i|∞, |x_j|∞) + range),
+// 64 ε of the coordinates' size (for range 15 m: 2.1e-13 m near the
+// origin, 2.3e-11 m at 800 m, 2.8e-9 m at 1e5 m), the same for both robots
+// of a pair (both read the same four coordinates). What the real-number argument above leaves
+// out is rounding: of the rows' normalisation, of the held motion (the
+// automaton keeps a robot in its rows to rounding), and of the positions
+// the separation counter compares, each a few ulps of those coordinates.
+// Without the margin they showed: circle_1000 measured 2.9999999999999707 m
+// for 2r = 3 m. With it the pair keeps n·(y_j − y_i) ≥ 2r + 2μ − (those
+// errors) > 2r, and the measured minimum is ≥ 2r to the last bit (test:
+// SimulationFleet.SeparationHoldsToTheLastBitFarFromTheOrigin).
+//
 // Two things keep the cost linear in the number of robots:
 //  - neighbours come from NeighborLists over the snapshot (set_neighbors;
 //    the simulator finds them once per instant and its separation counter
@@ -121,6 +134,10 @@ class AvoidRobotsTask final : public SupervisorTask {
     Vector2 drive = Vector2::Zero();
     int side = 0;
   };
+
+  /// The rounding margin μ of the row between robots at x and `other`
+  /// (header comment); symmetric in the two.
+  double rounding_margin(const Vector2& x, const Vector2& other) const;
 
   std::string_view kind() const override { return "avoid_robots"; }
   TaskOutput update(const SupervisorView& view) override;
