@@ -69,6 +69,15 @@ class ConeSet {
     }
     return u;
   }
+  /// blocking_urgency() for cones widened by `widen` > 0 on both sides
+  /// (the hysteresis of a committed robot). Needs resolve_angles().
+  double blocking_urgency(double widen) const {
+    double u = 0.0;
+    for (int k = 0; k < count_; ++k) {
+      if (contains(cones_[k], 0.0, widen)) u = std::max(u, cones_[k].urgency);
+    }
+    return u;
+  }
   /// The cones' angles, which exit() needs.
   void resolve_angles() {
     for (int k = 0; k < count_; ++k) {
@@ -80,14 +89,16 @@ class ConeSet {
   /// How far [rad] the heading must turn to the side (−1 right, +1 left)
   /// to leave every cone, past each edge by `margin`: from cone to
   /// overlapping cone. 2π when they close the circle (or the walk is long).
-  /// Needs resolve_angles().
-  double exit(double side, double margin) const {
+  /// With `widen` ∈ [0, margin], a heading within `widen` past an edge
+  /// still counts as inside, and the exit is the same: past the edge by
+  /// `margin`. Needs resolve_angles().
+  double exit(double side, double margin, double widen = 0.0) const {
     double a = 0.0;
     for (int step = 0; step <= kCapacity; ++step) {
       double move = 0.0;
       for (int k = 0; k < count_; ++k) {
         const Cone& c = cones_[k];
-        if (contains(c, a)) move = std::max(move, c.half_width - side * wrap_angle(a - c.bearing) + margin);
+        if (contains(c, a, widen)) move = std::max(move, c.half_width - side * wrap_angle(a - c.bearing) + margin);
       }
       if (move == 0.0) return std::abs(a);
       a += side * move;
@@ -98,7 +109,9 @@ class ConeSet {
 
  private:
   static constexpr int kCapacity = 32;
-  static bool contains(const Cone& c, double a) { return std::abs(wrap_angle(a - c.bearing)) < c.half_width; }
+  static bool contains(const Cone& c, double a, double widen = 0.0) {
+    return std::abs(wrap_angle(a - c.bearing)) < c.half_width + widen;
+  }
   std::array<Cone, kCapacity> cones_;
   int count_ = 0;
 };
@@ -191,10 +204,18 @@ AvoidRobotsTask::Liveness AvoidRobotsTask::compute(const SupervisorView& view, s
   }
   Liveness out;
   out.brake = yield_gain_ * yield;
-  const double blocking = cones.blocking_urgency();
+  // Hysteresis: a robot that took a side at the last instant stays blocked
+  // until its heading is past the exit by the whole margin. Without it, the
+  // first turn step out of the cone ends the escape, its own profile turns
+  // it back in, and it swings across the edge with no room to move: a
+  // head-on pair stopped face to face for good.
+  const bool at_rest = own_velocity_known && Vector2(own_velocity[0], own_velocity[1]).norm() < kRestSpeed;
+  const double widen = side != 0 && at_rest ? kEscapeMargin : 0.0;
+  if (widen > 0.0) cones.resolve_angles();
+  const double blocking = widen > 0.0 ? cones.blocking_urgency(widen) : cones.blocking_urgency();
   if (blocking > 0.0) {
-    cones.resolve_angles();
-    const double right = cones.exit(-1.0, kEscapeMargin), left = cones.exit(+1.0, kEscapeMargin);
+    if (widen == 0.0) cones.resolve_angles();
+    const double right = cones.exit(-1.0, kEscapeMargin, widen), left = cones.exit(+1.0, kEscapeMargin, widen);
     if (side == 0) side = right <= kRightBias * left ? -1 : +1;
     out.side = side;
     const double escape = side < 0 ? -right : left;

@@ -207,6 +207,37 @@ TEST(AvoidRobotsTask, KeepsItsSideAndSwitchesAfterRestingBlocked) {
   }
 }
 
+// A robot at rest that took a side stays blocked until its heading is past
+// the cone's edge by the whole escape margin, and turns on to that exit;
+// one that took no side, or moves, is free as soon as it is out of the cone.
+TEST(AvoidRobotsTask, ARestingRobotKeepsEscapingUntilPastTheMargin) {
+  AvoidRobotsTask task(1.0, 10.0, 4.0, 0.0, 1.5);
+  std::vector<Eigen::Vector3d> rows;
+  // The neighbour's bearing lies half the margin beyond the cone's right
+  // edge (seen from the heading, it is to the left): outside the cone.
+  const double bearing = kHalfWidthAt3 + 0.5 * AvoidRobotsTask::kEscapeMargin;
+  std::vector<RobotSnapshot> robots{at(0, 0, 0), at(3 * std::cos(bearing), 3 * std::sin(bearing), 0)};
+  robots[0].velocity = StateVector::Zero(3);
+  robots[1].velocity = StateVector::Zero(3);
+  FakeView resting(robots);
+  EXPECT_EQ(task.compute(resting, rows, 0).side, 0);  // no side taken: free
+  const AvoidRobotsTask::Liveness l = task.compute(resting, rows, -1);
+  EXPECT_EQ(l.side, -1);
+  // The rest of the way to the exit: half the margin, to the right.
+  EXPECT_NEAR(std::atan2(l.drive.y(), l.drive.x()), -0.5 * AvoidRobotsTask::kEscapeMargin, 1e-12);
+  EXPECT_LT(l.turn, 0.0);
+  // Past the whole margin: free.
+  const double beyond = kHalfWidthAt3 + 1.01 * AvoidRobotsTask::kEscapeMargin;
+  robots[1] = at(3 * std::cos(beyond), 3 * std::sin(beyond), 0);
+  robots[1].velocity = StateVector::Zero(3);
+  EXPECT_EQ(task.compute(FakeView(robots), rows, -1).side, 0);
+  // Moving, the side taken does not widen the cone.
+  robots[0].velocity << 0.5, 0.0, 0.0;
+  robots[1] = at(3 * std::cos(bearing), 3 * std::sin(bearing), 0);
+  robots[1].velocity = StateVector::Zero(3);
+  EXPECT_EQ(task.compute(FakeView(robots), rows, -1).side, 0);
+}
+
 TEST(AvoidRobotsTask, ExactlyOneOfTwoSideBySideRobotsYields) {
   // Side by side, both heading +y, each slightly ahead of the other's
   // heading line is impossible; put them on a line tilted forward so that

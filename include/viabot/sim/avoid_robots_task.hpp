@@ -69,7 +69,14 @@
 //    above the goto's heading pull, slide_speed above its speed).
 //  - Commitment. The side, once taken, is kept while the heading stays
 //    blocked: choosing afresh at every instant lets a robot swing between
-//    two exits. A robot that has nevertheless been at rest (planar speed
+//    two exits. A robot at rest (below kRestSpeed) that took a side stays
+//    blocked until its heading is past the exit by the whole kEscapeMargin
+//    (hysteresis): otherwise its first turn step out of the cone ended the
+//    escape, its own profile turned it back in, and it swung across the
+//    edge with no room to move, so that two robots head-on stopped face to
+//    face for good. Moving robots need no hysteresis, and in a crowd it
+//    held them in long detours (circle_1000's 90th percentile of the time to
+//    goal grew by 18% when it applied to all). A robot that has nevertheless been at rest (planar speed
 //    below kRestSpeed) for kFlipTime while blocked switches sides: its own
 //    profile's pull and the escape turn can balance at a heading that is
 //    still blocked (the goal lies across the other exit), and the other
