@@ -118,7 +118,11 @@ struct Builder {
   }
 
   void add(const io::AvoidRobotsBehavior& k, const std::string&, const BehaviorSpec&, Flattened& out) {
-    out.tasks.push_back(std::make_unique<AvoidRobotsTask>(k.radius, k.range));
+    // The scenario layer cannot see the task; its defaults must be the task's.
+    static_assert(io::AvoidRobotsBehavior{}.pass_gain == AvoidRobotsTask::kDefaultPassGain &&
+                  io::AvoidRobotsBehavior{}.yield_gain == AvoidRobotsTask::kDefaultYieldGain &&
+                  io::AvoidRobotsBehavior{}.slide_speed == AvoidRobotsTask::kDefaultSlideSpeed);
+    out.tasks.push_back(std::make_unique<AvoidRobotsTask>(k.radius, k.range, k.pass_gain, k.yield_gain, k.slide_speed));
   }
 
   void add(const io::FollowBehavior& k, const std::string& name, const BehaviorSpec&, Flattened& out) {

@@ -796,7 +796,7 @@ BehaviorSpec Loader::parse_behavior(const YamlNode& n, const std::string& path, 
     oa.width = number(o.require("width"), o.path("width"), Range::positive(kMaxCoordinate, "m"));
     b.kind = std::move(oa);
   } else if (special == "avoid_robots") {
-    MapView a(*this, v, vpath, {"radius", "range"});
+    MapView a(*this, v, vpath, {"radius", "range", "pass_gain", "yield_gain", "slide_speed"});
     AvoidRobotsBehavior ar;
     ar.radius = number(a.require("radius"), a.path("radius"), Range::positive(kMaxCoordinate, "m"));
     ar.range = number(a.require("range"), a.path("range"), Range::positive(kMaxCoordinate, "m"));
@@ -804,6 +804,11 @@ BehaviorSpec Loader::parse_behavior(const YamlNode& n, const std::string& path, 
       fail(a.require("range"), a.path("range") + " must be > 2*radius = " + format_number(2.0 * ar.radius) +
                                    " m (got " + format_number(ar.range) +
                                    "), so that a neighbour is seen before the safety disks touch");
+    }
+    if (auto* x = a.get("pass_gain")) ar.pass_gain = number(*x, a.path("pass_gain"), Range::non_negative(kMaxRate, "rad/s"));
+    if (auto* x = a.get("yield_gain")) ar.yield_gain = number(*x, a.path("yield_gain"), Range::non_negative(kMaxSpeed, "m/s"));
+    if (auto* x = a.get("slide_speed")) {
+      ar.slide_speed = number(*x, a.path("slide_speed"), Range::non_negative(kMaxSpeed, "m/s"));
     }
     b.kind = ar;
   } else if (special == "follow") {

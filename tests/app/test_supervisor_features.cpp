@@ -1,6 +1,6 @@
 // Supervisor features end to end, from scenario text: the paper's remedy for
-// the trivial trajectory, a delayed formation link, polygon obstacles, and
-// and interception of a moving intruder.
+// the trivial trajectory, a delayed formation link, polygon obstacles,
+// interception of a moving intruder, and robot avoidance's liveness gains.
 #include <gtest/gtest.h>
 
 #include "viabot/app/scenario_builder.hpp"
@@ -204,6 +204,42 @@ robots:
   // In its set at the end: within radius of the intruder, which is at (2, 0)
   // by then (1 m at 0.05 m/s takes 20 s).
   EXPECT_LE((c.positions.back() - Vector2(2, 0)).norm(), 0.11);
+}
+
+// Two robots head-on, each bound for the other's start. The position rows
+// alone stop them face to face (the gap closes to 2r, and neither may
+// cross its half); the liveness terms turn them past each other. With the
+// three gains at 0 in the scenario the task gives no profile: the gains
+// reach it.
+std::string head_on(const std::string& gains) {
+  return R"(
+dt: 0.1
+duration: 40
+behaviors:
+  east: {profile: {goto: {point: [10, 0], speed: 1.0}}}
+  west: {profile: {goto: {point: [0, 0], speed: 1.0}}}
+  clear: {avoid_robots: {radius: 0.5, range: 4)" + gains + R"(}}
+  go_east: {compose: [east, clear]}
+  go_west: {compose: [west, clear]}
+robots:
+  - {name: a, model: {type: unicycle, v_max: 1.5, w_max: 2.0}, start: [0, 0, 0], behavior: go_east}
+  - {name: b, model: {type: unicycle, v_max: 1.5, w_max: 2.0}, start: [10, 0, 3.141592653589793], behavior: go_west}
+)";
+}
+
+TEST(RobotAvoidance, TheScenarioGainsReachTheTask) {
+  Collected passing, frozen;
+  const RunStats with_gains = run_text(head_on(""), passing);
+  const RunStats without = run_text(head_on(", pass_gain: 0, yield_gain: 0, slide_speed: 0"), frozen);
+  EXPECT_EQ(with_gains.robots_at_goal, 2);
+  EXPECT_EQ(without.robots_at_goal, 0);
+  EXPECT_GE(frozen.count("deadlock"), 2);
+  for (const RunStats* s : {&with_gains, &without}) {
+    EXPECT_GE(s->min_robot_separation, 1.0);
+    for (const auto& r : s->robots) EXPECT_EQ(r.hard_violations, 0);
+  }
+  // Face to face: the gap is gone, to the rows' rounding margin.
+  EXPECT_LT(without.min_robot_separation, 1.0 + 1e-6);
 }
 
 }  // namespace

@@ -74,6 +74,9 @@ TEST(ScenarioDesignExample, LoadsExactlyAsWritten) {
   const auto& clear = std::get<AvoidRobotsBehavior>(s.find_behavior("clear")->kind);
   EXPECT_EQ(clear.radius, 0.05);
   EXPECT_EQ(clear.range, 1.0);
+  EXPECT_EQ(clear.pass_gain, 4.0);  // the task's defaults
+  EXPECT_EQ(clear.yield_gain, 0.3);
+  EXPECT_EQ(clear.slide_speed, 1.5);
   const auto& careful = std::get<ComposeBehavior>(s.find_behavior("careful")->kind);
   EXPECT_EQ(careful.names, (std::vector<std::string>{"elliptic", "avoid"}));
   ASSERT_EQ(careful.parts.size(), 2u);
@@ -123,6 +126,10 @@ TEST(ScenarioGood, EveryKeyWithANonDefaultValue) {
   EXPECT_TRUE(s.find_set("wall")->hard);
   EXPECT_FALSE(s.find_set("lot")->hard);
   EXPECT_EQ(std::get<BoxShape>(s.find_set("lot")->shape).max, Vector2(3, 4));
+  const auto& clear = std::get<AvoidRobotsBehavior>(s.find_behavior("clear")->kind);
+  EXPECT_EQ(clear.pass_gain, 3.0);
+  EXPECT_EQ(clear.yield_gain, 0.2);
+  EXPECT_EQ(clear.slide_speed, 2.0);
 
   const auto& fwd = std::get<BasicBehavior>(s.find_behavior("fwd")->kind);
   ASSERT_TRUE(fwd.window.has_value());

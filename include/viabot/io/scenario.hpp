@@ -214,10 +214,15 @@ struct ObstacleAvoidanceBehavior {
 };
 
 /// {avoid_robots: ...}: other robots' safety disks of `radius` excluded when
-/// within `range`. Hard. Null profile.
+/// within `range`. Hard. Its profile is liveness only (AvoidRobotsTask in the
+/// sim layer, whose defaults the three gains repeat: the app layer checks
+/// that they agree).
 struct AvoidRobotsBehavior {
-  double radius = 0.0;  ///< m, > 0
-  double range = 0.0;   ///< m, > 2·radius
+  double radius = 0.0;       ///< m, > 0
+  double range = 0.0;        ///< m, > 2·radius
+  double pass_gain = 4.0;    ///< rad/s, ≥ 0: the largest escape turn
+  double yield_gain = 0.3;   ///< m/s, ≥ 0: the largest braking
+  double slide_speed = 1.5;  ///< m/s, ≥ 0: the largest drive along the escape heading
 };
 
 /// {follow: ...} (DESIGN.md point 8). `set` is in the slot frame: origin at

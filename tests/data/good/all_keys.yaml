@@ -21,7 +21,7 @@ behaviors:
   both:     {compose: [fwd, spin]}
   nested:   {compose: [both, ell]}
   avoid:    {obstacle_avoidance: {obstacles: [[0, 0], [1, 1]], polygons: [[[3, 3], [4, 3], [4, 4]]], safety_distance: 0.05, width: 0.1}}
-  clear:    {avoid_robots: {radius: 0.1, range: 0.5}}
+  clear:    {avoid_robots: {radius: 0.1, range: 0.5, pass_gain: 3, yield_gain: 0.2, slide_speed: 2}}
   tour:     {patrol: {waypoints: [[0, 0], [2, 0], [2, 2]], closed: false, width: 0.4, speed: 0.5, tolerance: 0.05}}
   loop:     {patrol: {waypoints: [[0, 0], [2, 0], [2, 2]], width: 0.4, speed: 0.5}}
   catch:    {intercept: {intruder: thief, slots: [[0.2, 0], [-0.2, 0]], radius: 0.1, facets: 12}}
