@@ -182,7 +182,7 @@ class PySimulation {
   PySimulation(SimulationOptions options, World world) : sim_(std::move(world), options) {}
 
   int add_robot(std::string name, std::shared_ptr<RobotModel> model, const Array& start, const Behavior& behavior,
-                std::optional<double> avoid_obstacles, std::optional<std::pair<double, double>> avoid_robots,
+                std::optional<double> avoid_obstacles, std::optional<std::vector<double>> avoid_robots,
                 const std::optional<py::dict>& follow) {
     if (!model) throw InputError("Simulation.add_robot: robot '" + name + "' needs a model");
     RobotSetup s;
@@ -195,7 +195,20 @@ class PySimulation {
       s.tasks.push_back(std::make_unique<ObstacleAvoidanceTask>(w.point_obstacles, w.polygon_obstacles,
                                                                 *avoid_obstacles));
     }
-    if (avoid_robots) s.tasks.push_back(std::make_unique<AvoidRobotsTask>(avoid_robots->first, avoid_robots->second));
+    if (avoid_robots) {
+      // (radius, range, pass_gain, yield_gain, slide_speed): the Python side
+      // fills in the defaults; the task checks the values.
+      const std::vector<double>& a = *avoid_robots;
+      if (a.size() != 5) {
+        throw InputError("Simulation.add_robot: robot '" + s.name + "': avoid_robots needs 5 numbers (got " +
+                         std::to_string(a.size()) + ")");
+      }
+      try {
+        s.tasks.push_back(std::make_unique<AvoidRobotsTask>(a[0], a[1], a[2], a[3], a[4]));
+      } catch (const InputError& e) {
+        throw InputError("Simulation.add_robot: robot '" + s.name + "': " + e.what());
+      }
+    }
     if (follow) {
       const py::dict& f = *follow;
       for (const auto& item : f) {

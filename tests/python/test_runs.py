@@ -131,3 +131,29 @@ def test_simulation_with_python_profile_obstacles_and_a_follower():
 def test_simulation_option_errors():
     with pytest.raises(viabot.InputError, match="dt"):
         viabot.Simulation(dt=-1.0)
+
+
+def _head_on(avoid_robots):
+    """Two robots head-on, each bound for the other's start."""
+    sim = viabot.Simulation(dt=0.1, duration=40.0)
+    for name, start, goal in (("a", [0.0, 0.0, 0.0], (10.0, 0.0)), ("b", [10.0, 0.0, math.pi], (0.0, 0.0))):
+        sim.add_robot(name, Unicycle(1.5, 2.0), start, Behavior(name, profile=VP.go_to(goal, 1.0)),
+                      avoid_robots=avoid_robots)
+    return sim.run().stats
+
+
+def test_avoid_robots_gains_from_python():
+    # The defaults turn the pair past each other; the three gains at 0 leave
+    # the hard set alone, whose rows stop them face to face (2r = 1 m apart).
+    passing = _head_on((0.5, 4.0))
+    assert all(r["time_to_goal"] is not None for r in passing["robots"].values())
+    assert passing["min_robot_separation"] >= 1.0
+    frozen = _head_on({"radius": 0.5, "range": 4.0, "pass_gain": 0, "yield_gain": 0, "slide_speed": 0})
+    assert all(r["time_to_goal"] is None for r in frozen["robots"].values())
+    assert 1.0 <= frozen["min_robot_separation"] < 1.0 + 1e-6
+    with pytest.raises(viabot.InputError, match="avoid_robots has an unknown key 'pass'"):
+        _head_on({"radius": 0.5, "range": 4.0, "pass": 1})
+    with pytest.raises(viabot.InputError, match="avoid_robots needs 'range'"):
+        _head_on({"radius": 0.5})
+    with pytest.raises(viabot.InputError, match="robot 'a': avoid_robots: yield_gain must be a finite number >= 0"):
+        _head_on({"radius": 0.5, "range": 4.0, "yield_gain": -1})
