@@ -143,11 +143,6 @@ AvoidRobotsTask::AvoidRobotsTask(double radius, double range, double pass_gain, 
   }
 }
 
-double AvoidRobotsTask::rounding_margin(const Vector2& x, const Vector2& other) const {
-  const double largest = std::max(std::max(std::abs(x.x()), std::abs(x.y())), std::max(std::abs(other.x()), std::abs(other.y())));
-  return scaled_tolerance(2.0 * largest + range_);
-}
-
 AvoidRobotsTask::Liveness AvoidRobotsTask::compute(const SupervisorView& view, std::vector<Eigen::Vector3d>& rows,
                                                    int side) const {
   rows.clear();
@@ -209,8 +204,9 @@ AvoidRobotsTask::Liveness AvoidRobotsTask::compute(const SupervisorView& view, s
   // first turn step out of the cone ends the escape, its own profile turns
   // it back in, and it swings across the edge with no room to move: a
   // head-on pair stopped face to face for good.
-  const bool at_rest = own_velocity_known && Vector2(own_velocity[0], own_velocity[1]).norm() < kRestSpeed;
-  const double widen = side != 0 && at_rest ? kEscapeMargin : 0.0;
+  const bool committed_at_rest =
+      side != 0 && own_velocity_known && Vector2(own_velocity[0], own_velocity[1]).norm() < kRestSpeed;
+  const double widen = committed_at_rest ? kEscapeMargin : 0.0;
   if (widen > 0.0) cones.resolve_angles();
   const double blocking = widen > 0.0 ? cones.blocking_urgency(widen) : cones.blocking_urgency();
   if (blocking > 0.0) {

@@ -98,6 +98,8 @@
 // alone. pass_gain = yield_gain = slide_speed = 0 gives the null profile.
 // The defaults and the sensitivity of RVO2's Circle to them are in
 // docs/fleet.md.
+#include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include "viabot/core/heading_trig.hpp"
@@ -144,7 +146,11 @@ class AvoidRobotsTask final : public SupervisorTask {
 
   /// The rounding margin μ of the row between robots at x and `other`
   /// (header comment); symmetric in the two.
-  double rounding_margin(const Vector2& x, const Vector2& other) const;
+  double rounding_margin(const Vector2& x, const Vector2& other) const {
+    const double largest =
+        std::max(std::max(std::abs(x.x()), std::abs(x.y())), std::max(std::abs(other.x()), std::abs(other.y())));
+    return scaled_tolerance(2.0 * largest + range_);
+  }
 
   std::string_view kind() const override { return "avoid_robots"; }
   TaskOutput update(const SupervisorView& view) override;
