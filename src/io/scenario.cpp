@@ -805,8 +805,13 @@ BehaviorSpec Loader::parse_behavior(const YamlNode& n, const std::string& path, 
                                    " m (got " + format_number(ar.range) +
                                    "), so that a neighbour is seen before the safety disks touch");
     }
-    if (auto* x = a.get("pass_gain")) ar.pass_gain = number(*x, a.path("pass_gain"), Range::non_negative(kMaxRate, "rad/s"));
-    if (auto* x = a.get("yield_gain")) ar.yield_gain = number(*x, a.path("yield_gain"), Range::non_negative(kMaxSpeed, "m/s"));
+    // The liveness gains (docs/fleet.md); optional, the task's defaults.
+    if (auto* x = a.get("pass_gain")) {
+      ar.pass_gain = number(*x, a.path("pass_gain"), Range::non_negative(kMaxRate, "rad/s"));
+    }
+    if (auto* x = a.get("yield_gain")) {
+      ar.yield_gain = number(*x, a.path("yield_gain"), Range::non_negative(kMaxSpeed, "m/s"));
+    }
     if (auto* x = a.get("slide_speed")) {
       ar.slide_speed = number(*x, a.path("slide_speed"), Range::non_negative(kMaxSpeed, "m/s"));
     }

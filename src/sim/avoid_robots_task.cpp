@@ -199,8 +199,8 @@ AvoidRobotsTask::Liveness AvoidRobotsTask::compute(const SupervisorView& view, s
   }
   Liveness out;
   out.brake = yield_gain_ * yield;
-  // Hysteresis: a robot that took a side at the last instant stays blocked
-  // until its heading is past the exit by the whole margin. Without it, the
+  // Hysteresis: a robot at rest that took a side at the last instant stays
+  // blocked until its heading is past the exit by the whole margin. Without it, the
   // first turn step out of the cone ends the escape, its own profile turns
   // it back in, and it swings across the edge with no room to move: a
   // head-on pair stopped face to face for good.

@@ -346,7 +346,7 @@ TEST(SimulationFleet, SeparationHoldsToTheLastBitFarFromTheOrigin) {
       RobotSetup setup;
       setup.name = std::string(1, 'r').append(std::to_string(i));
       setup.model = model;
-      setup.start = StateVector(3);
+      setup.start.resize(3);
       setup.start << x.x(), x.y(), a + std::numbers::pi + uniform(-0.3, 0.3);
       setup.behavior.name = "circle";
       setup.behavior.profile = VelocityProfile::go_to(2 * centre - x, 0.5 * v_max, 1.0, 1.0);

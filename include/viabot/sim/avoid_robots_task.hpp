@@ -18,14 +18,15 @@
 // In floating point. Each row is moved inwards by a rounding margin
 //     μ = scaled_tolerance(2·max(|x_i|∞, |x_j|∞) + range),
 // 64 ε of the coordinates' size (for range 15 m: 2.1e-13 m near the
-// origin, 2.3e-11 m at 800 m, 2.8e-9 m at 1e5 m), the same for both robots
-// of a pair (both read the same four coordinates). What the real-number argument above leaves
-// out is rounding: of the rows' normalisation, of the held motion (the
-// automaton keeps a robot in its rows to rounding), and of the positions
-// the separation counter compares, each a few ulps of those coordinates.
-// Without the margin they showed: circle_1000 measured 2.9999999999999707 m
-// for 2r = 3 m. With it the pair keeps n·(y_j − y_i) ≥ 2r + 2μ − (those
-// errors) > 2r, and the measured minimum is ≥ 2r to the last bit (test:
+// origin, 2.3e-11 m at 800 m, 2.8e-9 m at 1e5 m), the same for both
+// robots of a pair (both read the same four coordinates). What the
+// real-number argument above leaves out is rounding: of the rows'
+// normalisation, of the held motion (the automaton keeps a robot in its
+// rows to rounding), and of the positions the separation counter compares,
+// each a few ulps of those coordinates. Without the margin they showed:
+// circle_1000 measured 2.9999999999999707 m for 2r = 3 m. With it the pair
+// keeps n·(y_j − y_i) ≥ 2r + 2μ − (those errors) > 2r, and the measured
+// minimum is ≥ 2r to the last bit (test:
 // SimulationFleet.SeparationHoldsToTheLastBitFarFromTheOrigin).
 //
 // Two things keep the cost linear in the number of robots:
@@ -75,12 +76,13 @@
 //    escape, its own profile turned it back in, and it swung across the
 //    edge with no room to move, so that two robots head-on stopped face to
 //    face for good. Moving robots need no hysteresis, and in a crowd it
-//    held them in long detours (circle_1000's 90th percentile of the time to
-//    goal grew by 18% when it applied to all). A robot that has nevertheless been at rest (planar speed
-//    below kRestSpeed) for kFlipTime while blocked switches sides: its own
-//    profile's pull and the escape turn can balance at a heading that is
-//    still blocked (the goal lies across the other exit), and the other
-//    side is then the way out.
+//    held them in long detours (circle_1000's 90th percentile of the time
+//    to goal grew by 18% when it applied to all). A robot that has
+//    nevertheless been at rest (planar speed below kRestSpeed) for
+//    kFlipTime while blocked switches sides: its own profile's pull and
+//    the escape turn can balance at a heading that is still blocked (the
+//    goal lies across the other exit), and the other side is then the way
+//    out.
 //  - Yield. The Circle's front of robots that advance side by side (the
 //    ring shrinks until neighbours touch, and then none may move) is broken
 //    by a fixed pseudo-random priority (a hash of the index): a robot
