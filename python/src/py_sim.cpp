@@ -1,6 +1,7 @@
 // Whole runs: scenario files (include/viabot/io/scenario.hpp,
 // include/viabot/app/*.hpp) and simulations built from objects
 // (include/viabot/sim/simulation.hpp).
+#include <algorithm>
 #include <map>
 #include <memory>
 #include <optional>
@@ -182,7 +183,7 @@ class PySimulation {
   PySimulation(SimulationOptions options, World world) : sim_(std::move(world), options) {}
 
   int add_robot(std::string name, std::shared_ptr<RobotModel> model, const Array& start, const Behavior& behavior,
-                std::optional<double> avoid_obstacles, std::optional<std::vector<double>> avoid_robots,
+                std::optional<double> avoid_obstacles, const std::optional<py::object>& avoid_robots,
                 const std::optional<py::dict>& follow) {
     if (!model) throw InputError("Simulation.add_robot: robot '" + name + "' needs a model");
     RobotSetup s;
@@ -195,20 +196,7 @@ class PySimulation {
       s.tasks.push_back(std::make_unique<ObstacleAvoidanceTask>(w.point_obstacles, w.polygon_obstacles,
                                                                 *avoid_obstacles));
     }
-    if (avoid_robots) {
-      // (radius, range, pass_gain, yield_gain, slide_speed): the Python side
-      // fills in the defaults; the task checks the values.
-      const std::vector<double>& a = *avoid_robots;
-      if (a.size() != 5) {
-        throw InputError("Simulation.add_robot: robot '" + s.name + "': avoid_robots needs 5 numbers (got " +
-                         std::to_string(a.size()) + ")");
-      }
-      try {
-        s.tasks.push_back(std::make_unique<AvoidRobotsTask>(a[0], a[1], a[2], a[3], a[4]));
-      } catch (const InputError& e) {
-        throw InputError("Simulation.add_robot: robot '" + s.name + "': " + e.what());
-      }
-    }
+    if (avoid_robots) s.tasks.push_back(avoid_robots_task(*avoid_robots, s.name));
     if (follow) {
       const py::dict& f = *follow;
       for (const auto& item : f) {
@@ -233,6 +221,51 @@ class PySimulation {
           li, to_vector2(f["offset"].cast<Array>(), "follow offset"), f["set"].cast<Polytope>(), delay, gain));
     }
     return sim_.add_robot(std::move(s));
+  }
+
+  // avoid_robots=(radius, range) or a dict with radius and range and the
+  // optional liveness gains; the defaults are the task's own, and the task
+  // checks the values.
+  static std::unique_ptr<AvoidRobotsTask> avoid_robots_task(const py::object& spec, const std::string& robot) {
+    const std::string who = "Simulation.add_robot: robot '" + robot + "': avoid_robots";
+    double a[5] = {0.0, 0.0, AvoidRobotsTask::kDefaultPassGain, AvoidRobotsTask::kDefaultYieldGain,
+                   AvoidRobotsTask::kDefaultSlideSpeed};
+    static const char* const kKeys[5] = {"radius", "range", "pass_gain", "yield_gain", "slide_speed"};
+    try {
+      if (py::isinstance<py::dict>(spec)) {
+        const py::dict d = spec.cast<py::dict>();
+        for (const auto& item : d) {
+          const std::string key = py::str(item.first);
+          if (std::find_if(std::begin(kKeys), std::end(kKeys), [&](const char* k) { return key == k; }) ==
+              std::end(kKeys)) {
+            throw InputError(who + " has an unknown key '" + key +
+                             "'; allowed: radius, range, pass_gain, yield_gain, slide_speed");
+          }
+        }
+        for (int k = 0; k < 5; ++k) {
+          if (d.contains(kKeys[k])) {
+            a[k] = d[kKeys[k]].cast<double>();
+          } else if (k < 2) {
+            throw InputError(who + " needs '" + kKeys[k] + "'");
+          }
+        }
+      } else {
+        const auto pair = spec.cast<std::vector<double>>();
+        if (pair.size() != 2) {
+          throw InputError(who + " must be (radius, range) or a dict (got " + std::to_string(pair.size()) +
+                           " numbers)");
+        }
+        a[0] = pair[0];
+        a[1] = pair[1];
+      }
+    } catch (const py::cast_error&) {
+      throw InputError(who + " must be (radius, range) or a dict of numbers");
+    }
+    try {
+      return std::make_unique<AvoidRobotsTask>(a[0], a[1], a[2], a[3], a[4]);
+    } catch (const InputError& e) {
+      throw InputError("Simulation.add_robot: robot '" + robot + "': " + e.what());
+    }
   }
 
   py::dict run() {

@@ -129,26 +129,6 @@ def run_scenario(scenario, out=None, *, force=False, plot=False):
     return RunResult(raw, folder=str(out))
 
 
-_AVOID_ROBOTS_KEYS = ("radius", "range", "pass_gain", "yield_gain", "slide_speed")
-_AVOID_ROBOTS_DEFAULTS = {"pass_gain": 4.0, "yield_gain": 0.3, "slide_speed": 1.5}
-
-
-def _avoid_robots_args(spec, robot):
-    """(radius, range) or a dict of _AVOID_ROBOTS_KEYS -> the five numbers."""
-    if isinstance(spec, dict):
-        unknown = sorted(str(k) for k in spec if k not in _AVOID_ROBOTS_KEYS)
-        if unknown:
-            raise InputError("Simulation.add_robot: robot '%s': avoid_robots has an unknown key '%s'; allowed: %s"
-                             % (robot, unknown[0], ", ".join(_AVOID_ROBOTS_KEYS)))
-        missing = [k for k in ("radius", "range") if k not in spec]
-        if missing:
-            raise InputError("Simulation.add_robot: robot '%s': avoid_robots needs '%s'" % (robot, missing[0]))
-        values = dict(_AVOID_ROBOTS_DEFAULTS, **spec)
-        return [float(values[k]) for k in _AVOID_ROBOTS_KEYS]
-    radius, reach = spec
-    return [float(radius), float(reach)] + [_AVOID_ROBOTS_DEFAULTS[k] for k in _AVOID_ROBOTS_KEYS[2:]]
-
-
 class Simulation:
     """A simulation built from objects (C++ viabot::Simulation).
 
@@ -198,7 +178,7 @@ class Simulation:
         """
         index = self._sim.add_robot(str(name), model, _np.asarray(start, dtype=float), behavior,
                                     None if avoid_obstacles is None else float(avoid_obstacles),
-                                    None if avoid_robots is None else _avoid_robots_args(avoid_robots, name),
+                                    avoid_robots,
                                     follow)
         self._names.append(str(name))
         return index

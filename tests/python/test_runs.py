@@ -157,3 +157,7 @@ def test_avoid_robots_gains_from_python():
         _head_on({"radius": 0.5})
     with pytest.raises(viabot.InputError, match="robot 'a': avoid_robots: yield_gain must be a finite number >= 0"):
         _head_on({"radius": 0.5, "range": 4.0, "yield_gain": -1})
+    with pytest.raises(viabot.InputError, match=r"avoid_robots must be \(radius, range\) or a dict \(got 3 numbers\)"):
+        _head_on((0.5, 4.0, 1.0))
+    with pytest.raises(viabot.InputError, match="avoid_robots must be .* a dict of numbers"):
+        _head_on({"radius": "wide", "range": 4.0})
