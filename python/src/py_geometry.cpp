@@ -122,7 +122,7 @@ methods take a (k, dim()) array and loop in C++.
       .def_property_readonly("num_facets", &Polytope::num_facets, "m, the number of rows.")
       .def_property_readonly("A", [](const Polytope& p) { return to_array_2d(p.A()); },
                              "The normalized rows a_i, an (m, n) array (a copy).")
-      .def_property_readonly("b", [](const Polytope& p) { return to_array(p.b()); }, "The offsets b_i (a copy).")
+      .def_property_readonly("b", [](const Polytope& p) { return to_array(Vector(p.b())); }, "The offsets b_i (a copy).")
       .def_property_readonly("is_whole_space", &Polytope::is_whole_space, "True when there are no facets.")
       .def_property_readonly("scale", &Polytope::scale,
                              "The magnitude of the coordinates this set deals in: max(1, max|b_i|). Tolerances "
@@ -229,7 +229,7 @@ methods take a (k, dim()) array and loop in C++.
       .def("__eq__", [](const Polytope& a, const Polytope& b) { return a == b; },
            "Row-wise equality of the stored representation (bit-identical rows).")
       .def(py::pickle(
-          [](const Polytope& p) { return py::make_tuple(to_array_2d(p.A()), to_array(p.b()), p.dim()); },
+          [](const Polytope& p) { return py::make_tuple(to_array_2d(p.A()), to_array(Vector(p.b())), p.dim()); },
           [](const py::tuple& t) {
             const int dim = t[2].cast<int>();
             const Array a = t[0].cast<Array>();

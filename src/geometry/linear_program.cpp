@@ -19,7 +19,7 @@ constexpr double kBlockTol = 1e-12;
 
 }  // namespace
 
-LpSolution maximize_linear(const LpMatrix& A, const Vector& b, const Vector& c, const Vector& x0,
+LpSolution maximize_linear(const Eigen::Ref<const LpMatrix>& A, const Eigen::Ref<const Vector>& b, const Vector& c, const Vector& x0,
                            const std::vector<char>& enabled) {
   const int m = static_cast<int>(A.rows());
   const int n = static_cast<int>(A.cols());

@@ -140,25 +140,25 @@ std::vector<Vector2> Polytope::vertices_2d() const {
   // each facet's line inside P starts at a vertex, so the start points in
   // this order are the vertices in counter-clockwise order.
   std::vector<double> angle(m);
-  for (int i = 0; i < m; ++i) angle[i] = std::atan2(A_(i, 1), A_(i, 0));
+  for (int i = 0; i < m; ++i) angle[i] = std::atan2(A()(i, 1), A()(i, 0));
   std::vector<int> order(m);
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(), [&](int i, int j) { return angle[i] < angle[j]; });
 
   std::vector<Vector2> out;
   for (int i : order) {
-    const Vector2 a(A_(i, 0), A_(i, 1));
+    const Vector2 a(A()(i, 0), A()(i, 1));
     const Vector2 d(-a.y(), a.x());  // along the line, P on the left
-    const Vector2 p0 = b_[i] * a;
+    const Vector2 p0 = b()[i] * a;
     double t_lo = -std::numeric_limits<double>::infinity();
     double t_hi = std::numeric_limits<double>::infinity();
     int j_lo = -1;
     bool feasible = true;
     for (int j = 0; j < m && feasible; ++j) {
       if (j == i) continue;
-      const Vector2 aj(A_(j, 0), A_(j, 1));
+      const Vector2 aj(A()(j, 0), A()(j, 1));
       const double ad = aj.dot(d);
-      const double room = b_[j] - aj.dot(p0);
+      const double room = b()[j] - aj.dot(p0);
       if (std::abs(ad) <= kEps) {
         feasible = room >= -tol;  // parallel: the whole line is in or out
       } else if (ad > 0.0) {
@@ -179,9 +179,9 @@ std::vector<Vector2> Polytope::vertices_2d() const {
     // tol; p0 + t_lo·d satisfies every facet to rounding by construction
     // (t_lo ≤ t_hi). Keep whichever violates the set less (found by
     // fuzz_polytope: a needle between facets 6e-10 rad apart).
-    const Vector2 aj(A_(j_lo, 0), A_(j_lo, 1));
+    const Vector2 aj(A()(j_lo, 0), A()(j_lo, 1));
     const double det = a.x() * aj.y() - a.y() * aj.x();
-    Vector2 v((b_[i] * aj.y() - a.y() * b_[j_lo]) / det, (a.x() * b_[j_lo] - b_[i] * aj.x()) / det);
+    Vector2 v((b()[i] * aj.y() - a.y() * b()[j_lo]) / det, (a.x() * b()[j_lo] - b()[i] * aj.x()) / det);
     const Vector2 along = p0 + t_lo * d;
     if (max_violation(along) < max_violation(v)) v = along;
     // Both can still be outside where three facets almost meet and two of

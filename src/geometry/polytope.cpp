@@ -18,10 +18,45 @@ namespace {
 // A normal shorter than this fraction of the row's largest entry is zero.
 constexpr double kZeroNormalRatio = 1e-12;
 
-std::string row_text(const Polytope::Matrix& A, const Vector& b, int i) {
+template <class Row>
+std::string row_text(const Eigen::MatrixBase<Row>& a, double b) {
   std::string s = "a = [";
-  for (int k = 0; k < A.cols(); ++k) s += (k ? ", " : "") + detail::fmt(A(i, k));
-  return s + "], b = " + detail::fmt(b[i]);
+  for (Eigen::Index k = 0; k < a.size(); ++k) s += (k ? ", " : "") + detail::fmt(a(k));
+  return s + "], b = " + detail::fmt(b);
+}
+
+// Row i, a·x ≤ b, validated and normalized into out[0 … n) and out_b, as
+// from_halfspaces() documents. One routine for every constructor, so that
+// a row gives the same bits whichever way it came in.
+template <class Row>
+void normalize_row(const Eigen::MatrixBase<Row>& a, double b, int i, double* out, double& out_b) {
+  if (!a.allFinite() || !std::isfinite(b))
+    throw GeometryError("Polytope: row " + std::to_string(i) + " has a non-finite entry (" + row_text(a, b) +
+                        "); every entry must be finite");
+  double norm = a.norm();
+  // The plain sum of squares overflows for entries near 1e154 and beyond
+  // (norm = ∞ would turn the row into 0) and underflows below 1e-154;
+  // there, the scaled norm.
+  if (!std::isfinite(norm) || norm < 1e-150) norm = a.stableNorm();
+  // Entries near the largest double can make the norm itself exceed it
+  // (found by fuzz_automaton_step: (2.7e306, 1.8e308) became the row 0).
+  // The row is then scaled by 2⁻⁸ first, which is exact at that magnitude.
+  double row_scale = 1.0;
+  if (!std::isfinite(norm)) {
+    row_scale = 0x1p-8;
+    norm = (a * row_scale).stableNorm();
+  }
+  const double biggest = std::max(a.cwiseAbs().maxCoeff(), std::abs(b)) * row_scale;
+  if (norm == 0.0 || norm < kZeroNormalRatio * biggest)
+    throw GeometryError("Polytope: row " + std::to_string(i) + " has a zero normal (" + row_text(a, b) +
+                        "); a half-space needs a nonzero normal a");
+  // +0.0 turns -0.0 into +0.0, so equal rows are bit-identical.
+  for (Eigen::Index k = 0; k < a.size(); ++k) out[k] = a(k) * row_scale / norm + 0.0;
+  out_b = b * row_scale / norm + 0.0;
+  if (std::abs(out_b) > kMaxCoordinate)
+    throw GeometryError("Polytope: row " + std::to_string(i) + " (" + row_text(a, b) + ") lies at distance " +
+                        detail::fmt(std::abs(out_b)) + " from the origin, beyond kMaxCoordinate = " +
+                        detail::fmt(kMaxCoordinate));
 }
 
 void check_dim(int dim, const char* who) {
@@ -46,56 +81,89 @@ bool row_equal(const Polytope::Matrix& A, const Vector& b, int i, const Polytope
 
 }  // namespace
 
-Polytope::Polytope(int dim) {
-  check_dim(dim, "Polytope");
-  A_.resize(0, dim);
-  b_.resize(0);
+Polytope::Polytope(int dim) : dim_(dim) { check_dim(dim, "Polytope"); }
+
+Polytope::Polytope(const Eigen::Ref<const Matrix>& A, const Eigen::Ref<const Vector>& b)
+    : dim_(static_cast<int>(A.cols())) {
+  resize_rows(static_cast<int>(A.rows()));
+  Eigen::Map<Matrix>(a_data(), rows_, dim_) = A;
+  Eigen::Map<Vector>(b_data(), rows_) = b;
+  update_scale();
 }
 
-Polytope::Polytope(Matrix A, Vector b) : A_(std::move(A)), b_(std::move(b)) {
+Polytope::Polytope(Polytope&& other) noexcept
+    : coefficients_(std::move(other.coefficients_)), dim_(other.dim_), rows_(other.rows_), scale_(other.scale_) {
+  other.coefficients_.clear();
+  other.rows_ = 0;
+  other.scale_ = 1.0;
+}
+
+Polytope& Polytope::operator=(Polytope&& other) noexcept {
+  if (this != &other) {
+    coefficients_.swap(other.coefficients_);  // the source keeps this one's buffer for its next use
+    dim_ = other.dim_;
+    rows_ = other.rows_;
+    scale_ = other.scale_;
+    other.coefficients_.clear();
+    other.rows_ = 0;
+    other.scale_ = 1.0;
+  }
+  return *this;
+}
+
+Polytope& Polytope::operator=(const Polytope& other) {
+  if (this != &other) {
+    dim_ = other.dim_;
+    resize_rows(other.rows_);
+    std::copy(other.coefficients_.begin(), other.coefficients_.end(), coefficients_.begin());
+    scale_ = other.scale_;
+  }
+  return *this;
+}
+
+void Polytope::resize_rows(int m) {
+  rows_ = m;
+  const std::size_t size = static_cast<std::size_t>(m) * static_cast<std::size_t>(dim_ + 1);
+  if (size > coefficients_.capacity()) coefficients_.reserve(std::max(size, 2 * coefficients_.capacity()));
+  coefficients_.resize(size);
+}
+
+void Polytope::update_scale() {
   scale_ = 1.0;
-  for (int i = 0; i < b_.size(); ++i) scale_ = std::max(scale_, std::abs(b_[i]));
+  const double* b = b_data();
+  for (int i = 0; i < rows_; ++i) scale_ = std::max(scale_, std::abs(b[i]));
 }
 
-Polytope Polytope::from_halfspaces(const Matrix& A, const Vector& b) {
+Polytope Polytope::from_halfspaces(const Eigen::Ref<const Matrix>& A, const Eigen::Ref<const Vector>& b) {
   check_dim(static_cast<int>(A.cols()), "Polytope::from_halfspaces");
   if (A.rows() != b.size())
     throw GeometryError("Polytope::from_halfspaces: A has " + std::to_string(A.rows()) +
                         " rows but b has " + std::to_string(b.size()) + " entries; they must agree");
   const int m = static_cast<int>(A.rows());
-  Matrix An(m, A.cols());
-  Vector bn(m);
-  for (int i = 0; i < m; ++i) {
-    if (!A.row(i).allFinite() || !std::isfinite(b[i]))
-      throw GeometryError("Polytope: row " + std::to_string(i) + " has a non-finite entry (" +
-                          row_text(A, b, i) + "); every entry must be finite");
-    double norm = A.row(i).norm();
-    // The plain sum of squares overflows for entries near 1e154 and beyond
-    // (norm = ∞ would turn the row into 0) and underflows below 1e-154;
-    // there, the scaled norm.
-    if (!std::isfinite(norm) || norm < 1e-150) norm = A.row(i).stableNorm();
-    // Entries near the largest double can make the norm itself exceed it
-    // (found by fuzz_automaton_step: (2.7e306, 1.8e308) became the row 0).
-    // The row is then scaled by 2⁻⁸ first, which is exact at that magnitude.
-    double row_scale = 1.0;
-    if (!std::isfinite(norm)) {
-      row_scale = 0x1p-8;
-      norm = (A.row(i) * row_scale).stableNorm();
+  const int n = static_cast<int>(A.cols());
+  Polytope P(n);
+  P.resize_rows(m);
+  for (int i = 0; i < m; ++i) normalize_row(A.row(i), b[i], i, P.a_data() + std::ptrdiff_t{i} * n, P.b_data()[i]);
+  P.update_scale();
+  return P;
+}
+
+void Polytope::assign_halfplanes(std::span<const Eigen::Vector3d> rows) {
+  dim_ = 2;
+  resize_rows(static_cast<int>(rows.size()));
+  try {
+    for (int i = 0; i < rows_; ++i) {
+      // A dynamic-size row, as from_halfspaces() sees a row of its matrix:
+      // the same arithmetic, so the same bits.
+      const Eigen::Map<const Eigen::Matrix<double, 1, Eigen::Dynamic>> a(rows[static_cast<std::size_t>(i)].data(), 2);
+      normalize_row(a, rows[static_cast<std::size_t>(i)][2], i, a_data() + 2 * std::ptrdiff_t{i}, b_data()[i]);
     }
-    const double biggest = std::max(A.row(i).cwiseAbs().maxCoeff(), std::abs(b[i])) * row_scale;
-    if (norm == 0.0 || norm < kZeroNormalRatio * biggest)
-      throw GeometryError("Polytope: row " + std::to_string(i) + " has a zero normal (" +
-                          row_text(A, b, i) + "); a half-space needs a nonzero normal a");
-    // +0.0 turns -0.0 into +0.0, so equal rows are bit-identical.
-    for (int k = 0; k < A.cols(); ++k) An(i, k) = A(i, k) * row_scale / norm + 0.0;
-    bn[i] = b[i] * row_scale / norm + 0.0;
-    if (std::abs(bn[i]) > kMaxCoordinate)
-      throw GeometryError("Polytope: row " + std::to_string(i) + " (" + row_text(A, b, i) +
-                          ") lies at distance " + detail::fmt(std::abs(bn[i])) +
-                          " from the origin, beyond kMaxCoordinate = " +
-                          detail::fmt(kMaxCoordinate));
+  } catch (...) {
+    resize_rows(0);
+    scale_ = 1.0;
+    throw;
   }
-  return Polytope(std::move(An), std::move(bn));
+  update_scale();
 }
 
 Polytope Polytope::whole_space(int dim) { return Polytope(dim); }
@@ -131,21 +199,21 @@ Polytope Polytope::box(const Vector& lo, const Vector& hi) {
 }
 
 double Polytope::max_violation(const Eigen::Ref<const Vector>& x) const {
-  VIABOT_ASSERT(x.size() == A_.cols(), "max_violation: point of the wrong dimension");
-  const int m = static_cast<int>(A_.rows());
-  const double* a = A_.data();
-  const double* b = b_.data();
+  VIABOT_ASSERT(x.size() == dim(), "max_violation: point of the wrong dimension");
+  const int m = static_cast<int>(num_facets());
+  const double* a = coefficients_.data();
+  const double* offsets = a + std::ptrdiff_t{m} * dim_;
   double worst = -std::numeric_limits<double>::infinity();
-  if (A_.cols() == 2) {
+  if (dim() == 2) {
     const double x0 = x[0], x1 = x[1];
-    for (int i = 0; i < m; ++i) worst = std::max(worst, a[2 * i] * x0 + a[2 * i + 1] * x1 - b[i]);
+    for (int i = 0; i < m; ++i) worst = std::max(worst, a[2 * i] * x0 + a[2 * i + 1] * x1 - offsets[i]);
     return worst;
   }
-  const int n = static_cast<int>(A_.cols());
+  const int n = dim();
   for (int i = 0; i < m; ++i) {
     double s = 0.0;
     for (int k = 0; k < n; ++k) s += a[i * n + k] * x[k];
-    worst = std::max(worst, s - b[i]);
+    worst = std::max(worst, s - offsets[i]);
   }
   return worst;
 }
@@ -155,21 +223,21 @@ bool Polytope::contains(const Eigen::Ref<const Vector>& x, double tol) const {
 }
 
 std::vector<int> Polytope::active_facets(const Eigen::Ref<const Vector>& x, double tol) const {
-  if (x.size() != A_.cols())
+  if (x.size() != dim())
     throw GeometryError("Polytope::active_facets: point has dimension " + std::to_string(x.size()) +
                         ", the set " + std::to_string(dim()));
   std::vector<int> active;
   for (int i = 0; i < num_facets(); ++i) {
-    if (b_[i] - A_.row(i).dot(x) <= tol) active.push_back(i);
+    if (b()[i] - A().row(i).dot(x) <= tol) active.push_back(i);
   }
   return active;
 }
 
 Polytope Polytope::tangent_cone(const Eigen::Ref<const Vector>& x, double tol) const {
   const std::vector<int> active = active_facets(x, tol);
-  Matrix A(static_cast<int>(active.size()), A_.cols());
-  for (int k = 0; k < static_cast<int>(active.size()); ++k) A.row(k) = A_.row(active[k]);
-  return Polytope(std::move(A), Vector::Zero(static_cast<int>(active.size())));
+  Matrix cone(static_cast<int>(active.size()), dim());
+  for (int k = 0; k < static_cast<int>(active.size()); ++k) cone.row(k) = A().row(active[k]);
+  return Polytope(cone, Vector::Zero(static_cast<int>(active.size())));
 }
 
 Polytope Polytope::intersect(const Polytope& other) const {
@@ -177,22 +245,22 @@ Polytope Polytope::intersect(const Polytope& other) const {
     throw GeometryError("Polytope::intersect: dimensions differ (" + std::to_string(dim()) +
                         " and " + std::to_string(other.dim()) + "); both sets must have the same");
   const int m = num_facets() + other.num_facets();
-  Matrix A(m, A_.cols());
-  Vector b(m);
-  A.topRows(num_facets()) = A_;
-  A.bottomRows(other.num_facets()) = other.A_;
-  b.head(num_facets()) = b_;
-  b.tail(other.num_facets()) = other.b_;
+  Matrix rows(m, dim());
+  Vector offsets(m);
+  rows.topRows(num_facets()) = A();
+  rows.bottomRows(other.num_facets()) = other.A();
+  offsets.head(num_facets()) = b();
+  offsets.tail(other.num_facets()) = other.b();
   std::vector<int> order(m);
   std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(), [&](int i, int j) { return row_less(A, b, i, j); });
-  Matrix As(m, A_.cols());
+  std::sort(order.begin(), order.end(), [&](int i, int j) { return row_less(rows, offsets, i, j); });
+  Matrix As(m, dim());
   Vector bs(m);
   int kept = 0;
   for (int i : order) {
-    if (kept > 0 && row_equal(A, b, i, As, bs, kept - 1)) continue;
-    As.row(kept) = A.row(i);
-    bs[kept] = b[i];
+    if (kept > 0 && row_equal(rows, offsets, i, As, bs, kept - 1)) continue;
+    As.row(kept) = rows.row(i);
+    bs[kept] = offsets[i];
     ++kept;
   }
   return Polytope(As.topRows(kept), bs.head(kept));
@@ -211,7 +279,7 @@ std::string Polytope::to_string() const {
   for (int i = 0; i < num_facets(); ++i) {
     if (i) s += ", ";
     for (int k = 0; k < n; ++k) {
-      const double v = A_(i, k);
+      const double v = A()(i, k);
       const double mag = std::abs(v);
       if (k == 0) {
         s += v < 0 ? "-" : "";
@@ -220,14 +288,14 @@ std::string Polytope::to_string() const {
       }
       s += (mag == 1.0 ? "" : detail::fmt(mag) + " ") + name(k);
     }
-    s += " <= " + detail::fmt(b_[i]);
+    s += " <= " + detail::fmt(b()[i]);
   }
   return s + "}";
 }
 
 bool Polytope::operator==(const Polytope& other) const {
-  return dim() == other.dim() && num_facets() == other.num_facets() && A_ == other.A_ &&
-         b_ == other.b_;
+  // The buffers hold exactly A and b, in the same layout for the same sizes.
+  return dim() == other.dim() && num_facets() == other.num_facets() && coefficients_ == other.coefficients_;
 }
 
 }  // namespace viabot

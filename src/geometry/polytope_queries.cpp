@@ -18,7 +18,7 @@ namespace {
 
 // max r s.t. aᵢ·x + r ≤ bᵢ, r ≤ cap, over (x, r). Feasible at x = 0 with
 // r = min(cap, min bᵢ), so no phase 1 is needed.
-LpSolution chebyshev_lp(const Polytope::Matrix& A, const Vector& b, double cap) {
+LpSolution chebyshev_lp(const Eigen::Ref<const Polytope::Matrix>& A, const Eigen::Ref<const Vector>& b, double cap) {
   const int m = static_cast<int>(A.rows());
   const int n = static_cast<int>(A.cols());
   LpMatrix M = LpMatrix::Zero(m + 1, n + 1);
@@ -46,7 +46,7 @@ constexpr double kGapMargin = 1e-6;
 // or some d has a·d ≤ −5e-7 for every row: five orders of magnitude beyond
 // the LP's own tolerances (1e-12), so the LP gives the same answer. Nearer
 // to π, it leaves the answer to the LP (nullopt).
-std::optional<bool> bounded_by_normal_gaps(const Polytope::Matrix& A) {
+std::optional<bool> bounded_by_normal_gaps(const Eigen::Ref<const Polytope::Matrix>& A) {
   const auto m = static_cast<std::size_t>(A.rows());
   constexpr std::size_t kSmall = 32;  // the angles of up to this many rows stay on the stack
   std::array<double, kSmall> small{};
@@ -81,13 +81,13 @@ Polytope::Ball Polytope::chebyshev_ball() const {
   // A finite optimum is a convex combination Σλᵢbᵢ ≤ scale() (the dual), so
   // reaching the cap 2·scale() means the radius is unbounded.
   const double cap = 2.0 * scale_;
-  LpSolution sol = chebyshev_lp(A_, b_, cap);
+  LpSolution sol = chebyshev_lp(A(), b(), cap);
   VIABOT_ASSERT(sol.status == LpSolution::Status::kOptimal, "Chebyshev LP is bounded by its cap");
   const int n = dim();
   if (sol.x[n] >= cap * (1.0 - 1e-9)) {
     // Unbounded radius: report a center with clearance one metre (it exists)
     // rather than one 2·scale() deep inside.
-    sol = chebyshev_lp(A_, b_, 1.0);
+    sol = chebyshev_lp(A(), b(), 1.0);
     ball.center = sol.x.head(n);
     ball.radius = std::numeric_limits<double>::infinity();
     return ball;
@@ -98,7 +98,7 @@ Polytope::Ball Polytope::chebyshev_ball() const {
   // end on a point whose slacks disagree with its r by far more than
   // rounding (found by fuzz_polytope: r = −1e-14 claimed, the center 2e-12
   // outside two rows), and emptiness is decided from this radius.
-  ball.radius = std::min(sol.x[n], (b_ - A_ * ball.center).minCoeff());
+  ball.radius = std::min(sol.x[n], (b() - A() * ball.center).minCoeff());
   return ball;
 }
 
@@ -120,9 +120,9 @@ bool Polytope::contains(const Polytope& other, double tol) const {
   if (ball_says_empty(ball, other.scale_)) return true;  // other is empty
   if (other.is_whole_space()) return false;
   for (int i = 0; i < num_facets(); ++i) {
-    const Vector c = A_.row(i).transpose();
-    const LpSolution sol = maximize_linear(other.A_, other.b_, c, ball.center);
-    if (sol.status == LpSolution::Status::kUnbounded || sol.value > b_[i] + tol) return false;
+    const Vector c = A().row(i).transpose();
+    const LpSolution sol = maximize_linear(other.A(), other.b(), c, ball.center);
+    if (sol.status == LpSolution::Status::kUnbounded || sol.value > b()[i] + tol) return false;
   }
   return true;
 }
@@ -140,21 +140,21 @@ Polytope Polytope::without_redundant() const {
   // the remaining ones keeps the set unchanged (one of two duplicates goes).
   for (int i = 0; i < m; ++i) {
     enabled[i] = 0;
-    const Vector c = A_.row(i).transpose();
-    const LpSolution sol = maximize_linear(A_, b_, c, ball.center, enabled);
-    const bool redundant = sol.status == LpSolution::Status::kOptimal && sol.value <= b_[i] + tol;
+    const Vector c = A().row(i).transpose();
+    const LpSolution sol = maximize_linear(A(), b(), c, ball.center, enabled);
+    const bool redundant = sol.status == LpSolution::Status::kOptimal && sol.value <= b()[i] + tol;
     if (!redundant) enabled[i] = 1;
   }
   int kept = 0;
   for (char e : enabled) kept += e;
-  Matrix A(kept, dim());
-  Vector b(kept);
+  Matrix kept_rows(kept, dim());
+  Vector kept_offsets(kept);
   for (int i = 0, k = 0; i < m; ++i) {
     if (!enabled[i]) continue;
-    A.row(k) = A_.row(i);
-    b[k++] = b_[i];
+    kept_rows.row(k) = A().row(i);
+    kept_offsets[k++] = b()[i];
   }
-  return Polytope(std::move(A), std::move(b));
+  return Polytope(kept_rows, kept_offsets);
 }
 
 bool Polytope::is_bounded() const {
@@ -168,11 +168,11 @@ bool Polytope::is_bounded() const {
   // formation slot's set is asked at every supervisor tick), except near a
   // gap of π.
   if (n == 2) {
-    if (const std::optional<bool> bounded = bounded_by_normal_gaps(A_)) return *bounded;
+    if (const std::optional<bool> bounded = bounded_by_normal_gaps(A())) return *bounded;
   }
   LpMatrix M = LpMatrix::Zero(m + 2 * n, n);
   Vector rhs = Vector::Zero(m + 2 * n);
-  M.topRows(m) = A_;
+  M.topRows(m) = A();
   for (int k = 0; k < n; ++k) {
     M(m + 2 * k, k) = 1.0;
     M(m + 2 * k + 1, k) = -1.0;

@@ -46,7 +46,7 @@ struct DualState {
 // Both scale with ‖x‖∞ too: aᵢ·x carries rounding of order ε‖x‖ even when
 // every bᵢ is small (an unbounded set far from the origin).
 template <int N>
-bool solve_projection(const Polytope::Matrix& A, const Vector& b, const double* y, double scale,
+bool solve_projection(const Eigen::Ref<const Polytope::Matrix>& A, const Eigen::Ref<const Vector>& b, const double* y, double scale,
                       DualState<N>& s) {
   using Vec = typename DualState<N>::Vec;
   // A compile-time constant for fixed N, so that the loops below unroll.

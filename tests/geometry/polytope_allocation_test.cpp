@@ -2,6 +2,9 @@
 // access, max_violation, contains(point), and the planar projection.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <vector>
+
 #include "support/counting_allocator.hpp"
 #include "viabot/geometry/polytope.hpp"
 
@@ -29,6 +32,33 @@ TEST(PolytopeAllocation, PerStepMembersAllocateNothing) {
   }
   EXPECT_EQ(counter.allocations(), 0u);
   EXPECT_TRUE(std::isfinite(sink));
+}
+
+// A supervisor rebuilds a robot's set at every instant with a row count
+// that changes: assign_halfplanes() into a polytope, copying it into
+// another (the automaton's), and loading its planar rows, allocate nothing
+// once each has held the most rows.
+TEST(PolytopeAllocation, ReassignedPolytopesKeepTheirBuffers) {
+  ASSERT_TRUE(testing::counting_allocator_linked());
+  std::vector<std::vector<Eigen::Vector3d>> sizes;
+  for (int k : {3, 0, 7, 1, 7, 5, 2}) {
+    std::vector<Eigen::Vector3d> rows;
+    for (int j = 0; j < k; ++j) rows.emplace_back(std::cos(j + 0.5), std::sin(j + 0.5), 1.0 + j);
+    sizes.push_back(rows);
+  }
+  Polytope built(2), copy(2);
+  auto cycle = [&] {
+    testing::AllocationCounter counter;
+    for (const auto& rows : sizes) {
+      built.assign_halfplanes(rows);
+      copy = built;
+      EXPECT_EQ(copy.num_facets(), static_cast<int>(rows.size()));
+    }
+    return counter.allocations();
+  };
+  EXPECT_GT(cycle(), 0u);  // the first cycle grows the buffers (the count sees them)
+  EXPECT_EQ(cycle(), 0u);
+  EXPECT_EQ(cycle(), 0u);
 }
 
 }  // namespace

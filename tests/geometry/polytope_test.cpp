@@ -3,6 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
+#include <optional>
+#include <random>
+#include <string>
 #include <limits>
 #include <numbers>
 #include <vector>
@@ -168,6 +172,82 @@ TEST(Polytope, FromHalfplanes) {
   EXPECT_TRUE(W.is_whole_space());
   const std::vector<Eigen::Vector3d> bad = {{1, 0, 0}, {0, 0, 3}};
   expect_error([&] { Polytope::from_halfplanes(bad); }, {"row 1 has a zero normal"});
+}
+
+// assign_halfplanes() against from_halfplanes() (which goes through a
+// matrix and from_halfspaces()): the same rows bit for bit, the same scale,
+// the same error message, over random rows of every magnitude, into one
+// polytope reused throughout (its buffer holds the previous case's rows).
+// After an error it is the whole plane.
+TEST(Polytope, AssignHalfplanesIsFromHalfplanesBitForBit) {
+  std::mt19937_64 rng(20261218);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0), exponent(-170.0, 7.0);
+  std::uniform_int_distribution<int> count(0, 12), pick(0, 19);
+  auto entry = [&]() -> double {
+    switch (pick(rng)) {
+      case 0: return 0.0;
+      case 1: return -0.0;
+      case 2: return std::numeric_limits<double>::quiet_NaN();
+      case 3: return std::pow(10.0, 300.0 * unit(rng));  // overflow and underflow of the plain norm
+      default: return unit(rng) * std::pow(10.0, exponent(rng) / 10.0);
+    }
+  };
+  Polytope reused(2);
+  int failures = 0;
+  for (int c = 0; c < 3000; ++c) {
+    std::vector<Eigen::Vector3d> rows(static_cast<std::size_t>(count(rng)));
+    for (auto& r : rows) r = Eigen::Vector3d(entry(), entry(), c % 3 == 0 ? entry() : unit(rng) * 10.0);
+    std::string expected_error, error;
+    std::optional<Polytope> expected;
+    try {
+      expected = Polytope::from_halfplanes(rows);
+    } catch (const GeometryError& e) {
+      expected_error = e.what();
+    }
+    try {
+      reused.assign_halfplanes(rows);
+    } catch (const GeometryError& e) {
+      error = e.what();
+    }
+    ASSERT_EQ(error, expected_error) << c;
+    if (!expected) {
+      ++failures;
+      EXPECT_TRUE(reused.is_whole_space()) << c;
+      continue;
+    }
+    ASSERT_EQ(reused.num_facets(), expected->num_facets()) << c;
+    const auto m = static_cast<std::size_t>(expected->num_facets());
+    EXPECT_EQ(std::memcmp(reused.A().data(), expected->A().data(), 2 * m * sizeof(double)), 0) << c;
+    EXPECT_EQ(std::memcmp(reused.b().data(), expected->b().data(), m * sizeof(double)), 0) << c;
+    EXPECT_EQ(reused.scale(), expected->scale()) << c;
+    EXPECT_TRUE(reused == *expected) << c;
+  }
+  EXPECT_GT(failures, 300);   // the error paths ran
+  EXPECT_LT(failures, 2700);  // and so did the others
+}
+
+// Copies and moves: a copy into a polytope with a larger buffer is equal to
+// the source; a moved-from polytope is the whole space of its dimension.
+TEST(Polytope, CopiesAndMoves) {
+  const Polytope square = Polytope::box(Vector2(-1, -1), Vector2(1, 1));
+  Polytope big = Polytope::regular_polygon(12, 3.0);
+  big = square;
+  EXPECT_TRUE(big == square);
+  EXPECT_EQ(big.scale(), square.scale());
+  EXPECT_EQ(big.num_facets(), 4);
+  Polytope cube = Polytope::box(Vector::Zero(3), Vector::Ones(3));
+  big = cube;  // another dimension
+  EXPECT_EQ(big.dim(), 3);
+  EXPECT_TRUE(big == cube);
+  Polytope moved = std::move(cube);
+  EXPECT_EQ(moved.num_facets(), 6);
+  EXPECT_TRUE(cube.is_whole_space());  // NOLINT(bugprone-use-after-move): the documented state
+  EXPECT_EQ(cube.dim(), 3);
+  Polytope target = Polytope::regular_polygon(5, 1.0);
+  target = std::move(moved);
+  EXPECT_EQ(target.num_facets(), 6);
+  EXPECT_TRUE(moved.is_whole_space());  // NOLINT(bugprone-use-after-move)
+  EXPECT_TRUE(moved.contains(Eigen::Vector3d(9, 9, 9), 0.0));
 }
 
 TEST(Polytope, Box) {

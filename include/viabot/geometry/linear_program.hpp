@@ -51,7 +51,7 @@ struct LpSolution {
 /// row violated at x0 is treated as active there). Rows need not be
 /// normalized; all tolerances are relative to the row norms and ‖c‖.
 using LpMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-LpSolution maximize_linear(const LpMatrix& A, const Vector& b, const Vector& c, const Vector& x0,
+LpSolution maximize_linear(const Eigen::Ref<const LpMatrix>& A, const Eigen::Ref<const Vector>& b, const Vector& c, const Vector& x0,
                            const std::vector<char>& enabled = {});
 
 }  // namespace viabot

@@ -20,6 +20,11 @@
 //  - No member allocates except constructors, intersect(), tangent_cone(),
 //    without_redundant() and vertices_2d(). max_violation(), contains() and
 //    facet access are allocation-free, for the per-step path.
+//  - The rows live in one buffer that keeps its capacity: copy-assigning a
+//    polytope into one that has held as many rows, and assign_halfplanes()
+//    into one that has, allocate nothing (a supervisor that rebuilds a
+//    robot's set at every instant, with a row count that changes from one
+//    instant to the next).
 //
 // Tolerances: a "tol" argument is absolute (metres); scaled_tolerance(scale())
 // is the default the rest of viabot uses (see core/numeric.hpp).
@@ -36,6 +41,10 @@ namespace viabot {
 class Polytope {
  public:
   using Matrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  /// Read-only views of the stored rows and offsets; valid until the
+  /// polytope is assigned to or destroyed.
+  using RowsView = Eigen::Map<const Matrix>;
+  using OffsetsView = Eigen::Map<const Vector>;
 
   /// The whole space Rⁿ (no facets). dim ≥ 1.
   explicit Polytope(int dim = 2);
@@ -43,9 +52,22 @@ class Polytope {
   /// { x : A x ≤ b }. Rows are normalized; a row whose normal has norm below
   /// 1e-12·max|row| (or zero) throws GeometryError("... row i has a zero
   /// normal ..."). Non-finite entries throw. A.rows() == b.size().
-  static Polytope from_halfspaces(const Matrix& A, const Vector& b);
+  static Polytope from_halfspaces(const Eigen::Ref<const Matrix>& A, const Eigen::Ref<const Vector>& b);
   /// Convenience for the plane: rows (a1, a2, b) meaning a1 x + a2 y ≤ b.
   static Polytope from_halfplanes(std::span<const Eigen::Vector3d> rows);
+  /// *this = from_halfplanes(rows), bit for bit, in this polytope's own
+  /// buffer: no allocation once it has held that many rows. Throws as
+  /// from_halfplanes() does, and then leaves *this the whole plane.
+  void assign_halfplanes(std::span<const Eigen::Vector3d> rows);
+
+  Polytope(const Polytope&) = default;
+  /// Reuses this polytope's buffer when it is large enough, and otherwise
+  /// at least doubles it (a buffer that grows row by row would allocate at
+  /// every new largest row count).
+  Polytope& operator=(const Polytope& other);
+  /// The source is left the whole space of its dimension.
+  Polytope(Polytope&& other) noexcept;
+  Polytope& operator=(Polytope&& other) noexcept;
 
   /// The whole space Rⁿ.
   static Polytope whole_space(int dim);
@@ -63,11 +85,11 @@ class Polytope {
   /// order of the hull.
   static Polytope convex_hull(std::span<const Vector2> points);
 
-  int dim() const { return static_cast<int>(A_.cols()); }
-  int num_facets() const { return static_cast<int>(A_.rows()); }
-  const Matrix& A() const { return A_; }
-  const Vector& b() const { return b_; }
-  bool is_whole_space() const { return A_.rows() == 0; }
+  int dim() const { return dim_; }
+  int num_facets() const { return rows_; }
+  RowsView A() const { return RowsView(coefficients_.data(), rows_, dim_); }
+  OffsetsView b() const { return OffsetsView(coefficients_.data() + std::ptrdiff_t{rows_} * dim_, rows_); }
+  bool is_whole_space() const { return rows_ == 0; }
 
   /// max_i (aᵢ·x − bᵢ): positive outside (the distance past the worst
   /// facet), ≤ 0 inside. −∞ for the whole space.
@@ -213,9 +235,17 @@ class Polytope {
   bool operator==(const Polytope& other) const;
 
  private:
-  Polytope(Matrix A, Vector b);  // rows already normalized and validated
-  Matrix A_;
-  Vector b_;
+  // Rows already normalized and validated.
+  Polytope(const Eigen::Ref<const Matrix>& A, const Eigen::Ref<const Vector>& b);
+  // Room for m rows of dim_ (A's m·dim_ entries, then b's m), contents unset.
+  void resize_rows(int m);
+  double* a_data() { return coefficients_.data(); }
+  double* b_data() { return coefficients_.data() + std::ptrdiff_t{rows_} * dim_; }
+  void update_scale();
+
+  std::vector<double> coefficients_;  // A row-major, then b: (dim_ + 1)·rows_ entries
+  int dim_ = 2;
+  int rows_ = 0;
   double scale_ = 1.0;
 };
 
