@@ -449,7 +449,7 @@ Python loop over step() and advance().)doc")
           "The supervisor's update (Fig. 1): C jumps to (soft, hard) at time t, moving at set_velocity [m/s] (the "
           "z1 feed-forward). The mode is re-evaluated at the next step(). Returns the EMPTY_SET / THIN_SET bits that "
           "apply to the new sets.")
-      .def("update_profile", &BehaviorAutomaton::update_profile, py::arg("profile"),
+      .def("update_profile", py::overload_cast<const VelocityProfile&>(&BehaviorAutomaton::update_profile), py::arg("profile"),
            "Replaces the profile; takes effect at the next step().")
       .def("update_window", [](BehaviorAutomaton& a, const py::object& w) { a.update_window(window_of(w)); },
            py::arg("window"), "Replaces the time window.")

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <sstream>
 
 #include "viabot/core/error.hpp"
@@ -14,6 +15,32 @@ namespace {
 // Sub-intervals scanned for the first crossing before bisection.
 constexpr int kCrossingBrackets = 16;
 constexpr int kCrossingBisections = 60;
+
+// A point of the planar `set` near p, for a witness that lies outside it by
+// rounding only (by at most `limit`): a robot that the z0 command holds on
+// a hard row, as in robot avoidance's crowds, is on the row's line to within
+// an ulp, and then on its outer side half the time. p moves off each row it
+// violates along the row's unit normal, by twice the violation plus a few
+// ulps of p (less would not move it at all), in up to three passes, for a
+// corner's rows. nullopt unless that lands in the set.
+std::optional<Vector2> nudge_inside(const Polytope& set, Vector2 p, double limit) {
+  const Polytope::RowsView A = set.A();
+  const Polytope::OffsetsView b = set.b();
+  const double floor = 8.0 * kEps * std::max(1.0, p.cwiseAbs().maxCoeff());
+  for (int pass = 0; pass < 3; ++pass) {
+    bool inside = true;
+    for (int i = 0; i < set.num_facets(); ++i) {
+      const double violation = A(i, 0) * p.x() + A(i, 1) * p.y() - b[i];
+      if (violation <= 0.0) continue;
+      if (violation > limit) return std::nullopt;
+      p -= (2.0 * violation + floor) * Vector2(A(i, 0), A(i, 1));
+      inside = false;
+    }
+    if (inside) return p;
+  }
+  if (set.max_violation(p) <= 0.0) return p;
+  return std::nullopt;
+}
 
 }  // namespace
 
@@ -73,8 +100,8 @@ BehaviorAutomaton::BehaviorAutomaton(const RobotModel& model, Behavior behavior,
 }
 
 void BehaviorAutomaton::load_rows(const Polytope& soft, const Polytope& hard) {
-  soft_rows_ = PlanarRows(soft);
-  hard_rows_ = PlanarRows(hard);
+  soft_rows_.assign(soft);
+  hard_rows_.assign(hard);
   constraints_.resize(static_cast<std::size_t>(soft_rows_.size() + hard_rows_.size()));
   set_scale_ = std::max(soft.scale(), hard.scale());
 }
@@ -92,11 +119,19 @@ std::uint32_t BehaviorAutomaton::update_sets(const Polytope& soft, const Polytop
   // In a crowd the supervisor updates the hard set on every tick, and these
   // two linear programs (with the intersection) were half of all the work:
   // a witness inside both sets answers both.
-  const bool witness_in_hard = witness != nullptr && hard.max_violation(*witness) <= 0.0;
+  // A witness outside by rounding is moved in first: crowds hold robots on
+  // their hard rows, and the linear program allocates.
+  std::optional<Vector2> in_hard;
+  if (witness != nullptr) {
+    in_hard = hard.max_violation(*witness) <= 0.0
+                  ? std::optional<Vector2>(*witness)
+                  : nudge_inside(hard, *witness, scaled_tolerance(std::max(hard.scale(), witness->cwiseAbs().maxCoeff())));
+  }
+  const bool witness_in_hard = in_hard.has_value();
   hard_set_empty_ = !witness_in_hard && hard.is_empty();
   if (hard_set_empty_) {
     viable_set_empty_ = true;
-  } else if (witness_in_hard && soft.max_violation(*witness) <= 0.0) {
+  } else if (witness_in_hard && soft.max_violation(*in_hard) <= 0.0) {
     viable_set_empty_ = false;
   } else {
     viable_set_empty_ = soft.intersect(hard).is_empty();
@@ -135,7 +170,9 @@ std::uint32_t BehaviorAutomaton::update_sets(const Polytope& soft, const Polytop
   return status;
 }
 
-void BehaviorAutomaton::update_profile(VelocityProfile profile) { behavior_.profile = std::move(profile); }
+void BehaviorAutomaton::update_profile(VelocityProfile&& profile) { behavior_.profile = std::move(profile); }
+
+void BehaviorAutomaton::update_profile(const VelocityProfile& profile) { behavior_.profile = profile; }
 
 void BehaviorAutomaton::exchange_profile(VelocityProfile& profile) { std::swap(behavior_.profile, profile); }
 

@@ -272,6 +272,9 @@ struct Simulation::Impl {
     }
     const RobotSnapshot& delayed(int j, double delay) const override { return impl->delayed(j, delay); }
     StateVector profile;  // scratch of the composition
+    // Scratch of supervise_avoiding(): a robot's avoidance rows as a set,
+    // and their intersection with a fixed hard set.
+    Polytope avoidance_rows{2}, composed_hard{2};
   };
 
   World world_;
@@ -422,7 +425,7 @@ struct Simulation::Impl {
       r.automaton->update_profile(r.base.profile);
       r.profile_is_base = true;
     }
-    apply_sets(r, self, std::move(soft), std::move(hard), t, set_velocity, record_now, sink);
+    apply_sets(r, self, soft, hard, t, set_velocity, record_now, sink);
   }
 
   // supervise_robot() for a robot whose only task is robot avoidance, with
@@ -449,16 +452,25 @@ struct Simulation::Impl {
     }
     const auto& rows = r.avoid_only->rows();
     if (rows.empty() && r.applied && r.applied_is_base) return;
-    Polytope hard = r.base.hard_set;
+    // The rows go into the block's own polytope, whose buffer a crowd has
+    // grown already, and the automaton copies them into its own: no
+    // allocation at the supervisor's rate (the intersection with a fixed
+    // hard set of the robot's own still allocates).
+    const Polytope* hard = &r.base.hard_set;
     if (!rows.empty()) {
-      Polytope part = Polytope::from_halfplanes(rows);
-      hard = hard.is_whole_space() ? std::move(part) : hard.intersect(part);
+      view.avoidance_rows.assign_halfplanes(rows);
+      if (r.base.hard_set.is_whole_space()) {
+        hard = &view.avoidance_rows;
+      } else {
+        view.composed_hard = r.base.hard_set.intersect(view.avoidance_rows);
+        hard = &view.composed_hard;
+      }
     }
-    apply_sets(r, self, Polytope(r.base.soft_set), std::move(hard), t, Vector2::Zero(), record_now, sink);
+    apply_sets(r, self, r.base.soft_set, *hard, t, Vector2::Zero(), record_now, sink);
   }
 
   // The composed sets come into force if they differ from those applied.
-  void apply_sets(Robot& r, int self, Polytope soft, Polytope hard, double t, const Vector2& set_velocity,
+  void apply_sets(Robot& r, int self, const Polytope& soft, const Polytope& hard, double t, const Vector2& set_velocity,
                   bool record_now, Sink& sink) {
     const bool soft_changed = !r.applied || !(soft == r.applied_soft());
     const bool hard_changed = !r.applied || !(hard == r.applied_hard());

@@ -11,7 +11,9 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <cmath>
 #include <numbers>
+#include <vector>
 
 #include "support/counting_allocator.hpp"
 #include "viabot/behavior/behavior_automaton.hpp"
@@ -154,6 +156,48 @@ TEST_F(StepAllocations, CarFig4Sequence) {
   const Counted c = run_counted(model, automaton, pose(0.6, 0.4, 0.0), 4000);
   EXPECT_EQ(c.allocations, 0u) << c.bytes << " bytes";
   EXPECT_GT(c.not_viable, 0);
+}
+
+// The supervisor's side of a fleet step: update_sets() with hard sets
+// whose row count changes at every instant, as robot avoidance's are in a
+// crowd. Once the automaton's buffers have held the most rows, nothing is
+// allocated; nor when the position, given as the witness, lies on a row's
+// outer side by an ulp (a robot the z0 command holds on its row), which
+// would otherwise be settled by the emptiness LP.
+TEST_F(StepAllocations, SetUpdatesWithChangingRowCountsAllocateNothingOnceGrown) {
+  const Unicycle model(2.0, 2.0);
+  Behavior behavior{"go", Polytope(2), Polytope(2), VelocityProfile::forward(), {}};
+  BehaviorAutomaton automaton(model, behavior, kDt);
+  const Vector2 x(3.25, -1.5);
+  automaton.reset(0.0, pose(x.x(), x.y(), 0.3));
+  // k rows about x, the first through x itself and just past it (x outside
+  // by rounding), the others 0.1 m away.
+  auto rows_about = [&](int k) {
+    std::vector<Eigen::Vector3d> rows;
+    for (int j = 0; j < k; ++j) {
+      const double a = 0.7 + 2.0 * std::numbers::pi * j / 6;
+      const Vector2 n(std::cos(a), std::sin(a));
+      const double through = n.dot(x);
+      rows.emplace_back(n.x(), n.y(), j == 0 ? std::nextafter(through, -1e300) : through + 0.1);
+    }
+    return Polytope::from_halfplanes(rows);
+  };
+  const std::array counts{3, 0, 6, 1, 5, 2, 6, 0, 4};
+  std::vector<Polytope> sets;
+  for (int k : counts) sets.push_back(rows_about(k));
+  ASSERT_GT(sets[0].max_violation(x), 0.0) << "the witness is outside the first row";
+  const Polytope whole(2);
+  auto cycle = [&] {
+    AllocationCounter counter;
+    for (std::size_t i = 0; i < sets.size(); ++i) {
+      const std::uint32_t status = automaton.update_sets(whole, sets[i], 0.01 * static_cast<double>(i), Vector2::Zero(), &x);
+      EXPECT_EQ(status, StepStatus::kNone) << i;
+    }
+    return counter.allocations();
+  };
+  cycle();  // grows the buffers
+  EXPECT_EQ(cycle(), 0u);
+  EXPECT_EQ(cycle(), 0u);
 }
 
 }  // namespace

@@ -7,3 +7,5 @@ viabot_add_test(test_worker_pool SOURCES test_worker_pool.cpp LAYERS geometry mo
 target_include_directories(test_worker_pool PRIVATE ${PROJECT_SOURCE_DIR}/src)
 viabot_add_test(test_name_index SOURCES test_name_index.cpp LAYERS geometry models behavior sim)
 target_include_directories(test_name_index PRIVATE ${PROJECT_SOURCE_DIR}/src)
+viabot_add_test(test_fleet_allocations SOURCES test_fleet_allocations.cpp LAYERS geometry models behavior sim)
+target_link_libraries(test_fleet_allocations PRIVATE viabot_counting_allocator)

@@ -147,7 +147,10 @@ class BehaviorAutomaton {
                             const Vector2& set_velocity = Vector2::Zero(), const Vector2* witness = nullptr);
   /// Replaces the profile (e.g. a formation slot's motion). Takes effect at
   /// the next step().
-  void update_profile(VelocityProfile profile);
+  void update_profile(VelocityProfile&& profile);
+  /// The same by copy, into the automaton's own storage: no allocation once
+  /// it has held that many terms.
+  void update_profile(const VelocityProfile& profile);
   /// update_profile() by exchange: the automaton takes `profile` and hands
   /// back the one it had, so that a caller can recompose into that one's
   /// storage without allocating.

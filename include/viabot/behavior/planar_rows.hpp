@@ -27,7 +27,10 @@ class PlanarRows {
  public:
   PlanarRows() = default;
   /// The rows of a planar polytope (dim() == 2), in its own order.
-  explicit PlanarRows(const Polytope& p);
+  explicit PlanarRows(const Polytope& p) { assign(p); }
+  /// *this = PlanarRows(p), in this object's own buffer: no allocation once
+  /// it has held that many rows.
+  void assign(const Polytope& p);
 
   int size() const { return size_; }
   double a0(int i) const { return columns_[static_cast<std::size_t>(i)]; }
