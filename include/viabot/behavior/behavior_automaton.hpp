@@ -59,8 +59,13 @@
 //                            min_reachable_radius; the robot is driven as
 //                            usual but entry is not guaranteed.
 //
-// step() allocates nothing and throws nothing. Construction and update_sets()
-// may allocate (they run at the supervisor's rate).
+// step() allocates nothing and throws nothing. Construction may allocate.
+// update_sets() copies the sets into buffers that keep their capacity, so
+// it allocates only while they grow to the largest row count seen, unless
+// it has to solve a linear program (which allocates): emptiness, when no
+// witness (below) lies in the sets, and a bounded soft set's Chebyshev ball,
+// when neither the witness nor the last target lies deep inside it
+// (test: StepAllocations.SetUpdatesWithChangingRowCountsAllocateNothingOnceGrown).
 #include <cstdint>
 #include <vector>
 
@@ -137,7 +142,10 @@ class BehaviorAutomaton {
   /// it inside its hard rows). A set that contains it is not empty, so the
   /// linear program is_empty() would solve is skipped: the answer is the
   /// same, since a set with a point in it has Chebyshev radius ≥ 0, which
-  /// is_empty() never calls empty. A witness outside a set proves nothing
+  /// is_empty() never calls empty. A witness outside the hard set by no
+  /// more than rounding (a robot the z0 command holds on a hard row lies on
+  /// its outer side by an ulp half the time) is first moved off those rows
+  /// and checked again. A witness outside a set proves nothing
   /// and changes nothing. Likewise a point at least min_reachable_radius(dt)
   /// (plus a margin far above the LP's error) inside every facet of a
   /// bounded soft set proves it neither empty nor thin, and its Chebyshev

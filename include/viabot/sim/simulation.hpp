@@ -51,6 +51,14 @@
 // to the observer is buffered and handed over block after block, so the
 // observer sees the same calls in the same order, and every number is
 // bit-identical, for any thread count.
+//
+// Allocation. A step of robots whose only task is robot avoidance (a
+// Circle, a crowd) allocates nothing once its buffers (each robot's rows,
+// sets and profile terms, the neighbour lists) have grown to their largest
+// size, supervisor instants included; events and recorded output are
+// allocated as they are written (test: FleetAllocations). The composition
+// of other tasks (follow, patrol, intercept, obstacle avoidance) builds new
+// sets and profiles at every supervisor instant, and allocates.
 #include <cstdint>
 #include <limits>
 #include <memory>
