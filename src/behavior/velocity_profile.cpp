@@ -64,13 +64,16 @@ void require_constant(const StateVector& c) {
 }  // namespace
 
 VelocityProfile VelocityProfile::constant(const StateVector& c) {
-  require_constant(c);
   VelocityProfile p;
-  Term t;
+  p.assign_constant(c);
+  return p;
+}
+
+void VelocityProfile::assign_constant(const StateVector& c) {
+  require_constant(c);
+  Term& t = single_term();
   t.kind = Kind::kConstant;
   t.constant = c;
-  p.terms_.push_back(std::move(t));
-  return p;
 }
 
 VelocityProfile VelocityProfile::forward() {
@@ -91,6 +94,12 @@ VelocityProfile VelocityProfile::turn_left() {
 
 VelocityProfile VelocityProfile::go_to(const Vector2& goal, double speed, double heading_gain,
                                        double slow_radius) {
+  VelocityProfile p;
+  p.assign_go_to(goal, speed, heading_gain, slow_radius);
+  return p;
+}
+
+void VelocityProfile::assign_go_to(const Vector2& goal, double speed, double heading_gain, double slow_radius) {
   require_finite(goal.x(), "goto point x");
   require_finite(goal.y(), "goto point y");
   require_finite(speed, "goto speed");
@@ -107,18 +116,21 @@ VelocityProfile VelocityProfile::go_to(const Vector2& goal, double speed, double
     throw BehaviorError("velocity profile: goto slow_radius must be >= 0 m (got " +
                         format_value(slow_radius) + ")");
   }
-  VelocityProfile p;
-  Term t;
+  Term& t = single_term();
   t.kind = Kind::kGoTo;
   t.goal = goal;
   t.speed = speed;
   t.heading_gain = heading_gain;
   t.slow_radius = slow_radius;
-  p.terms_.push_back(std::move(t));
-  return p;
 }
 
 VelocityProfile VelocityProfile::track(const Vector2& velocity, double turn_rate, double heading_gain) {
+  VelocityProfile p;
+  p.assign_track(velocity, turn_rate, heading_gain);
+  return p;
+}
+
+void VelocityProfile::assign_track(const Vector2& velocity, double turn_rate, double heading_gain) {
   require_finite(velocity.x(), "track velocity x");
   require_finite(velocity.y(), "track velocity y");
   require_finite(turn_rate, "track turn rate");
@@ -126,14 +138,11 @@ VelocityProfile VelocityProfile::track(const Vector2& velocity, double turn_rate
   if (!(heading_gain >= 0)) {
     throw BehaviorError("velocity profile: track gain must be >= 0 1/s (got " + format_value(heading_gain) + ")");
   }
-  VelocityProfile p;
-  Term t;
+  Term& t = single_term();
   t.kind = Kind::kTrack;
   t.goal = velocity;
   t.speed = turn_rate;
   t.heading_gain = heading_gain;
-  p.terms_.push_back(std::move(t));
-  return p;
 }
 
 VelocityProfile VelocityProfile::callable(std::string name, Function f) {
@@ -154,6 +163,31 @@ VelocityProfile VelocityProfile::sum(const std::vector<VelocityProfile>& profile
   }
   out.canonicalize();
   return out;
+}
+
+void VelocityProfile::assign_sum(std::span<const VelocityProfile* const> profiles) {
+  std::size_t count = 0;
+  for (const VelocityProfile* p : profiles) {
+    VIABOT_ASSERT(p != this, "assign_sum: a profile cannot be summed into itself");
+    count += p->terms_.size();
+  }
+  terms_.resize(count);  // copies below: the terms keep their storage
+  std::size_t k = 0;
+  for (const VelocityProfile* p : profiles) {
+    for (const Term& t : p->terms_) terms_[k++] = t;
+  }
+  try {
+    canonicalize();
+  } catch (...) {
+    terms_.clear();
+    throw;
+  }
+}
+
+VelocityProfile::Term& VelocityProfile::single_term() {
+  terms_.resize(1);
+  terms_[0] = Term{};
+  return terms_[0];
 }
 
 VelocityProfile VelocityProfile::scaled(double k) const {
@@ -194,7 +228,18 @@ bool VelocityProfile::replace_added_constant(std::size_t index, const StateVecto
 }
 
 void VelocityProfile::canonicalize() {
-  std::stable_sort(terms_.begin(), terms_.end(), term_less);
+  // A stable sort has one result, so any stable sort will do: below this
+  // size an insertion sort in place, which, unlike std::stable_sort's
+  // temporary buffer, allocates nothing (a supervisor recomposes every
+  // robot's profile at every instant).
+  constexpr std::size_t kInsertionSortTerms = 32;
+  if (terms_.size() <= kInsertionSortTerms) {
+    for (std::size_t i = 1; i < terms_.size(); ++i) {
+      for (std::size_t j = i; j > 0 && term_less(terms_[j], terms_[j - 1]); --j) std::swap(terms_[j], terms_[j - 1]);
+    }
+  } else {
+    std::stable_sort(terms_.begin(), terms_.end(), term_less);
+  }
   for (std::size_t i = 1; i < terms_.size(); ++i) {
     if (terms_[i].kind == Kind::kCallable && terms_[i - 1].kind == Kind::kCallable &&
         terms_[i].callable->name == terms_[i - 1].callable->name) {

@@ -224,10 +224,21 @@ AvoidRobotsTask::Liveness AvoidRobotsTask::compute(const SupervisorView& view, s
 
 TaskOutput AvoidRobotsTask::update(const SupervisorView& view) {
   TaskOutput out;
-  StateVector p;
-  if (update_rows(view, p)) out.profile = VelocityProfile::constant(p);
-  if (!rows_.empty()) out.hard = Polytope::from_halfplanes(rows_);
+  update_into(view, out);
   return out;
+}
+
+void AvoidRobotsTask::update_into(const SupervisorView& view, TaskOutput& out) {
+  StateVector p;
+  if (update_rows(view, p)) {
+    out.profile.assign_constant(p);
+  } else {
+    out.profile.clear();
+  }
+  out.soft.assign_halfplanes({});
+  out.hard.assign_halfplanes(rows_);
+  out.set_velocity.setZero();
+  out.label.clear();
 }
 
 bool AvoidRobotsTask::update_rows(const SupervisorView& view, StateVector& profile) {

@@ -1,25 +1,35 @@
 #include "viabot/sim/follow_task.hpp"
 
 #include <cmath>
+#include <vector>
 
 #include "viabot/core/error.hpp"
 #include "viabot/core/format.hpp"
 
 namespace viabot {
 
-Polytope place_in_frame(const Polytope& set, const Vector2& at, double theta) {
-  // {y : a·R(θ)ᵀ(y − at) ≤ b}  =  {y : (R(θ)a)·y ≤ b + (R(θ)a)·at}.
+namespace {
+
+// The rows (a1, a2, b) of `set` placed at `at` and turned by θ:
+// {y : a·R(θ)ᵀ(y − at) ≤ b}  =  {y : (R(θ)a)·y ≤ b + (R(θ)a)·at}.
+void rows_in_frame(const Polytope& set, const Vector2& at, double theta, std::vector<Eigen::Vector3d>& rows) {
   const double c = std::cos(theta), s = std::sin(theta);
-  Polytope::Matrix A(set.num_facets(), 2);
-  Vector b(set.num_facets());
+  const Polytope::RowsView A = set.A();
+  const Polytope::OffsetsView b = set.b();
+  rows.resize(static_cast<std::size_t>(set.num_facets()));
   for (int i = 0; i < set.num_facets(); ++i) {
-    const double a0 = set.A()(i, 0), a1 = set.A()(i, 1);
+    const double a0 = A(i, 0), a1 = A(i, 1);
     const double r0 = c * a0 - s * a1, r1 = s * a0 + c * a1;
-    A(i, 0) = r0;
-    A(i, 1) = r1;
-    b[i] = set.b()[i] + r0 * at.x() + r1 * at.y();
+    rows[static_cast<std::size_t>(i)] = Eigen::Vector3d(r0, r1, b[i] + r0 * at.x() + r1 * at.y());
   }
-  return Polytope::from_halfspaces(A, b);
+}
+
+}  // namespace
+
+Polytope place_in_frame(const Polytope& set, const Vector2& at, double theta) {
+  std::vector<Eigen::Vector3d> rows;
+  rows_in_frame(set, at, theta, rows);
+  return Polytope::from_halfplanes(rows);
 }
 
 FollowTask::FollowTask(int leader, Vector2 offset, Polytope slot_set, double delay, double heading_gain)
@@ -34,6 +44,12 @@ FollowTask::FollowTask(int leader, Vector2 offset, Polytope slot_set, double del
 }
 
 TaskOutput FollowTask::update(const SupervisorView& view) {
+  TaskOutput out;
+  update_into(view, out);
+  return out;
+}
+
+void FollowTask::update_into(const SupervisorView& view, TaskOutput& out) {
   const RobotSnapshot& leader = view.delayed(leader_, delay_);
   const double theta = leader.q[2];
   const double c = std::cos(theta), s = std::sin(theta);
@@ -44,11 +60,12 @@ TaskOutput FollowTask::update(const SupervisorView& view) {
   const double w = leader.velocity[2];
   const Vector2 slot_velocity = Vector2(leader.velocity[0], leader.velocity[1]) + w * Vector2(-arm.y(), arm.x());
 
-  TaskOutput out;
-  out.soft = place_in_frame(slot_set_, slot, theta);
-  out.profile = VelocityProfile::track(slot_velocity, w, heading_gain_);
+  rows_in_frame(slot_set_, slot, theta, rows_);
+  out.soft.assign_halfplanes(rows_);
+  out.hard.assign_halfplanes({});
+  out.profile.assign_track(slot_velocity, w, heading_gain_);
   out.set_velocity = slot_velocity;
-  return out;
+  out.label.clear();
 }
 
 }  // namespace viabot

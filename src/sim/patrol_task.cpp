@@ -53,6 +53,12 @@ int PatrolTask::leg_target(int leg) const {
 }
 
 Polytope PatrolTask::corridor(int leg) const {
+  Polytope out(2);
+  corridor_into(leg, out);
+  return out;
+}
+
+void PatrolTask::corridor_into(int leg, Polytope& out) const {
   const Vector2 a = route_.waypoints[static_cast<std::size_t>(leg_origin(leg))];
   const Vector2 b = route_.waypoints[static_cast<std::size_t>(leg_target(leg))];
   const double length = (b - a).norm();
@@ -65,27 +71,36 @@ Polytope PatrolTask::corridor(int leg) const {
       {d.x(), d.y(), d.dot(a) + length + half},
       {-d.x(), -d.y(), -d.dot(a) + half},
   };
-  return Polytope::from_halfplanes(rows);
+  out.assign_halfplanes(rows);
 }
 
 TaskOutput PatrolTask::update(const SupervisorView& view) {
+  TaskOutput out;
+  update_into(view, out);
+  return out;
+}
+
+void PatrolTask::update_into(const SupervisorView& view, TaskOutput& out) {
   const RobotSnapshot& me = view.robots()[static_cast<std::size_t>(view.self())];
   const Vector2 x = RobotModel::position(me.q);
   const Vector2 goal = route_.waypoints[static_cast<std::size_t>(leg_target(leg_))];
   if ((x - goal).norm() <= route_.tolerance) {
-    const Polytope next = corridor(leg_ + 1);
+    corridor_into(leg_ + 1, next_);
     // Sec. 4's rule: hand over only where q ∈ int C′ (C ∩ C′ ∋ q then too).
-    if (next.max_violation(x) < -scaled_tolerance(next.scale())) {
+    if (next_.max_violation(x) < -scaled_tolerance(next_.scale())) {
       view.event("waypoint", std::to_string(leg_target(leg_)));
       leg_ = (leg_ + 1) % leg_count();
     }
   }
-  TaskOutput out;
-  out.soft = corridor(leg_);
+  corridor_into(leg_, out.soft);
+  out.hard.assign_halfplanes({});
   const Vector2 target = route_.waypoints[static_cast<std::size_t>(leg_target(leg_))];
-  out.profile = VelocityProfile::go_to(target, route_.speed, route_.heading_gain, 2.0 * route_.tolerance);
-  out.label = "patrol[" + std::to_string(leg_) + "]";
-  return out;
+  out.profile.assign_go_to(target, route_.speed, route_.heading_gain, 2.0 * route_.tolerance);
+  out.set_velocity.setZero();
+  // A short label fits the string's own buffer: no allocation.
+  out.label = "patrol[";
+  out.label += std::to_string(leg_);
+  out.label += ']';
 }
 
 }  // namespace viabot

@@ -275,6 +275,11 @@ struct Simulation::Impl {
     // Scratch of supervise_avoiding(): a robot's avoidance rows as a set,
     // and their intersection with a fixed hard set.
     Polytope avoidance_rows{2}, composed_hard{2};
+    // Scratch of supervise_robot(): the composed sets, each task's output
+    // (by its index in the robot's list) and the profiles to add.
+    Polytope soft{2}, hard{2};
+    std::vector<TaskOutput> outputs;
+    std::vector<const VelocityProfile*> profiles;
   };
 
   World world_;
@@ -383,31 +388,41 @@ struct Simulation::Impl {
     const bool remedy_active = t < r.remedy_until;
     if (r.tasks.empty() && r.applied && !remedy_active && r.remedy_until < 0) return;
     if (r.avoid_only != nullptr && !remedy_active && r.remedy_until < 0) return supervise_avoiding(r, self, t, record_now, view, sink);
-    Polytope soft = r.base.soft_set, hard = r.base.hard_set;
-    // Composition by the paper's rule: sets intersect, profiles add. The
-    // whole plane is the identity of the intersection, so it is skipped.
-    auto meet = [](Polytope& into, Polytope&& part) {
+    // Composition by the paper's rule: sets intersect, profiles add. It is
+    // built in the block's scratch and each task writes into its own
+    // TaskOutput there, so that nothing is allocated once their buffers
+    // have grown; only an intersection of two parts that are not the whole
+    // plane (two soft sets, or a fixed hard set and robot avoidance's)
+    // allocates. The whole plane is the identity of the intersection, so
+    // it is skipped.
+    Polytope& soft = view.soft;
+    Polytope& hard = view.hard;
+    soft = r.base.soft_set;
+    hard = r.base.hard_set;
+    auto meet = [](Polytope& into, const Polytope& part) {
       if (part.is_whole_space()) return;
       if (into.is_whole_space()) {
-        into = std::move(part);
+        into = part;
       } else {
         into = into.intersect(part);
       }
     };
-    std::vector<VelocityProfile> profiles;
+    if (view.outputs.size() < r.tasks.size()) view.outputs.resize(r.tasks.size());
+    view.profiles.clear();
     Vector2 set_velocity = Vector2::Zero();
     const std::string* label = &r.base.name;
-    for (auto& task : r.tasks) {
-      TaskOutput out = task->update(view);
-      meet(soft, std::move(out.soft));
-      meet(hard, std::move(out.hard));
+    for (std::size_t k = 0; k < r.tasks.size(); ++k) {
+      TaskOutput& out = view.outputs[k];
+      r.tasks[k]->update_into(view, out);
+      meet(soft, out.soft);
+      meet(hard, out.hard);
       if (!out.profile.is_zero()) {
-        if (profiles.empty()) profiles.push_back(r.base.profile);
-        profiles.push_back(std::move(out.profile));
+        if (view.profiles.empty()) view.profiles.push_back(&r.base.profile);
+        view.profiles.push_back(&out.profile);
       }
       if (set_velocity.isZero() && !out.set_velocity.isZero()) set_velocity = out.set_velocity;
       if (!out.label.empty()) {
-        if (r.label != out.label) r.label = std::move(out.label);
+        if (r.label != out.label) r.label = out.label;
         label = &r.label;
       }
     }
@@ -418,11 +433,17 @@ struct Simulation::Impl {
       r.remedy_until = -1.0;  // expired: the task's set returns
       sink.event(t, self, "remedy_end", "the behavior's own set is back");
     }
-    if (!profiles.empty()) {
-      r.automaton->update_profile(VelocityProfile::sum(profiles));
+    if (!view.profiles.empty()) {
+      r.composed.assign_sum(view.profiles);
+      r.automaton->exchange_profile(r.composed);
+      // r.composed now holds the automaton's previous profile.
+      r.composed_has_base = r.automaton_has_base;
+      r.composed_constant = r.automaton_constant;
+      r.automaton_has_base = false;
       r.profile_is_base = false;
     } else if (!r.profile_is_base) {
       r.automaton->update_profile(r.base.profile);
+      r.automaton_has_base = false;
       r.profile_is_base = true;
     }
     apply_sets(r, self, soft, hard, t, set_velocity, record_now, sink);

@@ -13,6 +13,7 @@
 #include <array>
 #include <cmath>
 #include <numbers>
+#include <span>
 #include <vector>
 
 #include "support/counting_allocator.hpp"
@@ -198,6 +199,32 @@ TEST_F(StepAllocations, SetUpdatesWithChangingRowCountsAllocateNothingOnceGrown)
   cycle();  // grows the buffers
   EXPECT_EQ(cycle(), 0u);
   EXPECT_EQ(cycle(), 0u);
+}
+
+// A supervisor recomposes each robot's profile at every instant: the tasks'
+// single-term profiles and their sum, written in place, allocate nothing
+// once each has held that many terms.
+TEST_F(StepAllocations, ProfileAssignmentsAllocateNothingOnceGrown) {
+  const VelocityProfile base = VelocityProfile::sum({VelocityProfile::forward(), VelocityProfile::turn_left()});
+  VelocityProfile slot, drift, composed;
+  StateVector c(3);
+  auto cycle = [&](int k) {
+    AllocationCounter counter;
+    for (int i = 0; i < 50; ++i) {
+      const double s = 0.01 * (i + k);
+      slot.assign_track(Vector2(s, -s), 0.1 * s, 1.0);
+      c << s, 0.0, -s;
+      drift.assign_constant(c);
+      const std::array<const VelocityProfile*, 3> parts{&drift, &base, &slot};
+      composed.assign_sum(i % 3 == 0 ? std::span<const VelocityProfile* const>(parts).first(2)
+                                     : std::span<const VelocityProfile* const>(parts));
+      slot.assign_go_to(Vector2(1.0, s), 0.5);
+    }
+    return counter.allocations();
+  };
+  EXPECT_GT(cycle(0), 0u);
+  EXPECT_EQ(cycle(1), 0u);
+  EXPECT_EQ(composed.terms().size(), 4u);
 }
 
 }  // namespace

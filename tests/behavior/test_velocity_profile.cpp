@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -19,6 +20,23 @@ StateVector pose(double x, double y, double theta) {
   StateVector q(3);
   q << x, y, theta;
   return q;
+}
+
+// A random one-term profile of one of the first `kinds` kinds (forward,
+// turn left, constant, go to, track); ties (equal weights, equal constant
+// components) are common, so that the order among equal keys is exercised.
+VelocityProfile random_part(testing::Random& rng, int kinds) {
+  switch (rng.integer(0, kinds - 1)) {
+    case 0: return VelocityProfile::forward().scaled(rng.uniform(-2, 2));
+    case 1: return VelocityProfile::turn_left().scaled(rng.integer(0, 1) ? 1.0 : rng.uniform(-2, 2));
+    case 2: {
+      StateVector c(3);
+      c << rng.uniform(-1, 1), rng.integer(0, 1) ? 0.5 : rng.uniform(-1, 1), rng.uniform(-1, 1);
+      return VelocityProfile::constant(c);
+    }
+    case 3: return VelocityProfile::go_to(rng.point(3), rng.uniform(0.1, 1));
+    default: return VelocityProfile::track(rng.point(2), rng.uniform(-1, 1), rng.uniform(0, 2));
+  }
 }
 
 TEST(VelocityProfile, ForwardIsRotatedUnitX) {  // Eq. (17), p1
@@ -88,19 +106,7 @@ TEST(VelocityProfile, SumIsBitIdenticalInAnyOrder) {
     SCOPED_TRACE("trial " + std::to_string(trial));
     std::vector<VelocityProfile> parts;
     const int k = rng.integer(1, 6);
-    for (int i = 0; i < k; ++i) {
-      switch (rng.integer(0, 3)) {
-        case 0: parts.push_back(VelocityProfile::forward().scaled(rng.uniform(-2, 2))); break;
-        case 1: parts.push_back(VelocityProfile::turn_left().scaled(rng.uniform(-2, 2))); break;
-        case 2: {
-          StateVector c(3);
-          c << rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1);
-          parts.push_back(VelocityProfile::constant(c));
-          break;
-        }
-        default: parts.push_back(VelocityProfile::go_to(rng.point(3), rng.uniform(0.1, 1))); break;
-      }
-    }
+    for (int i = 0; i < k; ++i) parts.push_back(random_part(rng, 4));
     const auto q = pose(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-3, 3));
     const auto reference = VelocityProfile::sum(parts).evaluate(0.0, q);
     // Reversed, and nested the other way round.
@@ -114,6 +120,79 @@ TEST(VelocityProfile, SumIsBitIdenticalInAnyOrder) {
       EXPECT_EQ(n[i], reference[i]);
     }
   }
+}
+
+// assign_sum() against sum(): the same terms in the same order, whatever
+// order the parts come in (a shuffled list of pointers), into one profile
+// reused throughout, for sums of 1 to 45 terms (below and above the size
+// where canonicalize() changes from its insertion sort to std::stable_sort).
+TEST(VelocityProfile, AssignSumIsTheSumInAnyOrder) {
+  testing::Random rng(20261218);
+  std::mt19937 shuffle(7);
+  VelocityProfile reused;
+  for (int trial = 0; trial < 600; ++trial) {
+    SCOPED_TRACE("trial " + std::to_string(trial));
+    std::vector<VelocityProfile> parts;
+    const int k = rng.integer(1, 45);
+    for (int i = 0; i < k; ++i) parts.push_back(random_part(rng, 5));
+    const VelocityProfile expected = VelocityProfile::sum(parts);
+    std::vector<const VelocityProfile*> order;
+    for (const auto& p : parts) order.push_back(&p);
+    std::shuffle(order.begin(), order.end(), shuffle);
+    reused.assign_sum(order);
+    ASSERT_EQ(reused.terms().size(), expected.terms().size());
+    for (std::size_t i = 0; i < expected.terms().size(); ++i) {
+      const auto &a = reused.terms()[i], &b = expected.terms()[i];
+      EXPECT_EQ(a.kind, b.kind) << i;
+      EXPECT_EQ(a.weight, b.weight) << i;
+      EXPECT_EQ(a.constant, b.constant) << i;
+      EXPECT_EQ(a.goal, b.goal) << i;
+      EXPECT_EQ(a.speed, b.speed) << i;
+      EXPECT_EQ(a.heading_gain, b.heading_gain) << i;
+      if (i > 0) {
+        EXPECT_LE(static_cast<int>(reused.terms()[i - 1].kind), static_cast<int>(a.kind)) << "sorted by kind";
+      }
+    }
+    const auto q = pose(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-3, 3));
+    const StateVector x = reused.evaluate(0.5, q), y = expected.evaluate(0.5, q);
+    for (int i = 0; i < 3; ++i) EXPECT_EQ(x[i], y[i]);
+  }
+}
+
+// The in-place single-term assignments are their static counterparts, and
+// a refused argument leaves the profile as it was.
+TEST(VelocityProfile, InPlaceAssignmentsMatchTheConstructors) {
+  StateVector c(3);
+  c << 0.25, -0.5, 0.125;
+  VelocityProfile p = VelocityProfile::sum({VelocityProfile::forward(), VelocityProfile::turn_left()});
+  p.assign_constant(c);
+  EXPECT_EQ(p.to_string(), VelocityProfile::constant(c).to_string());
+  EXPECT_EQ(p.terms().size(), 1u);
+  EXPECT_EQ(p.terms()[0].constant, c);
+  p.assign_go_to(Vector2(1, 2), 0.5, 2.0, 0.25);
+  const VelocityProfile g = VelocityProfile::go_to(Vector2(1, 2), 0.5, 2.0, 0.25);
+  const auto q = pose(0.3, -0.2, 0.7);
+  EXPECT_EQ(p.evaluate(0.0, q), g.evaluate(0.0, q));
+  EXPECT_EQ(p.terms()[0].slow_radius, 0.25);
+  p.assign_track(Vector2(0.3, -0.1), 0.2, 1.5);
+  EXPECT_EQ(p.evaluate(0.0, q), VelocityProfile::track(Vector2(0.3, -0.1), 0.2, 1.5).evaluate(0.0, q));
+  EXPECT_EQ(p.terms()[0].slow_radius, 0.0) << "no parameter of the previous term is left";
+  const std::string before = p.to_string();
+  EXPECT_THROW(p.assign_go_to(Vector2(1, 2), -1.0), BehaviorError);
+  StateVector bad(3);
+  bad << 0.0, std::numeric_limits<double>::infinity(), 0.0;
+  EXPECT_THROW(p.assign_constant(bad), BehaviorError);
+  EXPECT_THROW(p.assign_track(Vector2(std::nan(""), 0), 0.0), BehaviorError);
+  EXPECT_EQ(p.to_string(), before);
+  EXPECT_EQ(p.evaluate(0.0, q), VelocityProfile::track(Vector2(0.3, -0.1), 0.2, 1.5).evaluate(0.0, q));
+  auto f = [](double, const StateVector& x) { return x; };
+  const VelocityProfile a = VelocityProfile::callable("a", f), a2 = VelocityProfile::callable("a", f);
+  const std::vector<const VelocityProfile*> twice{&a, &a2};
+  EXPECT_THROW(p.assign_sum(twice), BehaviorError);
+  EXPECT_TRUE(p.is_zero()) << "a refused sum leaves the zero profile";
+  p.assign_constant(c);
+  p.clear();
+  EXPECT_TRUE(p.is_zero());
 }
 
 TEST(VelocityProfile, RefusesBadArgumentsWithMessages) {

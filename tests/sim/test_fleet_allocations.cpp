@@ -1,9 +1,9 @@
 // A fleet step allocates nothing once its buffers have grown (DESIGN.md's
-// per-step promise, for the simulator's robots whose only task is robot
-// avoidance): the supervisor rebuilds each robot's avoidance rows at every
-// sample, with a row count that changes from one sample to the next as
-// robots come within reach and leave it, and the rows, the automaton's sets
-// and its per-step rows keep their buffers. Events are output and their
+// per-step promise, for the simulator's steps, supervisor instants
+// included): the supervisor rebuilds each robot's sets at every sample,
+// with a row count that changes from one sample to the next as robots come
+// within reach and leave it, and the rows, the tasks' outputs, the
+// automaton's sets and its per-step rows keep their buffers. Events are output and their
 // text is allocated: steps that report one are not counted. Counted with
 // tests/support/counting_allocator.hpp on one thread (its counters are the
 // calling thread's, and one thread steps every block itself).
@@ -14,6 +14,7 @@
 #include <limits>
 #include <memory>
 #include <numbers>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -58,12 +59,35 @@ class StepAllocations final : public RunObserver {
   bool event_ = false;
 };
 
+// A task of the test's own that writes into its output in place, as the
+// built-in ones do: a soft half-plane x ≤ 3 + 0.2·sin t that moves at every
+// instant (and holds the circles), a small constant drift and a label.
+class SwayingWall final : public SupervisorTask {
+ public:
+  std::string_view kind() const override { return "swaying_wall"; }
+  TaskOutput update(const SupervisorView& view) override {
+    TaskOutput out;
+    update_into(view, out);
+    return out;
+  }
+  void update_into(const SupervisorView& view, TaskOutput& out) override {
+    const Eigen::Vector3d row(1.0, 0.0, 3.0 + 0.2 * std::sin(view.time()));
+    out.soft.assign_halfplanes(std::span<const Eigen::Vector3d>(&row, 1));
+    out.hard.assign_halfplanes({});
+    StateVector drift(3);
+    drift << 0.01, 0.0, 0.0;
+    out.profile.assign_constant(drift);
+    out.set_velocity = Vector2(0.2 * std::cos(view.time()), 0.0);
+    out.label = "wall";
+  }
+};
+
 // Two unicycles driving circles of 1 m (go forward + turn left, Eq. (17))
 // whose centres are 1.2 m apart: they meet at every lap, so each one's
 // avoidance row comes into reach and leaves it again for as long as the run
 // lasts. With one other robot a robot has at most one row, so its buffers
 // have all grown at the first meeting.
-Simulation make_circling_pair(double duration) {
+Simulation make_circling_pair(double duration, bool with_wall = false) {
   SimulationOptions options;
   options.dt = 0.05;
   options.duration = duration;
@@ -82,6 +106,7 @@ Simulation make_circling_pair(double duration) {
     setup.behavior.name = "circling";
     setup.behavior.profile = VelocityProfile::sum({VelocityProfile::forward(), VelocityProfile::turn_left()});
     setup.tasks.push_back(std::make_unique<AvoidRobotsTask>(0.25, 2.5));
+    if (with_wall) setup.tasks.push_back(std::make_unique<SwayingWall>());
     sim.add_robot(std::move(setup));
   }
   return sim;
@@ -128,6 +153,33 @@ TEST(FleetAllocations, RobotsMeetingLapAfterLapAllocateNothingAfterTheFirstMeeti
   PairDistance distance(kWarm);
   recorded.run(distance);
   EXPECT_LT(distance.closest_, 0.7);
+}
+
+// The general composition (two tasks: sets met, profiles summed with the
+// base, a label): the pair circling and meeting as above, each robot also
+// kept by a swaying wall. After the warm-up nothing is allocated: each task
+// writes into its own TaskOutput in the block's scratch, the sum is built in
+// the robot's own profile buffer, and the sets are copied into buffers that
+// keep their capacity. (A bounded soft set, a formation slot's or a patrol
+// corridor's, still costs the automaton a linear program at every update,
+// for the z1 target, and that allocates: docs/fleet.md.)
+TEST(FleetAllocations, ComposedTasksAllocateNothingOnceGrown) {
+  ASSERT_TRUE(testing::counting_allocator_linked());
+  constexpr double kDuration = 120.0;
+  constexpr double kWarm = 20.0;
+  Simulation sim = make_circling_pair(kDuration, /*with_wall=*/true);
+  sim.set_execution({1, 1, false});
+  const std::size_t steps = static_cast<std::size_t>(std::llround(kDuration / 0.05));
+  StepAllocations observer(steps);
+  const RunStats stats = sim.run(observer);
+  ASSERT_TRUE(stats.completed);
+  for (const RobotStats& r : stats.robots) {
+    EXPECT_EQ(r.hard_violations, 0) << r.name;
+    EXPECT_EQ(r.samples_viable, r.samples) << r.name << " stays inside its wall";
+  }
+  const std::size_t warm = static_cast<std::size_t>(std::llround(kWarm / 0.05));
+  EXPECT_GT(observer.quiet_allocations(1, warm), 0u);
+  EXPECT_EQ(observer.quiet_allocations(warm, observer.steps().size()), 0u);
 }
 
 // RVO2's Circle of 100: the crowd in the middle changes each robot's rows

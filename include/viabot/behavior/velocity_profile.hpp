@@ -32,6 +32,7 @@
 // definition.
 #include <functional>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -87,6 +88,20 @@ class VelocityProfile {
 
   /// Σ profiles, flattened and canonically ordered.
   static VelocityProfile sum(const std::vector<VelocityProfile>& profiles);
+
+  // In place: *this = constant(c), go_to(…), track(…) or sum(…), in this
+  // profile's own storage, so that a supervisor that recomposes at every
+  // instant allocates nothing once the profile has held that many terms.
+  // Each validates and throws as its static counterpart does; a throw
+  // leaves *this unchanged, except assign_sum's (two callables of one
+  // name), which leaves it zero.
+  void assign_constant(const StateVector& c);
+  void assign_go_to(const Vector2& goal, double speed, double heading_gain = 1.0, double slow_radius = 0.0);
+  void assign_track(const Vector2& velocity, double turn_rate, double heading_gain = 1.0);
+  /// None of `profiles` may be *this.
+  void assign_sum(std::span<const VelocityProfile* const> profiles);
+  /// *this = zero(), keeping the storage.
+  void clear() { terms_.clear(); }
   /// *this = sum({base, constant(c)}), term for term and in the same order,
   /// built in this profile's own storage: no allocation once it has held
   /// that many terms (for a supervisor that recomposes at every instant).
@@ -114,6 +129,8 @@ class VelocityProfile {
 
  private:
   void canonicalize();
+  // terms_ = {Term{}}, in place; the term to fill in.
+  Term& single_term();
   std::vector<Term> terms_;
 };
 

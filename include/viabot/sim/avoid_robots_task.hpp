@@ -156,6 +156,7 @@ class AvoidRobotsTask final : public SupervisorTask {
 
   std::string_view kind() const override { return "avoid_robots"; }
   TaskOutput update(const SupervisorView& view) override;
+  void update_into(const SupervisorView& view, TaskOutput& out) override;
 
   /// update() without building its output, for a caller that composes in
   /// place: afterwards rows() holds the hard set's rows (empty: the whole

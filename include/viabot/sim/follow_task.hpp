@@ -15,6 +15,8 @@
 // constant map refreshed at each supervisor instant, and ṡlot is its
 // velocity for the z1 feed-forward, so a follower that has fallen out of its
 // set catches up with it (DESIGN point 2).
+#include <vector>
+
 #include "viabot/sim/supervisor_task.hpp"
 
 namespace viabot {
@@ -28,6 +30,7 @@ class FollowTask final : public SupervisorTask {
 
   std::string_view kind() const override { return "follow"; }
   TaskOutput update(const SupervisorView& view) override;
+  void update_into(const SupervisorView& view, TaskOutput& out) override;
   double link_delay() const override { return delay_; }
 
   int leader() const { return leader_; }
@@ -43,6 +46,7 @@ class FollowTask final : public SupervisorTask {
   Polytope slot_set_;
   double delay_;
   double heading_gain_;
+  std::vector<Eigen::Vector3d> rows_;  // the placed slot's rows, kept for their buffer
 };
 
 /// The polytope S rotated by θ and translated to `at`.

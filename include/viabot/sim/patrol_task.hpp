@@ -35,6 +35,7 @@ class PatrolTask final : public SupervisorTask {
 
   std::string_view kind() const override { return "patrol"; }
   TaskOutput update(const SupervisorView& view) override;
+  void update_into(const SupervisorView& view, TaskOutput& out) override;
 
   /// The corridor of leg i (legs counted along the route: for an open route
   /// of n waypoints, legs n−1 … 2n−3 run back).
@@ -47,8 +48,11 @@ class PatrolTask final : public SupervisorTask {
   const PatrolRoute& route() const { return route_; }
 
  private:
+  void corridor_into(int leg, Polytope& out) const;
+
   PatrolRoute route_;
   int leg_ = 0;
+  Polytope next_{2};  // the next leg's corridor, kept for its buffer
 };
 
 }  // namespace viabot

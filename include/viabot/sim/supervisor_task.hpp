@@ -68,6 +68,12 @@ class SupervisorTask {
   virtual std::string_view kind() const = 0;
   /// Recomputes the contribution at view.time().
   virtual TaskOutput update(const SupervisorView& view) = 0;
+  /// update() into `out`, every field of it written, for a supervisor that
+  /// keeps one TaskOutput per task and calls this at every instant. The
+  /// built-in tasks write into out's own storage (Polytope::
+  /// assign_halfplanes, VelocityProfile::assign_*), so that nothing is
+  /// allocated once its buffers have grown; by default, out = update(view).
+  virtual void update_into(const SupervisorView& view, TaskOutput& out) { out = update(view); }
   /// The longest delay [s] with which it reads other robots (see
   /// SupervisorView::delayed); the supervisor keeps that much history.
   virtual double link_delay() const { return 0.0; }
