@@ -52,13 +52,17 @@
 // observer sees the same calls in the same order, and every number is
 // bit-identical, for any thread count.
 //
-// Allocation. A step of robots whose only task is robot avoidance (a
-// Circle, a crowd) allocates nothing once its buffers (each robot's rows,
-// sets and profile terms, the neighbour lists) have grown to their largest
-// size, supervisor instants included; events and recorded output are
-// allocated as they are written (test: FleetAllocations). The composition
-// of other tasks (follow, patrol, intercept, obstacle avoidance) builds new
-// sets and profiles at every supervisor instant, and allocates.
+// Allocation. A step allocates nothing once its buffers (each robot's
+// rows, sets, tasks' outputs and profile terms, the neighbour lists) have
+// grown to their largest size, supervisor instants included, with these
+// exceptions: events and recorded output, allocated as they are written;
+// the intersection of two parts of a set that are both not the whole plane
+// (two soft sets, or a fixed hard set and robot avoidance's rows); the
+// automaton's linear programs (BehaviorAutomaton::update_sets: a bounded
+// soft set that moves, a formation slot's or a patrol corridor's, costs one
+// per update, for the z1 target); and tasks that do not write in place
+// (intercept and obstacle avoidance use SupervisorTask::update_into's
+// default). Tests: FleetAllocations.
 #include <cstdint>
 #include <limits>
 #include <memory>
