@@ -113,19 +113,24 @@ Polytope& Polytope::operator=(Polytope&& other) noexcept {
 
 Polytope& Polytope::operator=(const Polytope& other) {
   if (this != &other) {
+    reserve_entries(other.coefficients_.size());  // the only step that can throw: before any change
+    coefficients_.assign(other.coefficients_.begin(), other.coefficients_.end());
     dim_ = other.dim_;
-    resize_rows(other.rows_);
-    std::copy(other.coefficients_.begin(), other.coefficients_.end(), coefficients_.begin());
+    rows_ = other.rows_;
     scale_ = other.scale_;
   }
   return *this;
 }
 
-void Polytope::resize_rows(int m) {
-  rows_ = m;
-  const std::size_t size = static_cast<std::size_t>(m) * static_cast<std::size_t>(dim_ + 1);
+void Polytope::reserve_entries(std::size_t size) {
   if (size > coefficients_.capacity()) coefficients_.reserve(std::max(size, 2 * coefficients_.capacity()));
+}
+
+void Polytope::resize_rows(int m) {
+  const std::size_t size = static_cast<std::size_t>(m) * static_cast<std::size_t>(dim_ + 1);
+  reserve_entries(size);
   coefficients_.resize(size);
+  rows_ = m;
 }
 
 void Polytope::update_scale() {

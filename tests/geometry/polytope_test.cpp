@@ -217,8 +217,10 @@ TEST(Polytope, AssignHalfplanesIsFromHalfplanesBitForBit) {
     }
     ASSERT_EQ(reused.num_facets(), expected->num_facets()) << c;
     const auto m = static_cast<std::size_t>(expected->num_facets());
-    EXPECT_EQ(std::memcmp(reused.A().data(), expected->A().data(), 2 * m * sizeof(double)), 0) << c;
-    EXPECT_EQ(std::memcmp(reused.b().data(), expected->b().data(), m * sizeof(double)), 0) << c;
+    if (m > 0) {  // an empty buffer's data() may be null, which memcmp must not get
+      EXPECT_EQ(std::memcmp(reused.A().data(), expected->A().data(), 2 * m * sizeof(double)), 0) << c;
+      EXPECT_EQ(std::memcmp(reused.b().data(), expected->b().data(), m * sizeof(double)), 0) << c;
+    }
     EXPECT_EQ(reused.scale(), expected->scale()) << c;
     EXPECT_TRUE(reused == *expected) << c;
   }

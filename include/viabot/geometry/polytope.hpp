@@ -239,6 +239,8 @@ class Polytope {
   Polytope(const Eigen::Ref<const Matrix>& A, const Eigen::Ref<const Vector>& b);
   // Room for m rows of dim_ (A's m·dim_ entries, then b's m), contents unset.
   void resize_rows(int m);
+  // Capacity for `size` entries, at least doubling the buffer when it grows.
+  void reserve_entries(std::size_t size);
   double* a_data() { return coefficients_.data(); }
   double* b_data() { return coefficients_.data() + std::ptrdiff_t{rows_} * dim_; }
   void update_scale();
