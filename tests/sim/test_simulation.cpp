@@ -163,6 +163,75 @@ TEST(SimulationFleet, GridPathIsBitIdenticalForAnyThreadCount) {
   }
 }
 
+// A task that contributes nothing. Beside robot avoidance it sends a robot
+// through the general composition instead of robot avoidance's own path
+// (which builds the rows and the profile in place), and the two must give
+// the same result to the last bit.
+class NothingTask final : public SupervisorTask {
+ public:
+  std::string_view kind() const override { return "nothing"; }
+  TaskOutput update(const SupervisorView&) override { return {}; }
+};
+
+// n robots on a circle swapping to their antipodes round a robot that stays
+// put at the centre (a post they press against, get stuck at and are given
+// the remedy's octagon for); every third one's profile has a constant drift
+// of its own besides its go-to, so that robot avoidance's constant sorts
+// among the base's terms.
+Simulation make_swap_round_a_post(std::uint64_t seed, bool general) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  SimulationOptions options;
+  options.dt = 0.1;
+  options.duration = 40.0;
+  options.remedy.enabled = true;
+  Simulation sim(World{}, options);
+  const auto model = std::make_shared<Unicycle>(1.0, 2.0);
+  const int n = 3 + static_cast<int>(u(rng) * 8);
+  const double ring = 3.0 + 5.0 * u(rng), radius = 0.3 + 0.3 * u(rng), pass_gain = u(rng) < 0.5 ? 0.0 : 4.0;
+  for (int i = 0; i <= n; ++i) {
+    RobotSetup setup;
+    setup.name = std::string(1, 'r').append(std::to_string(i));
+    setup.model = model;
+    setup.start = StateVector(3);
+    setup.behavior.name = "swap";
+    if (i == n) {
+      setup.start << 0.0, 0.0, 0.0;  // the post: no profile
+    } else {
+      const double a = 2 * std::numbers::pi * i / n + 0.2 * u(rng);
+      const Vector2 x = ring * Vector2(std::cos(a), std::sin(a));
+      setup.start << x.x(), x.y(), a + std::numbers::pi;
+      VelocityProfile go = VelocityProfile::go_to(-x, 0.5 + 0.5 * u(rng), 1.0, 1.0);
+      if (i % 3 == 0) {
+        StateVector drift(3);
+        drift << 0.2 * (u(rng) - 0.5), 0.2 * (u(rng) - 0.5), 0.0;
+        go = VelocityProfile::sum({go, VelocityProfile::constant(drift)});
+      }
+      setup.behavior.profile = go;
+    }
+    setup.tasks.push_back(std::make_unique<AvoidRobotsTask>(radius, 2 * radius + 3.0, pass_gain));
+    if (general) setup.tasks.push_back(std::make_unique<NothingTask>());
+    sim.add_robot(std::move(setup));
+  }
+  return sim;
+}
+
+TEST(SimulationFleet, RobotAvoidancesOwnPathIsTheGeneralComposition) {
+  int remedies = 0, drifted_with_rows = 0;
+  for (std::uint64_t seed = 1; seed <= 30; ++seed) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    Simulation own = make_swap_round_a_post(seed, false), general = make_swap_round_a_post(seed, true);
+    TextObserver a, b;
+    const RunStats sa = own.run(a), sb = general.run(b);
+    ASSERT_EQ(a.text(), b.text());
+    ASSERT_EQ(stats_text(sa), stats_text(sb));
+    for (const RobotStats& r : sa.robots) remedies += r.remedies;
+    drifted_with_rows += sa.robots[0].min_robot_distance < 5.0;
+  }
+  EXPECT_GT(remedies, 0) << "the remedy (the general path inside robot avoidance's own) ran";
+  EXPECT_GT(drifted_with_rows, 0);
+}
+
 TEST(SimulationFleet, RecordingOptionsKeepTheSummary) {
   std::string reference;
   for (const ExecutionOptions& e : {ExecutionOptions{1, 1, true}, ExecutionOptions{1, 7, true},
