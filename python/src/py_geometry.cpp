@@ -207,7 +207,7 @@ methods take a (k, dim()) array and loop in C++.
       .def("is_empty", py::overload_cast<>(&Polytope::is_empty, py::const_),
            "Exact emptiness test: no x satisfies A x <= b + tol (tol at rounding level). A set of zero width (a "
            "segment, a point) is not empty.")
-      .def("chebyshev_ball", &Polytope::chebyshev_ball,
+      .def("chebyshev_ball", py::overload_cast<>(&Polytope::chebyshev_ball, py::const_),
            "The largest ball inside P (Chebyshev center), by a linear program. radius < 0 when P is empty (-radius "
            "is the least growth of every b that makes it non-empty), 0 for sets with empty interior, +inf if P "
            "holds arbitrarily large balls; center is then a point of P at distance >= 1 m from every facet.")

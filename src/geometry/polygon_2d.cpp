@@ -5,6 +5,7 @@
 #include <limits>
 #include <numbers>
 #include <numeric>
+#include <vector>
 
 #include "format.hpp"
 #include "viabot/core/error.hpp"
@@ -35,22 +36,6 @@ double cross(const Vector2& o, const Vector2& a, const Vector2& b) {
 
 // Rows through consecutive counter-clockwise vertices: facet k joins v_k and
 // v_{k+1}, outward normal = edge direction turned clockwise.
-Polytope from_ccw_vertices(const std::vector<Vector2>& v) {
-  const int m = static_cast<int>(v.size());
-  Polytope::Matrix A(m, 2);
-  Vector b(m);
-  for (int k = 0; k < m; ++k) {
-    const Vector2& p = v[k];
-    const Vector2& q = v[(k + 1) % m];
-    const Vector2 normal(q.y() - p.y(), p.x() - q.x());
-    A(k, 0) = normal.x();
-    A(k, 1) = normal.y();
-    // The midpoint makes b symmetric in the two vertices.
-    b[k] = normal.dot(0.5 * (p + q));
-  }
-  return Polytope::from_halfspaces(A, b);
-}
-
 }  // namespace
 
 Polytope Polytope::from_halfplanes(std::span<const Eigen::Vector3d> rows) {
@@ -66,6 +51,12 @@ Polytope Polytope::from_halfplanes(std::span<const Eigen::Vector3d> rows) {
 
 Polytope Polytope::regular_polygon(int facets, double radius, const Vector2& center,
                                    double rotation) {
+  Polytope P(2);
+  P.assign_regular_polygon(facets, radius, center, rotation);
+  return P;
+}
+
+void Polytope::assign_regular_polygon(int facets, double radius, const Vector2& center, double rotation) {
   constexpr const char* kWho = "Polytope::regular_polygon";
   if (facets < 3)
     throw GeometryError(std::string(kWho) + ": facets = " + std::to_string(facets) +
@@ -81,22 +72,31 @@ Polytope Polytope::regular_polygon(int facets, double radius, const Vector2& cen
                         " must be finite");
   // Facet k joins vertex k (angle a_k) and vertex k+1: its outward normal
   // points at the mid angle a_k + π/facets, at distance r·cos(π/facets).
+  // The rows are gathered in a buffer kept per thread (a moving intercept
+  // set is rebuilt at every supervisor instant).
   const double half = std::numbers::pi / facets;
   const double apothem = radius * std::cos(half);
-  Matrix A(facets, 2);
-  Vector b(facets);
+  thread_local std::vector<Eigen::Vector3d> rows;
+  rows.resize(static_cast<std::size_t>(facets));
   for (int k = 0; k < facets; ++k) {
     const double mid = 2.0 * std::numbers::pi * k / facets + rotation + half;
-    A(k, 0) = std::cos(mid);
-    A(k, 1) = std::sin(mid);
-    b[k] = A(k, 0) * center.x() + A(k, 1) * center.y() + apothem;
+    const double a0 = std::cos(mid), a1 = std::sin(mid);
+    rows[static_cast<std::size_t>(k)] = Eigen::Vector3d(a0, a1, a0 * center.x() + a1 * center.y() + apothem);
   }
-  return from_halfspaces(A, b);
+  assign_halfplanes(rows);
 }
 
 Polytope Polytope::convex_hull(std::span<const Vector2> points) {
+  Polytope P(2);
+  P.assign_convex_hull(points);
+  return P;
+}
+
+void Polytope::assign_convex_hull(std::span<const Vector2> points) {
   constexpr const char* kWho = "Polytope::convex_hull";
+  auto valid = [](double v) { return std::isfinite(v) && std::abs(v) <= kMaxCoordinate; };
   for (int i = 0; i < static_cast<int>(points.size()); ++i) {
+    if (valid(points[i].x()) && valid(points[i].y())) continue;
     const std::string what = "point " + std::to_string(i) + " " + point_text(points[i]) + " coordinate";
     check_coordinate(kWho, what, points[i].x());
     check_coordinate(kWho, what, points[i].y());
@@ -104,13 +104,22 @@ Polytope Polytope::convex_hull(std::span<const Vector2> points) {
   if (points.size() < 3)
     throw GeometryError(std::string(kWho) + ": got " + std::to_string(points.size()) +
                         " points; needs at least 3 points that are not collinear");
+  // The sorted points, the chain and the rows, kept per thread: the
+  // simulator asks for the interceptors' hull at every sample.
+  struct Scratch {
+    std::vector<Vector2> sorted, chain;
+    std::vector<Eigen::Vector3d> rows;
+  };
+  thread_local Scratch scratch;
   // Andrew's monotone chain; points on an edge are dropped (cross <= 0 pops).
-  std::vector<Vector2> p(points.begin(), points.end());
+  std::vector<Vector2>& p = scratch.sorted;
+  p.assign(points.begin(), points.end());
   std::sort(p.begin(), p.end(), [](const Vector2& a, const Vector2& b) {
     return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
   });
   p.erase(std::unique(p.begin(), p.end()), p.end());
-  std::vector<Vector2> hull(2 * p.size());
+  std::vector<Vector2>& hull = scratch.chain;
+  hull.resize(2 * p.size());
   std::size_t k = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {  // lower chain
     while (k >= 2 && cross(hull[k - 2], hull[k - 1], p[i]) <= 0.0) --k;
@@ -124,7 +133,18 @@ Polytope Polytope::convex_hull(std::span<const Vector2> points) {
   if (hull.size() < 3)
     throw GeometryError(std::string(kWho) + ": the " + std::to_string(points.size()) +
                         " points are collinear (or coincide); a hull needs 3 points not on one line");
-  return from_ccw_vertices(hull);
+  // Facet k joins vertex k to vertex k+1, its outward normal to the right
+  // of that edge (the vertices run counter-clockwise).
+  const std::size_t m = hull.size();
+  scratch.rows.resize(m);
+  for (std::size_t e = 0; e < m; ++e) {
+    const Vector2& a = hull[e];
+    const Vector2& b = hull[(e + 1) % m];
+    const Vector2 normal(b.y() - a.y(), a.x() - b.x());
+    // The midpoint makes the offset symmetric in the two vertices.
+    scratch.rows[e] = Eigen::Vector3d(normal.x(), normal.y(), normal.dot(0.5 * (a + b)));
+  }
+  assign_halfplanes(scratch.rows);
 }
 
 std::vector<Vector2> Polytope::vertices_2d() const {

@@ -271,6 +271,56 @@ Polytope Polytope::intersect(const Polytope& other) const {
   return Polytope(As.topRows(kept), bs.head(kept));
 }
 
+void Polytope::assign_intersection(const Polytope& p, const Polytope& q) {
+  VIABOT_ASSERT(this != &p && this != &q, "assign_intersection into one of its operands");
+  if (p.dim() != q.dim())
+    throw GeometryError("Polytope::assign_intersection: dimensions differ (" + std::to_string(p.dim()) + " and " +
+                        std::to_string(q.dim()) + "); both sets must have the same");
+  const int n = p.dim();
+  const int mp = p.num_facets();
+  const int m = mp + q.num_facets();
+  // Row k of p's rows followed by q's: its normal and its offset.
+  auto normal = [&](int k) { return k < mp ? p.coefficients_.data() + std::ptrdiff_t{k} * n
+                                           : q.coefficients_.data() + std::ptrdiff_t{k - mp} * n; };
+  auto offset = [&](int k) { return k < mp ? p.b()[k] : q.b()[k - mp]; };
+  // intersect()'s order (row_less), so the same rows in the same order.
+  // Rows that compare equal are bit-identical (no −0.0 is stored), so any
+  // sort gives the same result.
+  auto less = [&](int i, int j) {
+    const double* a = normal(i);
+    const double* c = normal(j);
+    for (int k = 0; k < n; ++k) {
+      if (a[k] != c[k]) return a[k] < c[k];
+    }
+    return offset(i) < offset(j);
+  };
+  auto equal = [&](int i, int j) {
+    const double* a = normal(i);
+    const double* c = normal(j);
+    for (int k = 0; k < n; ++k) {
+      if (a[k] != c[k]) return false;
+    }
+    return offset(i) == offset(j);
+  };
+  thread_local std::vector<int> order;  // the per-step path's intersections allocate nothing once grown
+  order.resize(static_cast<std::size_t>(m));
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), less);
+  int kept = 0;
+  for (int t = 0; t < m; ++t) {
+    if (t > 0 && equal(order[t], order[t - 1])) continue;
+    order[kept++] = order[t];
+  }
+  reserve_entries(static_cast<std::size_t>(kept) * static_cast<std::size_t>(n + 1));  // may throw: before any change
+  dim_ = n;
+  resize_rows(kept);
+  for (int t = 0; t < kept; ++t) {
+    std::copy_n(normal(order[t]), n, a_data() + std::ptrdiff_t{t} * n);
+    b_data()[t] = offset(order[t]);
+  }
+  update_scale();
+}
+
 std::string Polytope::to_string() const {
   const int n = dim();
   auto name = [n](int k) -> std::string {

@@ -16,22 +16,46 @@
 namespace viabot {
 namespace {
 
-// max r s.t. aᵢ·x + r ≤ bᵢ, r ≤ cap, over (x, r). Feasible at x = 0 with
-// r = min(cap, min bᵢ), so no phase 1 is needed.
-LpSolution chebyshev_lp(const Eigen::Ref<const Polytope::Matrix>& A, const Eigen::Ref<const Vector>& b, double cap) {
+// The Chebyshev LP's buffers, kept per thread so that the per-step path
+// (the automaton asks for the centre of a moving formation slot at every
+// supervisor instant) allocates nothing once they have grown: the problem's
+// matrix and offsets, the solver's workspace and its solution, and a ball
+// for is_empty(). Nothing in them outlives a call's meaning: every entry a
+// call reads, that call wrote (test: Polytope.ChebyshevBallIsTheSameOnAFreshThread).
+struct ChebyshevScratch {
+  std::vector<double> matrix, offsets, products;
+  Vector c, x0;
+  LpWorkspace workspace;
+  LpSolution solution;
+  Polytope::Ball ball;
+};
+
+ChebyshevScratch& chebyshev_scratch() {
+  thread_local ChebyshevScratch scratch;
+  return scratch;
+}
+
+// max r s.t. aᵢ·x + r ≤ bᵢ, r ≤ cap, over (x, r), into scratch.solution.
+// Feasible at x = 0 with r = min(cap, min bᵢ), so no phase 1 is needed.
+const LpSolution& chebyshev_lp(const Eigen::Ref<const Polytope::Matrix>& A, const Eigen::Ref<const Vector>& b,
+                               double cap, ChebyshevScratch& scratch) {
   const int m = static_cast<int>(A.rows());
   const int n = static_cast<int>(A.cols());
-  LpMatrix M = LpMatrix::Zero(m + 1, n + 1);
-  Vector rhs(m + 1);
+  scratch.matrix.resize(static_cast<std::size_t>(m + 1) * static_cast<std::size_t>(n + 1));
+  scratch.offsets.resize(static_cast<std::size_t>(m + 1));
+  Eigen::Map<LpMatrix> M(scratch.matrix.data(), m + 1, n + 1);
+  Eigen::Map<Vector> rhs(scratch.offsets.data(), m + 1);
+  M.setZero();
   M.topLeftCorner(m, n) = A;
   M.col(n).setOnes();
   rhs.head(m) = b;
   rhs[m] = cap;
-  Vector c = Vector::Zero(n + 1);
-  c[n] = 1.0;
-  Vector x0 = Vector::Zero(n + 1);
-  x0[n] = std::min(cap, b.minCoeff());
-  return maximize_linear(M, rhs, c, x0);
+  scratch.c.setZero(n + 1);
+  scratch.c[n] = 1.0;
+  scratch.x0.setZero(n + 1);
+  scratch.x0[n] = std::min(cap, b.minCoeff());
+  maximize_linear(M, rhs, scratch.c, scratch.x0, {}, scratch.workspace, scratch.solution);
+  return scratch.solution;
 }
 
 // Gaps between normal directions within this of π [rad] are left to the
@@ -73,38 +97,50 @@ bool ball_says_empty(const Polytope::Ball& ball, double scale) {
 
 Polytope::Ball Polytope::chebyshev_ball() const {
   Ball ball;
+  chebyshev_ball(ball);
+  return ball;
+}
+
+void Polytope::chebyshev_ball(Ball& ball) const {
+  const int n = dim();
   if (is_whole_space()) {
-    ball.center = Vector::Zero(dim());
+    ball.center.setZero(n);
     ball.radius = std::numeric_limits<double>::infinity();
-    return ball;
+    return;
   }
   // A finite optimum is a convex combination Σλᵢbᵢ ≤ scale() (the dual), so
   // reaching the cap 2·scale() means the radius is unbounded.
+  ChebyshevScratch& scratch = chebyshev_scratch();
   const double cap = 2.0 * scale_;
-  LpSolution sol = chebyshev_lp(A(), b(), cap);
-  VIABOT_ASSERT(sol.status == LpSolution::Status::kOptimal, "Chebyshev LP is bounded by its cap");
-  const int n = dim();
-  if (sol.x[n] >= cap * (1.0 - 1e-9)) {
+  const LpSolution* sol = &chebyshev_lp(A(), b(), cap, scratch);
+  VIABOT_ASSERT(sol->status == LpSolution::Status::kOptimal, "Chebyshev LP is bounded by its cap");
+  if (sol->x[n] >= cap * (1.0 - 1e-9)) {
     // Unbounded radius: report a center with clearance one metre (it exists)
     // rather than one 2·scale() deep inside.
-    sol = chebyshev_lp(A(), b(), 1.0);
-    ball.center = sol.x.head(n);
+    sol = &chebyshev_lp(A(), b(), 1.0, scratch);
+    ball.center = sol->x.head(n);
     ball.radius = std::numeric_limits<double>::infinity();
-    return ball;
+    return;
   }
-  ball.center = sol.x.head(n);
+  ball.center = sol->x.head(n);
   // The radius the center really has: its least slack (rows are unit), when
   // that is below the LP's own value. With almost parallel rows the LP can
   // end on a point whose slacks disagree with its r by far more than
   // rounding (found by fuzz_polytope: r = −1e-14 claimed, the center 2e-12
   // outside two rows), and emptiness is decided from this radius.
-  ball.radius = std::min(sol.x[n], (b() - A() * ball.center).minCoeff());
-  return ball;
+  // A·c into a buffer of the scratch, with the arithmetic of b − A·c
+  // evaluated whole (which would allocate A·c).
+  scratch.products.resize(static_cast<std::size_t>(num_facets()));
+  Eigen::Map<Vector> products(scratch.products.data(), num_facets());
+  products.noalias() = A() * ball.center;
+  ball.radius = std::min(sol->x[n], (b() - products).minCoeff());
 }
 
 bool Polytope::is_empty() const {
   if (is_whole_space()) return false;
-  return ball_says_empty(chebyshev_ball(), scale_);
+  Ball& ball = chebyshev_scratch().ball;
+  chebyshev_ball(ball);
+  return ball_says_empty(ball, scale_);
 }
 
 bool Polytope::is_empty(const Ball& own_ball) const {

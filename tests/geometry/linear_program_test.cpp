@@ -6,6 +6,8 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <cstring>
+#include <vector>
 #include <string>
 
 #include "random_sets.hpp"
@@ -167,6 +169,53 @@ TEST(LinearProgram, RandomPlanarAndSpatialAgainstVertexEnumeration) {
     }
   }
   EXPECT_EQ(cases, 12000);
+}
+
+// The overload that fills a caller's LpSolution with a caller's workspace
+// (the per-step path) against the one that returns a fresh solution: the
+// same status, point, value, working set, multipliers and iteration count,
+// bit for bit, over 1500 random LPs whose sizes (1 to 30 rows), dimensions
+// (2 to 4) and masks change from one to the next, some unbounded, all
+// through one workspace and one solution.
+TEST(LinearProgram, ReusedWorkspaceGivesTheFreshResult) {
+  Rng rng(20261221);
+  LpWorkspace workspace;
+  LpSolution reused;
+  int unbounded = 0;
+  for (int c = 0; c < 1500; ++c) {
+    const int n = 2 + c % 3;
+    const int m = test::uniform_int(rng, 1, 30);
+    LpMatrix A(m, n);
+    Vector b(m);
+    for (int i = 0; i < m; ++i) {
+      A.row(i) = test::unit_vector(rng, n).transpose() * uniform(rng, 0.5, 3.0);
+      b[i] = uniform(rng, 0.1, 2.0);  // x0 = 0 is feasible
+    }
+    std::vector<char> enabled;
+    if (c % 5 == 0) {
+      enabled.assign(static_cast<std::size_t>(m), 1);
+      for (auto& e : enabled) e = test::uniform_int(rng, 0, 3) != 0 ? 1 : 0;
+    }
+    const Vector objective = test::unit_vector(rng, n);
+    const Vector x0 = Vector::Zero(n);
+    const LpSolution fresh = maximize_linear(A, b, objective, x0, enabled);
+    maximize_linear(A, b, objective, x0, enabled, workspace, reused);
+    ASSERT_EQ(reused.status, fresh.status) << c;
+    ASSERT_EQ(reused.x.size(), fresh.x.size()) << c;
+    EXPECT_EQ(std::memcmp(reused.x.data(), fresh.x.data(), sizeof(double) * static_cast<std::size_t>(n)), 0) << c;
+    EXPECT_EQ(std::memcmp(&reused.value, &fresh.value, sizeof(double)), 0) << c;
+    EXPECT_EQ(reused.working, fresh.working) << c;
+    EXPECT_EQ(reused.multipliers, fresh.multipliers) << c;
+    EXPECT_EQ(reused.iterations, fresh.iterations) << c;
+    if (fresh.status == LpSolution::Status::kUnbounded) {
+      ++unbounded;
+      ASSERT_EQ(reused.ray.size(), fresh.ray.size()) << c;
+      EXPECT_EQ(std::memcmp(reused.ray.data(), fresh.ray.data(), sizeof(double) * static_cast<std::size_t>(n)), 0)
+          << c;
+    }
+  }
+  EXPECT_GT(unbounded, 100);
+  EXPECT_LT(unbounded, 1400);
 }
 
 }  // namespace

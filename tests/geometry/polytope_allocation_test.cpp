@@ -1,5 +1,6 @@
 // The per-step members of Polytope allocate nothing (polytope.hpp): facet
-// access, max_violation, contains(point), and the planar projection.
+// access, max_violation, contains(point), the planar projection, and, once
+// their buffers have grown, the Chebyshev ball and the in-place intersection.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -59,6 +60,42 @@ TEST(PolytopeAllocation, ReassignedPolytopesKeepTheirBuffers) {
   EXPECT_GT(cycle(), 0u);  // the first cycle grows the buffers (the count sees them)
   EXPECT_EQ(cycle(), 0u);
   EXPECT_EQ(cycle(), 0u);
+}
+
+// What a moving bounded set costs the automaton at every supervisor
+// instant: C = C_s ∩ C_h built in place, its Chebyshev ball into a kept
+// Ball, and an emptiness question. Row counts change from one set to the
+// next; once the buffers (the polytope's, the ball's, and this thread's LP
+// and sorting buffers) have held the most, nothing is allocated.
+TEST(PolytopeAllocation, ChebyshevBallsAndIntersectionsKeepTheirBuffers) {
+  ASSERT_TRUE(testing::counting_allocator_linked());
+  std::vector<Polytope> slots, rows;
+  for (int k : {8, 3, 12, 5}) slots.push_back(Polytope::regular_polygon(k, 0.6, Vector2(0.1 * k, -0.2 * k), 0.3 * k));
+  for (int k : {0, 2, 6, 1}) {
+    std::vector<Eigen::Vector3d> halfplanes;
+    for (int j = 0; j < k; ++j) halfplanes.emplace_back(std::cos(j + 0.5), std::sin(j + 0.5), 0.2 + 0.1 * j);
+    rows.push_back(Polytope::from_halfplanes(halfplanes));
+  }
+  Polytope both(2);
+  Polytope::Ball ball;
+  double sink = 0.0;
+  auto cycle = [&] {
+    testing::AllocationCounter counter;
+    for (const Polytope& slot : slots) {
+      for (const Polytope& hard : rows) {
+        both.assign_intersection(slot, hard);
+        both.chebyshev_ball(ball);
+        sink += ball.center.sum() + ball.radius;
+        sink += both.is_empty() ? 1.0 : 0.0;
+        sink += slot.is_empty(ball) ? 1.0 : 0.0;
+      }
+    }
+    return counter.allocations();
+  };
+  EXPECT_GT(cycle(), 0u);  // the first cycle grows the buffers
+  EXPECT_EQ(cycle(), 0u);
+  EXPECT_EQ(cycle(), 0u);
+  EXPECT_TRUE(std::isfinite(sink));
 }
 
 }  // namespace

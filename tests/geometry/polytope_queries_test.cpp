@@ -5,8 +5,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <numbers>
 #include <string>
+#include <thread>
+#include <vector>
 
 #include "random_sets.hpp"
 #include "viabot/core/error.hpp"
@@ -392,6 +395,53 @@ TEST(Queries, EmptySetsHaveNegativeRadius) {
   const Polytope C = Polytope::box(Vector2(1e4 + 1, 1e4), Vector2(1e4 + 2, 1e4 + 1));
   EXPECT_FALSE(A.intersect(C).is_empty());
   EXPECT_EQ(A.intersect(C).vertices_2d().size(), 2u);
+}
+
+// The Chebyshev LP keeps its buffers per thread (polytope_queries.cpp).
+// Nothing a call leaves in them may reach the next call's result: 600
+// random sets in the plane and in 3-D (whole, empty, bounded or not, 1 to
+// 24 rows), their balls found on this thread in an order where sizes and
+// dimensions alternate (after a 200-row set has grown the buffers), and
+// into one reused Ball, are bit for bit the balls a fresh thread finds, its
+// buffers new, and the same as is_empty()'s answer.
+TEST(PolytopeQueries, ChebyshevBallIsTheSameOnAFreshThread) {
+  test::Rng rng(20261220);
+  std::vector<Polytope> sets;
+  for (int c = 0; c < 600; ++c) sets.push_back(test::random_mixed_set(rng, c % 4 == 3 ? 3 : 2));
+  struct Found {
+    std::vector<double> center;
+    double radius;
+    bool empty;
+  };
+  auto find = [&](std::vector<Found>& out) {
+    Polytope::Ball ball;
+    for (const Polytope& P : sets) {
+      P.chebyshev_ball(ball);
+      out.push_back({std::vector<double>(ball.center.data(), ball.center.data() + ball.center.size()), ball.radius,
+                     P.is_empty()});
+      const Polytope::Ball fresh = P.chebyshev_ball();
+      EXPECT_EQ(std::vector<double>(fresh.center.data(), fresh.center.data() + fresh.center.size()),
+                out.back().center);
+      EXPECT_EQ(fresh.radius, out.back().radius);
+    }
+  };
+  (void)test::random_halfspaces(rng, Vector::Zero(2), 1.0, 200).chebyshev_ball();  // grows this thread's buffers
+  std::vector<Found> here, there;
+  find(here);
+  std::thread([&] { find(there); }).join();
+  ASSERT_EQ(here.size(), there.size());
+  int empty = 0, unbounded = 0;
+  for (std::size_t k = 0; k < here.size(); ++k) {
+    ASSERT_EQ(here[k].center.size(), there[k].center.size()) << k;
+    EXPECT_EQ(std::memcmp(here[k].center.data(), there[k].center.data(), here[k].center.size() * sizeof(double)), 0)
+        << k;
+    EXPECT_EQ(std::memcmp(&here[k].radius, &there[k].radius, sizeof(double)), 0) << k;
+    EXPECT_EQ(here[k].empty, there[k].empty) << k;
+    empty += here[k].empty ? 1 : 0;
+    unbounded += std::isinf(here[k].radius) ? 1 : 0;
+  }
+  EXPECT_GT(empty, 30);
+  EXPECT_GT(unbounded, 30);
 }
 
 }  // namespace

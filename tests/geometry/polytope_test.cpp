@@ -2,15 +2,18 @@
 // LP-based queries: see the other test files) and of every error message.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <optional>
 #include <random>
 #include <string>
+#include <thread>
 #include <limits>
 #include <numbers>
 #include <vector>
 
+#include "random_sets.hpp"
 #include "viabot/core/error.hpp"
 #include "viabot/geometry/polytope.hpp"
 
@@ -226,6 +229,121 @@ TEST(Polytope, AssignHalfplanesIsFromHalfplanesBitForBit) {
   }
   EXPECT_GT(failures, 300);   // the error paths ran
   EXPECT_LT(failures, 2700);  // and so did the others
+}
+
+// assign_intersection() against intersect() (which sorts a matrix's rows
+// through an index vector and builds a new polytope): the same rows bit for
+// bit and the same scale, over 2000 random pairs in the plane and in 3-D,
+// whole, empty, bounded or not, into one polytope reused throughout. One
+// pair in four shares rows (the second operand holds all of the first's),
+// and each shared row appears once. Operands of different dimensions throw
+// and leave the polytope as it was.
+TEST(Polytope, AssignIntersectionIsIntersectBitForBit) {
+  test::Rng rng(20261219);
+  Polytope reused(2);
+  int merged = 0;
+  for (int c = 0; c < 2000; ++c) {
+    const int n = c % 3 == 2 ? 3 : 2;
+    const Polytope p = test::random_mixed_set(rng, n);
+    Polytope q = test::random_mixed_set(rng, n);
+    if (c % 4 == 0) q = q.intersect(p);
+    const Polytope expected = p.intersect(q);
+    for (int order = 0; order < 2; ++order) {
+      if (order == 0) {
+        reused.assign_intersection(p, q);
+      } else {
+        reused.assign_intersection(q, p);
+      }
+      ASSERT_EQ(reused.dim(), n) << c;
+      ASSERT_EQ(reused.num_facets(), expected.num_facets()) << c;
+      const auto m = static_cast<std::size_t>(expected.num_facets());
+      if (m > 0) {
+        EXPECT_EQ(std::memcmp(reused.A().data(), expected.A().data(), n * m * sizeof(double)), 0) << c;
+        EXPECT_EQ(std::memcmp(reused.b().data(), expected.b().data(), m * sizeof(double)), 0) << c;
+      }
+      EXPECT_EQ(reused.scale(), expected.scale()) << c;
+    }
+    if (expected.num_facets() < p.num_facets() + q.num_facets()) ++merged;
+  }
+  EXPECT_GT(merged, 300);  // shared rows were met, and kept once
+  const Polytope before = reused;
+  EXPECT_THROW(reused.assign_intersection(Polytope::box(Vector2(0, 0), Vector2(1, 1)), Polytope(3)), GeometryError);
+  EXPECT_TRUE(reused == before);
+  EXPECT_EQ(reused.scale(), before.scale());
+}
+
+// The in-place hull and regular polygon keep their working buffers per
+// thread. Into one polytope reused throughout, with sizes that change from
+// one case to the next, they give bit for bit what the constructors give on
+// a fresh thread (its buffers new), and the same error for a collinear set,
+// before which the polytope is left as it was.
+TEST(Polytope, AssignedHullsAndPolygonsAreTheConstructorsOnThisThreadAndAFreshOne) {
+  test::Rng rng(20261222);
+  std::vector<std::vector<Vector2>> clouds;
+  std::vector<std::array<double, 5>> polygons;  // facets, radius, centre, rotation
+  for (int c = 0; c < 400; ++c) {
+    std::vector<Vector2> cloud(static_cast<std::size_t>(test::uniform_int(rng, 3, 30)));
+    const bool collinear = c % 10 == 0;
+    for (auto& p : cloud) {
+      const double u = test::uniform(rng, -5.0, 5.0);
+      p = collinear ? Vector2(u, u) : Vector2(u, test::uniform(rng, -5.0, 5.0));  // on y = x: exactly collinear
+    }
+    clouds.push_back(cloud);
+    polygons.push_back({static_cast<double>(test::uniform_int(rng, 3, 40)), test::uniform(rng, 0.1, 9.0),
+                        test::uniform(rng, -50.0, 50.0), test::uniform(rng, -50.0, 50.0), test::uniform(rng, -4.0, 4.0)});
+  }
+  auto build = [&](bool in_place) {
+    std::vector<std::optional<Polytope>> out;
+    std::vector<std::string> errors;
+    Polytope reused = Polytope::box(Vector2(0, 0), Vector2(1, 1));
+    for (std::size_t c = 0; c < clouds.size(); ++c) {
+      const Polytope before = reused;
+      try {
+        if (in_place) {
+          reused.assign_convex_hull(clouds[c]);
+          out.emplace_back(reused);
+        } else {
+          out.emplace_back(Polytope::convex_hull(clouds[c]));
+        }
+        errors.emplace_back();
+      } catch (const GeometryError& e) {
+        EXPECT_TRUE(reused == before) << c << ": left as it was";
+        out.emplace_back(std::nullopt);
+        errors.emplace_back(e.what());
+      }
+      const auto& g = polygons[c];
+      if (in_place) {
+        reused.assign_regular_polygon(static_cast<int>(g[0]), g[1], Vector2(g[2], g[3]), g[4]);
+        out.emplace_back(reused);
+      } else {
+        out.emplace_back(Polytope::regular_polygon(static_cast<int>(g[0]), g[1], Vector2(g[2], g[3]), g[4]));
+      }
+      errors.emplace_back();
+    }
+    return std::make_pair(out, errors);
+  };
+  const auto here = build(true);
+  for (std::size_t k = 0; k < here.first.size(); ++k) EXPECT_EQ(here.first[k].has_value(), here.second[k].empty()) << k;
+  std::pair<std::vector<std::optional<Polytope>>, std::vector<std::string>> there;
+  std::thread([&] { there = build(false); }).join();
+  ASSERT_EQ(here.first.size(), there.first.size());
+  int collinear = 0;
+  for (std::size_t k = 0; k < here.first.size(); ++k) {
+    EXPECT_EQ(here.second[k], there.second[k]) << k;
+    if (!there.first[k]) {
+      ++collinear;
+      continue;
+    }
+    ASSERT_TRUE(here.first[k].has_value()) << k;
+    const Polytope& a = *here.first[k];
+    const Polytope& b = *there.first[k];
+    ASSERT_EQ(a.num_facets(), b.num_facets()) << k;
+    const auto m = static_cast<std::size_t>(a.num_facets());
+    EXPECT_EQ(std::memcmp(a.A().data(), b.A().data(), 2 * m * sizeof(double)), 0) << k;
+    EXPECT_EQ(std::memcmp(a.b().data(), b.b().data(), m * sizeof(double)), 0) << k;
+    EXPECT_EQ(a.scale(), b.scale()) << k;
+  }
+  EXPECT_EQ(collinear, 40);
 }
 
 // Copies and moves: a copy into a polytope with a larger buffer is equal to

@@ -74,6 +74,31 @@ inline Polytope random_regular(Rng& g, const Vector2& c, double r) {
                                    uniform(g, -4.0, 4.0));
 }
 
+/// A set of any of the kinds the LPs meet, in Rⁿ: the whole space (1 in
+/// 10), an empty set (two opposite rows 2 m apart beside random ones, 1 in
+/// 10), a planar hull (1 in 5, n = 2), or 1 … 24 random half-spaces about a
+/// random centre up to 50 m out (bounded or not).
+inline Polytope random_mixed_set(Rng& g, int n) {
+  const int kind = uniform_int(g, 0, 9);
+  const Vector c = random_point(g, Vector::Zero(n), 50.0);
+  if (kind == 0) return Polytope::whole_space(n);
+  if (kind == 1) {
+    const Polytope others = random_halfspaces(g, c, 3.0, uniform_int(g, 0, 6));
+    const Vector a = unit_vector(g, n);
+    Polytope::Matrix A(others.num_facets() + 2, n);
+    Vector b(others.num_facets() + 2);
+    A.topRows(others.num_facets()) = others.A();
+    b.head(others.num_facets()) = others.b();
+    A.row(others.num_facets()) = a.transpose();
+    b[others.num_facets()] = a.dot(c) - 1.0;
+    A.row(others.num_facets() + 1) = -a.transpose();
+    b[others.num_facets() + 1] = -a.dot(c) - 1.0;
+    return Polytope::from_halfspaces(A, b);
+  }
+  if (n == 2 && kind <= 3) return random_hull(g, Vector2(c[0], c[1]), uniform(g, 0.1, 5.0));
+  return random_halfspaces(g, c, uniform(g, 0.1, 5.0), uniform_int(g, 1, 24));
+}
+
 /// Independent reference projection: every subset S of at most n rows, the
 /// equality-constrained projection x = y − N_S λ with N_Sᵀx = b_S solved by
 /// a dense LDLᵀ of N_SᵀN_S; keep x feasible within `tol` with λ ≥ −tol, return

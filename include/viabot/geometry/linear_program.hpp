@@ -22,8 +22,15 @@
 // (VIABOT_ASSERT: exceeding it is a bug).
 //
 // Cost per iteration O(m·n + n³); n is small (≤ ~8), m up to a few hundred.
-// Allocates (it is not on the per-step path).
+//
+// Allocation: the overload that returns its LpSolution allocates its buffers
+// at every call. The one that takes an LpWorkspace and an LpSolution to fill
+// keeps both's buffers: once they have served an LP of as many rows and the
+// same number of variables, a call allocates nothing (the per-step path:
+// the automaton's Chebyshev centres, polytope_queries.cpp). Both run the same
+// arithmetic, so they give the same bits.
 #include <Eigen/Core>
+#include <memory>
 #include <vector>
 
 #include "viabot/core/numeric.hpp"
@@ -38,7 +45,7 @@ struct LpSolution {
   /// cᵀx (for kUnbounded, +∞).
   double value = 0.0;
   /// For kUnbounded: a direction d with cᵀd > 0 and aᵢ·d ≤ 0 for every
-  /// enabled row.
+  /// enabled row. Otherwise empty, or (a reused solution) left as it was.
   Vector ray;
   /// The working set at the end and its multipliers: c = Σ λⱼ a_{working[j]}.
   std::vector<int> working;
@@ -53,5 +60,30 @@ struct LpSolution {
 using LpMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 LpSolution maximize_linear(const Eigen::Ref<const LpMatrix>& A, const Eigen::Ref<const Vector>& b, const Vector& c, const Vector& x0,
                            const std::vector<char>& enabled = {});
+
+/// The solver's scratch (unit rows, masks, the working set's basis), kept
+/// from one call to the next. Its contents never reach a result: every
+/// entry a call reads, that call wrote. One workspace serves one thread at a
+/// time.
+class LpWorkspace {
+ public:
+  LpWorkspace();
+  ~LpWorkspace();
+  LpWorkspace(LpWorkspace&&) noexcept;
+  LpWorkspace& operator=(LpWorkspace&&) noexcept;
+
+  struct Buffers;  // linear_program.cpp
+
+ private:
+  friend void maximize_linear(const Eigen::Ref<const LpMatrix>& A, const Eigen::Ref<const Vector>& b,
+                              const Vector& c, const Vector& x0, const std::vector<char>& enabled,
+                              LpWorkspace& workspace, LpSolution& out);
+  std::unique_ptr<Buffers> buffers_;
+};
+
+/// The same LP, written into `out` (every field set, but `ray` only for
+/// kUnbounded), with `workspace`'s buffers: see "Allocation" above.
+void maximize_linear(const Eigen::Ref<const LpMatrix>& A, const Eigen::Ref<const Vector>& b, const Vector& c,
+                     const Vector& x0, const std::vector<char>& enabled, LpWorkspace& workspace, LpSolution& out);
 
 }  // namespace viabot

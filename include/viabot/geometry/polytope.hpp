@@ -17,9 +17,14 @@
 //  - project() is the exact Euclidean projection (a finite active-set
 //    method; the KKT residual is at rounding level), not an iterative
 //    approximation.
-//  - No member allocates except constructors, intersect(), tangent_cone(),
-//    without_redundant() and vertices_2d(). max_violation(), contains() and
-//    facet access are allocation-free, for the per-step path.
+//  - The per-step members allocate nothing: max_violation(), contains() of
+//    a point, facet access and project_2d() never; chebyshev_ball() into a
+//    kept Ball, is_empty() and assign_intersection() once their buffers have
+//    held as many rows (the LP's and the sort's are kept per thread). The
+//    constructors, intersect(), tangent_cone(), without_redundant(),
+//    vertices_2d() and contains() of a polytope allocate, and so does
+//    is_bounded() but for a planar set of up to 32 rows whose normals leave
+//    no gap within 1e-6 of π.
 //  - The rows live in one buffer that keeps its capacity: copy-assigning a
 //    polytope into one that has held as many rows, and assign_halfplanes()
 //    into one that has, allocate nothing (a supervisor that rebuilds a
@@ -79,11 +84,21 @@ class Polytope {
   /// rotation. facets ≥ 3, radius > 0. Facet k joins vertex k to vertex k+1.
   static Polytope regular_polygon(int facets, double radius, const Vector2& center = Vector2::Zero(),
                                   double rotation = 0.0);
+  /// *this = regular_polygon(…), the same rows, in this polytope's buffer
+  /// (no allocation once it, and this thread, have held as many facets).
+  /// Throws as regular_polygon() does; *this is then unchanged, or (a facet
+  /// beyond kMaxCoordinate) the whole plane.
+  void assign_regular_polygon(int facets, double radius, const Vector2& center = Vector2::Zero(),
+                              double rotation = 0.0);
   /// Convex hull of points in the plane. Needs at least three points that are
   /// not collinear (GeometryError "collinear" otherwise). Duplicates and
   /// interior points are allowed and dropped. Facets are in counter-clockwise
   /// order of the hull.
   static Polytope convex_hull(std::span<const Vector2> points);
+  /// *this = convex_hull(points), the same rows, in this polytope's buffer
+  /// (no allocation once it, and this thread, have held as many). Throws as
+  /// convex_hull() does, before any change.
+  void assign_convex_hull(std::span<const Vector2> points);
 
   int dim() const { return dim_; }
   int num_facets() const { return rows_; }
@@ -175,6 +190,11 @@ class Polytope {
   /// with exact duplicates removed, so that the result is bit-identical
   /// whatever order the operands came in. Dimensions must agree.
   Polytope intersect(const Polytope& other) const;
+  /// *this = p ∩ q, the same rows as p.intersect(q), built in this
+  /// polytope's buffer: no allocation once it has held as many rows (and
+  /// this thread has sorted as many). Neither operand may be *this.
+  /// Throws GeometryError, leaving *this unchanged, if the dimensions differ.
+  void assign_intersection(const Polytope& p, const Polytope& q);
 
   /// Exact emptiness test: true iff no x satisfies A x ≤ b + tol, with tol a
   /// rounding-level tolerance (scaled_tolerance(max(scale(), ‖c‖∞)), c the
@@ -196,6 +216,10 @@ class Polytope {
     double radius = 0.0;
   };
   Ball chebyshev_ball() const;
+  /// The same ball, written into `into` (its center's storage reused).
+  /// Allocates nothing once this thread has solved a Chebyshev LP of as
+  /// many rows in this dimension (the LP's buffers are kept per thread).
+  void chebyshev_ball(Ball& into) const;
   /// is_empty() from a ball that chebyshev_ball() returned for this same
   /// set: the same answer, without solving the LP again.
   bool is_empty(const Ball& own_ball) const;
