@@ -1,6 +1,7 @@
 #include "viabot/behavior/behavior_automaton.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -40,6 +41,22 @@ std::optional<Vector2> nudge_inside(const Polytope& set, Vector2 p, double limit
   }
   if (set.max_violation(p) <= 0.0) return p;
   return std::nullopt;
+}
+
+// Scratch of update_sets() and compute_target(), kept per thread: C = C_s ∩ C_h
+// and its Chebyshev ball, which a moving bounded set (a formation slot)
+// needs at every supervisor instant. Built in buffers that keep their
+// capacity, so that those updates allocate nothing once grown; every call
+// writes what it reads.
+struct TargetScratch {
+  Polytope set{2};
+  Polytope box{2}, local{2};  // an unbounded C's box about the robot's projection, and C within it
+  Polytope::Ball ball;
+};
+
+TargetScratch& target_scratch() {
+  thread_local TargetScratch scratch;
+  return scratch;
 }
 
 }  // namespace
@@ -134,7 +151,9 @@ std::uint32_t BehaviorAutomaton::update_sets(const Polytope& soft, const Polytop
   } else if (witness_in_hard && soft.max_violation(*in_hard) <= 0.0) {
     viable_set_empty_ = false;
   } else {
-    viable_set_empty_ = soft.intersect(hard).is_empty();
+    Polytope& both = target_scratch().set;
+    both.assign_intersection(soft, hard);
+    viable_set_empty_ = both.is_empty();
   }
   soft_bounded_ = soft.is_bounded();
   // A bounded soft set makes C (or C_s when C is empty) bounded, and then
@@ -161,7 +180,8 @@ std::uint32_t BehaviorAutomaton::update_sets(const Polytope& soft, const Polytop
     };
     bool soft_empty = false;
     if (!deep_inside(target_) && !(witness != nullptr && deep_inside(*witness))) {
-      const Polytope::Ball ball = soft.chebyshev_ball();
+      Polytope::Ball& ball = target_scratch().ball;
+      soft.chebyshev_ball(ball);
       soft_empty = soft.is_empty(ball);
       if (!soft_empty && ball.radius < r_min) status |= StepStatus::kThinSet;
     }
@@ -189,13 +209,19 @@ Mode BehaviorAutomaton::guard(const PlanarRows& rows, const Vector2& x, Mode fro
 void BehaviorAutomaton::compute_target(const Vector2& x) {
   // DESIGN point 4: the center of C. Prefer C = C_s ∩ C_h so that the target
   // is safe; fall back to C_s when that intersection is empty.
-  Polytope c = viable_set_empty_ ? behavior_.soft_set : behavior_.soft_set.intersect(behavior_.hard_set);
+  TargetScratch& scratch = target_scratch();
+  const Polytope* c = &behavior_.soft_set;
+  if (!viable_set_empty_) {
+    scratch.set.assign_intersection(behavior_.soft_set, behavior_.hard_set);
+    c = &scratch.set;
+  }
   // c has every row of C_s: a bounded C_s (no d ≠ 0 with A_s d ≤ 0) leaves
   // c no recession direction either, and is_bounded() reads the rows only.
-  if (soft_bounded_ || c.is_bounded()) {
-    target_ = c.chebyshev_ball().center.head<2>();
+  if (soft_bounded_ || c->is_bounded()) {
+    c->chebyshev_ball(scratch.ball);
+    target_ = scratch.ball.center.head<2>();
   } else {
-    const Vector p = c.project(x);
+    const Vector2 p = c->project_2d(x);
     const double r_min = model_->min_reachable_radius(dt_);
     const double half = std::max(10.0 * r_min, (p - x).norm());
     // Boxes live within the coordinate range (an absurd v_max would push a
@@ -203,8 +229,13 @@ void BehaviorAutomaton::compute_target(const Vector2& x) {
     auto clamp = [](double v) { return std::clamp(v, -kMaxCoordinate, kMaxCoordinate); };
     const Vector2 lo(clamp(std::min(p[0] - half, p[0])), clamp(std::min(p[1] - half, p[1])));
     const Vector2 hi(clamp(std::max(p[0] + half, p[0])), clamp(std::max(p[1] + half, p[1])));
-    const Polytope local = c.intersect(Polytope::box(lo, hi));
-    target_ = local.chebyshev_ball().center.head<2>();
+    // Polytope::box(lo, hi)'s rows, built in place.
+    const std::array<Eigen::Vector3d, 4> sides = {Eigen::Vector3d(1.0, 0.0, hi.x()), Eigen::Vector3d(-1.0, 0.0, -lo.x()),
+                                                  Eigen::Vector3d(0.0, 1.0, hi.y()), Eigen::Vector3d(0.0, -1.0, -lo.y())};
+    scratch.box.assign_halfplanes(sides);
+    scratch.local.assign_intersection(*c, scratch.box);
+    scratch.local.chebyshev_ball(scratch.ball);
+    target_ = scratch.ball.center.head<2>();
   }
   target_valid_ = true;
 }

@@ -65,13 +65,19 @@ double InterceptTask::set_circumradius() const {
 }
 
 TaskOutput InterceptTask::update(const SupervisorView& view) {
+  TaskOutput out;
+  update_into(view, out);
+  return out;
+}
+
+void InterceptTask::update_into(const SupervisorView& view, TaskOutput& out) {
   const Intruder& who = view.world().intruders[static_cast<std::size_t>(intruder_)];
   const SensedIntruder e = estimate_intruder(who.path, sensing_, view.seed(), intruder_, view.time());
-  TaskOutput out;
-  out.soft = Polytope::regular_polygon(facets_, set_circumradius(), e.position + slot_);
-  out.profile = VelocityProfile::track(e.velocity, 0.0, heading_gain_);
+  out.soft.assign_regular_polygon(facets_, set_circumradius(), e.position + slot_);
+  out.hard.assign_halfplanes({});
+  out.profile.assign_track(e.velocity, 0.0, heading_gain_);
   out.set_velocity = e.velocity;
-  return out;
+  out.label.clear();
 }
 
 }  // namespace viabot

@@ -21,8 +21,8 @@ ObstacleAvoidanceTask::ObstacleAvoidanceTask(std::vector<DiskObstacle> points,
   }
 }
 
-Polytope ObstacleAvoidanceTask::avoidance_set(const Vector2& x) const {
-  std::vector<Eigen::Vector3d> rows;
+void ObstacleAvoidanceTask::avoidance_rows(const Vector2& x, std::vector<Eigen::Vector3d>& rows) const {
+  rows.clear();
   auto tangent_row = [&](const Vector2& nearest, double safety) {
     const Vector2 gap = nearest - x;
     const double distance = gap.norm();
@@ -39,14 +39,28 @@ Polytope ObstacleAvoidanceTask::avoidance_set(const Vector2& x) const {
     distance_to(o, x, &nearest);
     tangent_row(nearest, o.safety_distance);
   }
+}
+
+Polytope ObstacleAvoidanceTask::avoidance_set(const Vector2& x) const {
+  std::vector<Eigen::Vector3d> rows;
+  avoidance_rows(x, rows);
   return Polytope::from_halfplanes(rows);
 }
 
 TaskOutput ObstacleAvoidanceTask::update(const SupervisorView& view) {
   TaskOutput out;
+  update_into(view, out);
+  return out;
+}
+
+void ObstacleAvoidanceTask::update_into(const SupervisorView& view, TaskOutput& out) {
   const auto& me = view.robots()[static_cast<std::size_t>(view.self())];
-  out.hard = avoidance_set(RobotModel::position(me.q));
-  return out;  // the null profile p_oa = 0 of Sec. 5
+  avoidance_rows(RobotModel::position(me.q), rows_);
+  out.soft.assign_halfplanes({});
+  out.hard.assign_halfplanes(rows_);
+  out.profile.clear();  // the null profile p_oa = 0 of Sec. 5
+  out.set_velocity = Vector2::Zero();
+  out.label.clear();
 }
 
 }  // namespace viabot

@@ -46,11 +46,13 @@ double interval_excess(const Polytope& set, const Vector2& x0, std::span<const V
   return worst;
 }
 
-// Is p inside the convex hull of `points` (closed)?
-bool inside_hull(const std::vector<Vector2>& points, const Vector2& p) {
+// Is p inside the convex hull of `points` (closed)? The hull is built in
+// `hull`, whose buffer the run keeps.
+bool inside_hull(std::span<const Vector2> points, const Vector2& p, Polytope& hull) {
   if (points.size() < 3) return false;
   try {
-    return Polytope::convex_hull(points).max_violation(p) <= 0.0;
+    hull.assign_convex_hull(points);
+    return hull.max_violation(p) <= 0.0;
   } catch (const GeometryError&) {
     return false;  // collinear interceptors enclose nothing
   }
@@ -275,9 +277,10 @@ struct Simulation::Impl {
     // Scratch of supervise_avoiding(): a robot's avoidance rows as a set,
     // and their intersection with a fixed hard set.
     Polytope avoidance_rows{2}, composed_hard{2};
-    // Scratch of supervise_robot(): the composed sets, each task's output
-    // (by its index in the robot's list) and the profiles to add.
-    Polytope soft{2}, hard{2};
+    // Scratch of supervise_robot(): the composed sets, the spare that two
+    // parts are met in, each task's output (by its index in the robot's
+    // list) and the profiles to add.
+    Polytope soft{2}, hard{2}, met{2};
     std::vector<TaskOutput> outputs;
     std::vector<const VelocityProfile*> profiles;
   };
@@ -391,20 +394,20 @@ struct Simulation::Impl {
     // Composition by the paper's rule: sets intersect, profiles add. It is
     // built in the block's scratch and each task writes into its own
     // TaskOutput there, so that nothing is allocated once their buffers
-    // have grown; only an intersection of two parts that are not the whole
-    // plane (two soft sets, or a fixed hard set and robot avoidance's)
-    // allocates. The whole plane is the identity of the intersection, so
-    // it is skipped.
+    // have grown. The whole plane is the identity of the intersection, so
+    // it is skipped; two parts that are not are met in a spare polytope,
+    // which then changes places with the result.
     Polytope& soft = view.soft;
     Polytope& hard = view.hard;
     soft = r.base.soft_set;
     hard = r.base.hard_set;
-    auto meet = [](Polytope& into, const Polytope& part) {
+    auto meet = [&view](Polytope& into, const Polytope& part) {
       if (part.is_whole_space()) return;
       if (into.is_whole_space()) {
         into = part;
       } else {
-        into = into.intersect(part);
+        view.met.assign_intersection(into, part);
+        std::swap(into, view.met);
       }
     };
     if (view.outputs.size() < r.tasks.size()) view.outputs.resize(r.tasks.size());
@@ -475,15 +478,15 @@ struct Simulation::Impl {
     if (rows.empty() && r.applied && r.applied_is_base) return;
     // The rows go into the block's own polytope, whose buffer a crowd has
     // grown already, and the automaton copies them into its own: no
-    // allocation at the supervisor's rate (the intersection with a fixed
-    // hard set of the robot's own still allocates).
+    // allocation at the supervisor's rate, nor in the intersection with a
+    // fixed hard set of the robot's own (built in the block's polytope too).
     const Polytope* hard = &r.base.hard_set;
     if (!rows.empty()) {
       view.avoidance_rows.assign_halfplanes(rows);
       if (r.base.hard_set.is_whole_space()) {
         hard = &view.avoidance_rows;
       } else {
-        view.composed_hard = r.base.hard_set.intersect(view.avoidance_rows);
+        view.composed_hard.assign_intersection(r.base.hard_set, view.avoidance_rows);
         hard = &view.composed_hard;
       }
     }
@@ -878,6 +881,10 @@ RunStats Simulation::run(RunObserver& observer) {
     stats.intruders.push_back(std::move(is));
   }
   std::vector<double> time_after_reached(s.world_.intruders.size(), 0.0);
+  // The interceptors' positions and their hull at a sample, in buffers kept
+  // for the run.
+  std::vector<Vector2> corners;
+  Polytope hull(2);
 
   // Fewer threads than asked for a small fleet
   // (ExecutionOptions::min_robots_per_thread); the output is the same.
@@ -1008,13 +1015,13 @@ RunStats Simulation::run(RunObserver& observer) {
       if (interceptors[j].empty() || k == steps) continue;
       IntruderStats& is = stats.intruders[j];
       bool all_in = true;
-      std::vector<Vector2> hull;
+      corners.clear();
       for (int i : interceptors[j]) {
         all_in = all_in && s.snapshots_[static_cast<std::size_t>(i)].mode == Mode::kViable;
-        hull.push_back(RobotModel::position(s.snapshots_[static_cast<std::size_t>(i)].q));
+        corners.push_back(RobotModel::position(s.snapshots_[static_cast<std::size_t>(i)].q));
       }
       if (all_in && !is.time_reached) is.time_reached = t;
-      if (inside_hull(hull, s.world_.intruders[j].path.position(t + dt))) {
+      if (inside_hull(corners, s.world_.intruders[j].path.position(t + dt), hull)) {
         is.time_surrounded += dt;
         if (is.time_reached) time_after_reached[j] += dt;
       }

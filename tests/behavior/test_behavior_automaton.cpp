@@ -567,6 +567,66 @@ TEST(SetJump, SoftSetsProvedThickGiveTheLinearProgramsAnswers) {
   EXPECT_GT(thin, 300);     // and thin sets came often
 }
 
+TEST(SetJump, AnUnboundedSetsTargetIsTheCentreOfItsBoxAboutTheProjection) {
+  // For an unbounded C the z1 target is the Chebyshev centre of C within
+  // the box of half-width max(10·r_min, dist(x, C)) about π(x, C), found
+  // when the robot steps in z1 (in buffers kept per thread). Over random
+  // half-planes, wedges and strips, each with or without a hard row, and
+  // robots outside them, it must be that centre, to the last bit, as the
+  // public operations build it. (A wedge that the hard row closes is
+  // bounded: then the target is C's own centre.)
+  Random rng(20261223);
+  const Unicycle model(0.5, 2.0);
+  constexpr double kStep = 0.1;
+  const double r_min = model.min_reachable_radius(kStep);
+  BehaviorAutomaton automaton(model, behavior_in(Polytope(2), VelocityProfile::forward()), kStep);
+  int checked = 0, bounded = 0;
+  for (int c = 0; c < 1500; ++c) {
+    SCOPED_TRACE("seed 20261223, case " + std::to_string(c));
+    const Vector2 center = rng.point(20.0);
+    std::vector<Eigen::Vector3d> rows;
+    const int count = rng.integer(1, 2);
+    const double a0 = rng.uniform(-std::numbers::pi, std::numbers::pi);
+    for (int j = 0; j < count; ++j) {
+      // A strip (opposite normals) one time in three, else a half-plane or a wedge.
+      const double a = j == 0 ? a0 : (rng.coin(1.0 / 3.0) ? a0 + std::numbers::pi : a0 + rng.uniform(-2.0, 2.0));
+      const Vector2 n(std::cos(a), std::sin(a));
+      rows.emplace_back(n.x(), n.y(), n.dot(center) + rng.uniform(0.5, 3.0));
+    }
+    const Polytope soft = Polytope::from_halfplanes(rows);
+    Polytope hard(2);
+    if (rng.coin(0.4)) {
+      const double a = rng.uniform(-std::numbers::pi, std::numbers::pi);
+      const Vector2 n(std::cos(a), std::sin(a));
+      hard = Polytope::from_halfplanes(std::vector<Eigen::Vector3d>{{n.x(), n.y(), n.dot(center) + rng.uniform(1.0, 5.0)}});
+    }
+    const Vector2 x = center + rng.point(15.0);
+    if (soft.max_violation(x) <= 0.1) continue;  // the robot must be in z1
+    const StateVector q = pose(x.x(), x.y(), rng.uniform(-3, 3));
+    automaton.update_sets(soft, hard, 0.1 * c);
+    automaton.reset(0.1 * c, q);
+    const StepResult r = automaton.step(0.1 * c, q);
+    ASSERT_EQ(r.mode, Mode::kNotViable);
+    const bool viable_empty = soft.intersect(hard).is_empty();
+    const Polytope c_set = viable_empty ? soft : soft.intersect(hard);
+    if (c_set.is_bounded()) {  // a wedge closed by the hard row: C's own centre
+      ASSERT_EQ(automaton.target(), Vector2(c_set.chebyshev_ball().center.head<2>()));
+      ++bounded;
+      continue;
+    }
+    const Vector p = c_set.project(x);
+    const double half = std::max(10.0 * r_min, (p - x).norm());
+    const Vector2 lo(std::min(p[0] - half, p[0]), std::min(p[1] - half, p[1]));
+    const Vector2 hi(std::max(p[0] + half, p[0]), std::max(p[1] + half, p[1]));
+    const Polytope local = c_set.intersect(Polytope::box(lo, hi));
+    const Vector2 want = local.chebyshev_ball().center.head<2>();
+    ASSERT_EQ(automaton.target(), want);
+    ++checked;
+  }
+  EXPECT_GT(checked, 800);
+  EXPECT_GT(bounded, 20);
+}
+
 TEST(RunTimeEmptySet, IsAStatusWithTheDocumentedFallback) {
   const Unicycle model(0.5, 2.0);
   BehaviorAutomaton automaton(model, behavior_in(Polytope::box(Vector2(-1, -1), Vector2(1, 1)),

@@ -201,6 +201,42 @@ TEST_F(StepAllocations, SetUpdatesWithChangingRowCountsAllocateNothingOnceGrown)
   EXPECT_EQ(cycle(), 0u);
 }
 
+// A robot outside an unbounded set (a half-plane, a wedge) finds its z1
+// target when it steps: C within a box about its projection, and that
+// set's Chebyshev centre, in buffers kept per thread. Once they have grown,
+// entering z1 again and again allocates nothing.
+TEST_F(StepAllocations, UnboundedSetTargetsAllocateNothingOnceGrown) {
+  const Unicycle model(2.0, 2.0);
+  Behavior behavior{"go", Polytope(2), Polytope(2), VelocityProfile::forward(), {}};
+  BehaviorAutomaton automaton(model, behavior, kDt);
+  std::vector<Polytope> softs;
+  for (int k = 0; k < 6; ++k) {
+    std::vector<Eigen::Vector3d> rows;
+    for (int j = 0; j <= k % 3; ++j) {
+      const double a = 0.3 * k + 0.9 * j;
+      rows.emplace_back(std::cos(a), std::sin(a), -2.0);  // the origin outside
+    }
+    softs.push_back(Polytope::from_halfplanes(rows));
+  }
+  const Eigen::Vector3d wall(0.0, 1.0, 40.0);
+  const Polytope hard = Polytope::from_halfplanes(std::span<const Eigen::Vector3d>(&wall, 1));
+  const Polytope whole(2);
+  const StateVector q = pose(0.0, 0.0, 0.0);
+  auto cycle = [&] {
+    AllocationCounter counter;
+    for (std::size_t i = 0; i < softs.size(); ++i) {
+      const double t = 0.01 * static_cast<double>(i);
+      automaton.update_sets(softs[i], i % 2 == 0 ? hard : whole, t);
+      automaton.reset(t, q);
+      EXPECT_EQ(automaton.step(t, q).mode, Mode::kNotViable) << i;
+    }
+    return counter.allocations();
+  };
+  cycle();  // grows the buffers
+  EXPECT_EQ(cycle(), 0u);
+  EXPECT_EQ(cycle(), 0u);
+}
+
 // A supervisor recomposes each robot's profile at every instant: the tasks'
 // single-term profiles and their sum, written in place, allocate nothing
 // once each has held that many terms.

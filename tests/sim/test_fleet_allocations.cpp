@@ -22,6 +22,10 @@
 #include "viabot/models/unicycle.hpp"
 #include "viabot/sim/avoid_robots_task.hpp"
 #include "viabot/sim/circle_fleet.hpp"
+#include "viabot/sim/follow_task.hpp"
+#include "viabot/sim/intercept_task.hpp"
+#include "viabot/sim/obstacle_avoidance_task.hpp"
+#include "viabot/sim/patrol_task.hpp"
 #include "viabot/sim/simulation.hpp"
 
 namespace viabot {
@@ -58,6 +62,25 @@ class StepAllocations final : public RunObserver {
   std::size_t mark_ = 0;
   bool event_ = false;
 };
+
+// Runs `sim` (dt 0.05 s) on one thread, unrecorded, counting each step's
+// allocations: those of the quiet steps before `warm` seconds (the buffers
+// growing) and after.
+struct CountedRun {
+  RunStats stats;
+  std::size_t while_growing = 0, after = 0;
+};
+
+CountedRun run_counted(Simulation& sim, double duration, double warm) {
+  sim.set_execution({1, 1, false});
+  StepAllocations observer(static_cast<std::size_t>(std::llround(duration / 0.05)));
+  CountedRun out;
+  out.stats = sim.run(observer);
+  const std::size_t warm_steps = static_cast<std::size_t>(std::llround(warm / 0.05));
+  out.while_growing = observer.quiet_allocations(1, warm_steps);
+  out.after = observer.quiet_allocations(warm_steps, observer.steps().size());
+  return out;
+}
 
 // A task of the test's own that writes into its output in place, as the
 // built-in ones do: a soft half-plane x ≤ 3 + 0.2·sin t that moves at every
@@ -135,16 +158,13 @@ TEST(FleetAllocations, RobotsMeetingLapAfterLapAllocateNothingAfterTheFirstMeeti
   constexpr double kDuration = 120.0;  // about 19 laps
   constexpr double kWarm = 20.0;       // three laps
   Simulation sim = make_circling_pair(kDuration);
-  sim.set_execution({1, 1, false});
-  const std::size_t steps = static_cast<std::size_t>(std::llround(kDuration / 0.05));
-  StepAllocations observer(steps);
-  const RunStats stats = sim.run(observer);
+  const CountedRun run = run_counted(sim, kDuration, kWarm);
+  const RunStats& stats = run.stats;
   ASSERT_TRUE(stats.completed);
   EXPECT_GE(stats.min_robot_separation, 0.5);
   for (const RobotStats& r : stats.robots) EXPECT_EQ(r.hard_violations, 0) << r.name;
-  const std::size_t warm = static_cast<std::size_t>(std::llround(kWarm / 0.05));
-  EXPECT_GT(observer.quiet_allocations(1, warm), 0u) << "the buffers grew at first (the count sees them)";
-  EXPECT_EQ(observer.quiet_allocations(warm, observer.steps().size()), 0u);
+  EXPECT_GT(run.while_growing, 0u) << "the buffers grew at first (the count sees them)";
+  EXPECT_EQ(run.after, 0u);
 
   // The same run, recorded (which changes no number): after the warm-up
   // they still come within 0.7 m, where the row is in reach (its slack
@@ -160,26 +180,22 @@ TEST(FleetAllocations, RobotsMeetingLapAfterLapAllocateNothingAfterTheFirstMeeti
 // kept by a swaying wall. After the warm-up nothing is allocated: each task
 // writes into its own TaskOutput in the block's scratch, the sum is built in
 // the robot's own profile buffer, and the sets are copied into buffers that
-// keep their capacity. (A bounded soft set, a formation slot's or a patrol
-// corridor's, still costs the automaton a linear program at every update,
-// for the z1 target, and that allocates: docs/fleet.md.)
+// keep their capacity. (A bounded soft set that moves, which costs the
+// automaton a linear program at every update: FormationSquad below.)
 TEST(FleetAllocations, ComposedTasksAllocateNothingOnceGrown) {
   ASSERT_TRUE(testing::counting_allocator_linked());
   constexpr double kDuration = 120.0;
   constexpr double kWarm = 20.0;
   Simulation sim = make_circling_pair(kDuration, /*with_wall=*/true);
-  sim.set_execution({1, 1, false});
-  const std::size_t steps = static_cast<std::size_t>(std::llround(kDuration / 0.05));
-  StepAllocations observer(steps);
-  const RunStats stats = sim.run(observer);
+  const CountedRun run = run_counted(sim, kDuration, kWarm);
+  const RunStats& stats = run.stats;
   ASSERT_TRUE(stats.completed);
   for (const RobotStats& r : stats.robots) {
     EXPECT_EQ(r.hard_violations, 0) << r.name;
     EXPECT_EQ(r.samples_viable, r.samples) << r.name << " stays inside its wall";
   }
-  const std::size_t warm = static_cast<std::size_t>(std::llround(kWarm / 0.05));
-  EXPECT_GT(observer.quiet_allocations(1, warm), 0u);
-  EXPECT_EQ(observer.quiet_allocations(warm, observer.steps().size()), 0u);
+  EXPECT_GT(run.while_growing, 0u);
+  EXPECT_EQ(run.after, 0u);
 }
 
 // RVO2's Circle of 100: the crowd in the middle changes each robot's rows
@@ -201,6 +217,128 @@ TEST(FleetAllocations, CircleCrowdAllocatesOnlyToGrowItsBuffers) {
   EXPECT_EQ(stats.robots_at_goal, 100);
   const std::size_t quiet = observer.quiet_allocations(1, observer.steps().size());
   EXPECT_LE(quiet, 20u * 100u) << "allocations in steps that reported no event";
+}
+
+// The run completed, no robot left its hard set, and each one spent more
+// than half of its samples inside its soft set (its slot, its corridor).
+void expect_safe_and_mostly_inside(const RunStats& stats) {
+  ASSERT_TRUE(stats.completed);
+  for (const RobotStats& r : stats.robots) {
+    EXPECT_EQ(r.hard_violations, 0) << r.name;
+    EXPECT_GT(r.samples_viable, r.samples / 2) << r.name;
+  }
+}
+
+// A squad of formation_patrol_1000.yaml: a leader patrolling an 8 m square
+// (its corridor a bounded soft set that changes leg by leg) and two wings
+// in 8-gon slots 2 m to either side of it (bounded soft sets that move at
+// every instant), all three avoiding each other. Every update of a moving
+// bounded set asks for its Chebyshev centre (the z1 target) and the
+// intersection with the hard rows: before the linear programs and the
+// intersection worked in buffers that keep their capacity, this squad made
+// about 30 allocations per robot-step.
+Simulation make_squad(double duration) {
+  SimulationOptions options;
+  options.dt = 0.05;
+  options.duration = duration;
+  Simulation sim(World{}, options);
+  const auto leader_model = std::make_shared<Unicycle>(0.6, 2.0);
+  const auto wing_model = std::make_shared<Unicycle>(3.0, 4.0);
+  auto add = [&](const char* name, std::shared_ptr<const RobotModel> model, double x, double y,
+                 std::unique_ptr<SupervisorTask> task) {
+    RobotSetup setup;
+    setup.name = name;
+    setup.model = std::move(model);
+    setup.start = StateVector(3);
+    setup.start << x, y, 0.0;
+    setup.behavior.name = name;
+    setup.tasks.push_back(std::move(task));
+    setup.tasks.push_back(std::make_unique<AvoidRobotsTask>(0.4, 3.0));
+    sim.add_robot(std::move(setup));
+  };
+  PatrolRoute route;
+  route.waypoints = {{0.0, 0.0}, {8.0, 0.0}, {8.0, 8.0}, {0.0, 8.0}};
+  route.width = 4.0;
+  route.speed = 0.5;
+  route.tolerance = 1.0;
+  add("leader", leader_model, 0.0, 0.0, std::make_unique<PatrolTask>(route));
+  const Polytope slot = Polytope::regular_polygon(8, 0.6);
+  add("left", wing_model, -1.0, 2.0, std::make_unique<FollowTask>(0, Vector2(0.0, 2.0), slot, 0.0));
+  add("right", wing_model, -1.0, -2.0, std::make_unique<FollowTask>(0, Vector2(0.0, -2.0), slot, 0.0));
+  return sim;
+}
+
+TEST(FleetAllocations, FormationSquadAllocatesNothingOnceGrown) {
+  ASSERT_TRUE(testing::counting_allocator_linked());
+  constexpr double kDuration = 160.0;  // two rounds of the 32 m square at 0.5 m/s
+  constexpr double kWarm = 80.0;       // the first round: every leg's corridor seen
+  Simulation sim = make_squad(kDuration);
+  const CountedRun run = run_counted(sim, kDuration, kWarm);
+  const RunStats& stats = run.stats;
+  expect_safe_and_mostly_inside(stats);
+  EXPECT_GT(run.while_growing, 0u);
+  EXPECT_EQ(run.after, 0u);
+}
+
+// Surveillance: an intruder looping round a 6 m square at 0.5 m/s (48 s a
+// lap), three interceptors in slots 1 m from it, each also avoiding a post
+// just outside the square's lower side, within a fixed soft and a fixed
+// hard box of their own. So every built-in task of this kind writes in
+// place (the intercept octagon moves at every instant, the post's row comes
+// into reach and leaves it at every lap), two parts of each set that are not
+// the whole plane are met (the boxes with the octagon and with the post's
+// row), and the interceptors' hull is built at every sample for the
+// "surrounded" counter.
+Simulation make_interceptors(double duration) {
+  SimulationOptions options;
+  options.dt = 0.05;
+  options.duration = duration;
+  World world;
+  world.intruders.push_back(
+      {"intruder", IntruderPath::from_waypoints({{-3.0, -3.0}, {3.0, -3.0}, {3.0, 3.0}, {-3.0, 3.0}}, 0.5, true)});
+  Simulation sim(world, options);
+  const auto model = std::make_shared<Unicycle>(2.0, 4.0);
+  const Polytope soft_box = Polytope::box(Vector2(-8.0, -8.0), Vector2(8.0, 8.0));
+  const Polytope hard_box = Polytope::box(Vector2(-9.0, -9.0), Vector2(9.0, 9.0));
+  for (int i = 0; i < 3; ++i) {
+    const double angle = 2.0 * std::numbers::pi * i / 3.0;
+    const Vector2 slot(std::cos(angle), std::sin(angle));
+    RobotSetup setup;
+    setup.name = std::string(1, 'i').append(std::to_string(i));
+    setup.model = model;
+    setup.start = StateVector(3);
+    setup.start << -3.0 + slot.x(), -3.0 + slot.y(), 0.0;
+    setup.behavior.name = "intercept";
+    setup.behavior.soft_set = soft_box;
+    setup.behavior.hard_set = hard_box;
+    setup.tasks.push_back(std::make_unique<InterceptTask>(0, slot, 0.3, 8, SensingModel{}));
+    setup.tasks.push_back(
+        std::make_unique<ObstacleAvoidanceTask>(std::vector<DiskObstacle>{{Vector2(0.0, -4.2), 0.1}},
+                                                std::vector<ConvexObstacle>{}, 1.0));
+    sim.add_robot(std::move(setup));
+  }
+  return sim;
+}
+
+TEST(FleetAllocations, InterceptorsAllocateNothingOnceGrown) {
+  ASSERT_TRUE(testing::counting_allocator_linked());
+  constexpr double kDuration = 150.0;
+  constexpr double kWarm = 60.0;  // more than a lap
+  Simulation sim = make_interceptors(kDuration);
+  const CountedRun run = run_counted(sim, kDuration, kWarm);
+  const RunStats& stats = run.stats;
+  expect_safe_and_mostly_inside(stats);
+  double closest_to_post = std::numeric_limits<double>::infinity();
+  for (const RobotStats& r : stats.robots) {
+    for (const ObstacleClearance& c : r.clearances) closest_to_post = std::min(closest_to_post, c.min_distance);
+  }
+  EXPECT_LT(closest_to_post, 1.1) << "the post's row came within reach";
+  EXPECT_GE(closest_to_post, 0.1);
+  ASSERT_EQ(stats.intruders.size(), 1u);
+  EXPECT_TRUE(stats.intruders[0].time_reached.has_value());
+  EXPECT_GT(stats.intruders[0].time_surrounded, kDuration / 2);  // the hull counter ran
+  EXPECT_GT(run.while_growing, 0u);
+  EXPECT_EQ(run.after, 0u);
 }
 
 }  // namespace

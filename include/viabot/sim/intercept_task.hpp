@@ -47,6 +47,7 @@ class InterceptTask final : public SupervisorTask {
 
   std::string_view kind() const override { return "intercept"; }
   TaskOutput update(const SupervisorView& view) override;
+  void update_into(const SupervisorView& view, TaskOutput& out) override;
 
   int intruder() const { return intruder_; }
   const SensingModel& sensing() const { return sensing_; }

@@ -14,6 +14,7 @@
 // from every obstacle it is the whole plane. Being hard, it is enforced in
 // both modes of the automaton, so no mode ever drives the robot into an
 // obstacle's safety region.
+#include <Eigen/Core>
 #include <vector>
 
 #include "viabot/sim/supervisor_task.hpp"
@@ -28,6 +29,7 @@ class ObstacleAvoidanceTask final : public SupervisorTask {
 
   std::string_view kind() const override { return "obstacle_avoidance"; }
   TaskOutput update(const SupervisorView& view) override;
+  void update_into(const SupervisorView& view, TaskOutput& out) override;
 
   /// The half-planes for a robot at x (the same as update() computes).
   Polytope avoidance_set(const Vector2& x) const;
@@ -36,9 +38,13 @@ class ObstacleAvoidanceTask final : public SupervisorTask {
   const std::vector<ConvexObstacle>& polygons() const { return polygons_; }
 
  private:
+  // The rows (n, n·p − d) for a robot at x, into `rows` (cleared first).
+  void avoidance_rows(const Vector2& x, std::vector<Eigen::Vector3d>& rows) const;
+
   std::vector<DiskObstacle> points_;
   std::vector<ConvexObstacle> polygons_;
   double width_;
+  std::vector<Eigen::Vector3d> rows_;  // update_into()'s scratch, kept between instants
 };
 
 }  // namespace viabot

@@ -53,16 +53,16 @@
 // bit-identical, for any thread count.
 //
 // Allocation. A step allocates nothing once its buffers (each robot's
-// rows, sets, tasks' outputs and profile terms, the neighbour lists) have
-// grown to their largest size, supervisor instants included, with these
-// exceptions: events and recorded output, allocated as they are written;
-// the intersection of two parts of a set that are both not the whole plane
-// (two soft sets, or a fixed hard set and robot avoidance's rows); the
-// automaton's linear programs (BehaviorAutomaton::update_sets: a bounded
-// soft set that moves, a formation slot's or a patrol corridor's, costs one
-// per update, for the z1 target); and tasks that do not write in place
-// (intercept and obstacle avoidance use SupervisorTask::update_into's
-// default). Tests: FleetAllocations.
+// rows, sets, tasks' outputs and profile terms, the neighbour lists, and
+// each thread's linear-program and sorting buffers) have grown to their
+// largest size, supervisor instants included: every built-in task writes in
+// place, the parts of a set are met in the block's polytopes, and the
+// automaton finds a moving bounded set's Chebyshev centre (its z1 target)
+// in kept buffers. What does allocate: events and recorded output, as they
+// are written; a user's task that does not override
+// SupervisorTask::update_into; and the z1 target of a robot outside an
+// unbounded set (BehaviorAutomaton::step, once per entry into z1). Tests:
+// FleetAllocations.
 #include <cstdint>
 #include <limits>
 #include <memory>

@@ -69,11 +69,11 @@ class SupervisorTask {
   /// Recomputes the contribution at view.time().
   virtual TaskOutput update(const SupervisorView& view) = 0;
   /// update() into `out`, every field of it written, for a supervisor that
-  /// keeps one TaskOutput per task and calls this at every instant. Follow,
-  /// patrol and robot avoidance write into out's own storage (Polytope::
-  /// assign_halfplanes, VelocityProfile::assign_*), so that nothing is
-  /// allocated once its buffers have grown; by default (intercept, obstacle
-  /// avoidance, a user's task), out = update(view).
+  /// keeps one TaskOutput per task and calls this at every instant. Every
+  /// built-in task writes into out's own storage (Polytope::assign_*,
+  /// VelocityProfile::assign_*), so that nothing is allocated once its
+  /// buffers have grown; by default (a user's task that does not override
+  /// it), out = update(view).
   virtual void update_into(const SupervisorView& view, TaskOutput& out) { out = update(view); }
   /// The longest delay [s] with which it reads other robots (see
   /// SupervisorView::delayed); the supervisor keeps that much history.
