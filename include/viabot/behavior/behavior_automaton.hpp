@@ -59,13 +59,16 @@
 //                            min_reachable_radius; the robot is driven as
 //                            usual but entry is not guaranteed.
 //
-// step() allocates nothing and throws nothing. Construction may allocate.
-// update_sets() copies the sets into buffers that keep their capacity, so
-// it allocates only while they grow to the largest row count seen, unless
-// it has to solve a linear program (which allocates): emptiness, when no
-// witness (below) lies in the sets, and a bounded soft set's Chebyshev ball,
-// when neither the witness nor the last target lies deep inside it
-// (test: StepAllocations.SetUpdatesWithChangingRowCountsAllocateNothingOnceGrown).
+// step() throws nothing, and update_sets() and step() allocate nothing once
+// their buffers have grown; construction may allocate. update_sets() copies
+// the sets into buffers that keep their capacity. The z1 target and the
+// emptiness question (when no witness, below, lies in the sets) are
+// answered by linear programs and intersections in buffers kept per thread
+// (C = C_s ∩ C_h, its Chebyshev ball, an unbounded C's box), which grow to
+// the largest row count this thread has seen; only the projection onto a
+// sliver allocates (Polytope::project_2d) (tests: StepAllocations.
+// SetUpdatesWithChangingRowCountsAllocateNothingOnceGrown,
+// UnboundedSetTargetsAllocateNothingOnceGrown).
 #include <cstdint>
 #include <vector>
 
