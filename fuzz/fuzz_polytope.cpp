@@ -13,6 +13,10 @@
 //    documented tolerance, scaled_tolerance(max(scale(), ‖π(y)‖∞)), up to a
 //    factor 16 of slack for points far beyond the set's own scale.
 //  - vertices_2d() of a bounded set returns finite points that lie in it.
+//  - The in-place forms give what the constructors give, bit for bit, into a
+//    polytope kept from one input to the next (its buffer holds an earlier
+//    input's rows): assign_regular_polygon, assign_convex_hull,
+//    assign_intersection, and chebyshev_ball into a kept Ball.
 // Any violation aborts (a finding).
 #include <cmath>
 #include <cstdio>
@@ -32,6 +36,17 @@ using viabot::Vector2;
 [[noreturn]] void finding(const char* what, double a = 0.0, double b = 0.0) {
   std::fprintf(stderr, "fuzz_polytope: %s (%.17g, %.17g)\n", what, a, b);
   std::abort();
+}
+
+// Kept across inputs, so that the in-place forms meet buffers of every size.
+Polytope& kept() {
+  static Polytope polytope(2);
+  return polytope;
+}
+
+void check_same(const Polytope& built, const char* what) {
+  const Polytope& in_place = kept();
+  if (!(in_place == built) || in_place.scale() != built.scale()) finding(what, in_place.num_facets(), built.num_facets());
 }
 
 Polytope build(viabot::fuzz::RawInput& in) {
@@ -60,13 +75,20 @@ Polytope build(viabot::fuzz::RawInput& in) {
       const int facets = in.integer(-4, 64);
       const double radius = in.real();
       const Vector2 center(in.real(), in.real());
-      return Polytope::regular_polygon(facets, radius, center, in.real());
+      const double rotation = in.real();
+      Polytope P = Polytope::regular_polygon(facets, radius, center, rotation);
+      kept().assign_regular_polygon(facets, radius, center, rotation);
+      check_same(P, "assign_regular_polygon differs from regular_polygon");
+      return P;
     }
     case 3: {
       const int n = in.integer(0, 24);
       std::vector<Vector2> points(n);
       for (auto& p : points) p = {in.real(), in.real()};
-      return Polytope::convex_hull(points);
+      Polytope P = Polytope::convex_hull(points);
+      kept().assign_convex_hull(points);
+      check_same(P, "assign_convex_hull differs from convex_hull");
+      return P;
     }
     default: {
       const int dim = in.integer(1, 3);
@@ -112,6 +134,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     (void)P.is_bounded();
     const Polytope::Ball ball = P.chebyshev_ball();
     if (std::isnan(ball.radius)) finding("Chebyshev radius is NaN");
+    static Polytope::Ball kept_ball;
+    P.chebyshev_ball(kept_ball);
+    if (kept_ball.center != ball.center || kept_ball.radius != ball.radius) finding("chebyshev_ball(Ball&) differs");
     for (int k = 0; k < 3; ++k) {
       Vector y(P.dim());
       for (int j = 0; j < P.dim(); ++j) y[j] = in.real();
@@ -134,6 +159,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       (void)P.vertices_2d(clip);
       const Polytope Q = P.intersect(clip);
       (void)Q.is_empty();
+      kept().assign_intersection(clip, P);
+      check_same(Q, "assign_intersection differs from intersect");
       (void)P.without_redundant();
     }
   } catch (const viabot::GeometryError&) {

@@ -22,6 +22,10 @@
 // (VIABOT_ASSERT: exceeding it is a bug).
 //
 // Cost per iteration O(m·n + n³); n is small (≤ ~8), m up to a few hundred.
+// LPs of two and three variables (the plane's containment and boundedness
+// questions, the planar Chebyshev ball) run with fixed-size vectors and
+// basis; every sum runs in index order in both, so the size a problem is
+// solved with does not change its bits.
 //
 // Allocation: the overload that returns its LpSolution allocates its buffers
 // at every call. The one that takes an LpWorkspace and an LpSolution to fill
