@@ -34,8 +34,6 @@ double cross(const Vector2& o, const Vector2& a, const Vector2& b) {
   return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
 }
 
-// Rows through consecutive counter-clockwise vertices: facet k joins v_k and
-// v_{k+1}, outward normal = edge direction turned clockwise.
 }  // namespace
 
 Polytope Polytope::from_halfplanes(std::span<const Eigen::Vector3d> rows) {
