@@ -59,6 +59,29 @@ void normalize_row(const Eigen::MatrixBase<Row>& a, double b, int i, double* out
                         detail::fmt(kMaxCoordinate));
 }
 
+// normalize_row() for a planar row, the per-step case (a supervisor
+// rebuilds its sets' rows at every instant): the same arithmetic in scalars,
+// so the same bits (for two entries the sum of squares has one addition,
+// and max and the divisions are exact operations). Rows it does not take
+// (non-finite, a norm out of the plain sum's range, a zero normal, an offset
+// beyond the coordinate range) go to normalize_row(), which refuses them or
+// scales them. Test: Polytope.AssignHalfplanesIsFromHalfplanesBitForBit.
+void normalize_planar_row(const Eigen::Vector3d& row, int i, double* out, double& out_b) {
+  const double a0 = row[0], a1 = row[1], b = row[2];
+  const double norm = std::sqrt(a0 * a0 + a1 * a1);
+  const bool plain = std::isfinite(a0) && std::isfinite(a1) && std::isfinite(b) && std::isfinite(norm) &&
+                     norm >= 1e-150 && norm >= kZeroNormalRatio * std::max(std::max(std::abs(a0), std::abs(a1)), std::abs(b));
+  if (plain) {
+    out[0] = a0 / norm + 0.0;
+    out[1] = a1 / norm + 0.0;
+    out_b = b / norm + 0.0;
+    if (std::abs(out_b) <= kMaxCoordinate) return;
+  }
+  // A dynamic-size row, as from_halfspaces() sees a row of its matrix.
+  const Eigen::Map<const Eigen::Matrix<double, 1, Eigen::Dynamic>> a(row.data(), 2);
+  normalize_row(a, b, i, out, out_b);
+}
+
 void check_dim(int dim, const char* who) {
   if (dim < 1)
     throw GeometryError(std::string(who) + ": dimension " + std::to_string(dim) +
@@ -158,10 +181,7 @@ void Polytope::assign_halfplanes(std::span<const Eigen::Vector3d> rows) {
   resize_rows(static_cast<int>(rows.size()));
   try {
     for (int i = 0; i < rows_; ++i) {
-      // A dynamic-size row, as from_halfspaces() sees a row of its matrix:
-      // the same arithmetic, so the same bits.
-      const Eigen::Map<const Eigen::Matrix<double, 1, Eigen::Dynamic>> a(rows[static_cast<std::size_t>(i)].data(), 2);
-      normalize_row(a, rows[static_cast<std::size_t>(i)][2], i, a_data() + 2 * std::ptrdiff_t{i}, b_data()[i]);
+      normalize_planar_row(rows[static_cast<std::size_t>(i)], i, a_data() + 2 * std::ptrdiff_t{i}, b_data()[i]);
     }
   } catch (...) {
     resize_rows(0);
