@@ -391,6 +391,14 @@ struct Simulation::Impl {
     const bool remedy_active = t < r.remedy_until;
     if (r.tasks.empty() && r.applied && !remedy_active && r.remedy_until < 0) return;
     if (r.avoid_only != nullptr && !remedy_active && r.remedy_until < 0) return supervise_avoiding(r, self, t, record_now, view, sink);
+    supervise_composed(r, self, t, remedy_active, record_now, view, sink);
+  }
+
+  // supervise_robot()'s general case, out of line so that the checks above
+  // stay inlined in the phase's loop (inlined whole, it was not, and a
+  // free-flow robot-step of the Circle cost 18 instructions more).
+  [[gnu::noinline]] void supervise_composed(Robot& r, int self, double t, bool remedy_active, bool record_now,
+                                            BlockView& view, Sink& sink) {
     // Composition by the paper's rule: sets intersect, profiles add. It is
     // built in the block's scratch and each task writes into its own
     // TaskOutput there, so that nothing is allocated once their buffers
