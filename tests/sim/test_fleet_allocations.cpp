@@ -18,14 +18,11 @@
 #include <string>
 #include <vector>
 
+#include "fleet_scenes.hpp"
 #include "support/counting_allocator.hpp"
 #include "viabot/models/unicycle.hpp"
 #include "viabot/sim/avoid_robots_task.hpp"
 #include "viabot/sim/circle_fleet.hpp"
-#include "viabot/sim/follow_task.hpp"
-#include "viabot/sim/intercept_task.hpp"
-#include "viabot/sim/obstacle_avoidance_task.hpp"
-#include "viabot/sim/patrol_task.hpp"
 #include "viabot/sim/simulation.hpp"
 
 namespace viabot {
@@ -229,50 +226,15 @@ void expect_safe_and_mostly_inside(const RunStats& stats) {
   }
 }
 
-// A squad of formation_patrol_1000.yaml: a leader patrolling an 8 m square
-// (its corridor a bounded soft set that changes leg by leg) and two wings
-// in 8-gon slots 2 m to either side of it (bounded soft sets that move at
-// every instant), all three avoiding each other. Every update of a moving
-// bounded set asks for its Chebyshev centre (the z1 target) and the
-// intersection with the hard rows: before the linear programs and the
-// intersection worked in buffers that keep their capacity, this squad made
-// about 30 allocations per robot-step.
-Simulation make_squad(double duration) {
-  SimulationOptions options;
-  options.dt = 0.05;
-  options.duration = duration;
-  Simulation sim(World{}, options);
-  const auto leader_model = std::make_shared<Unicycle>(0.6, 2.0);
-  const auto wing_model = std::make_shared<Unicycle>(3.0, 4.0);
-  auto add = [&](const char* name, std::shared_ptr<const RobotModel> model, double x, double y,
-                 std::unique_ptr<SupervisorTask> task) {
-    RobotSetup setup;
-    setup.name = name;
-    setup.model = std::move(model);
-    setup.start = StateVector(3);
-    setup.start << x, y, 0.0;
-    setup.behavior.name = name;
-    setup.tasks.push_back(std::move(task));
-    setup.tasks.push_back(std::make_unique<AvoidRobotsTask>(0.4, 3.0));
-    sim.add_robot(std::move(setup));
-  };
-  PatrolRoute route;
-  route.waypoints = {{0.0, 0.0}, {8.0, 0.0}, {8.0, 8.0}, {0.0, 8.0}};
-  route.width = 4.0;
-  route.speed = 0.5;
-  route.tolerance = 1.0;
-  add("leader", leader_model, 0.0, 0.0, std::make_unique<PatrolTask>(route));
-  const Polytope slot = Polytope::regular_polygon(8, 0.6);
-  add("left", wing_model, -1.0, 2.0, std::make_unique<FollowTask>(0, Vector2(0.0, 2.0), slot, 0.0));
-  add("right", wing_model, -1.0, -2.0, std::make_unique<FollowTask>(0, Vector2(0.0, -2.0), slot, 0.0));
-  return sim;
-}
-
+// One squad (fleet_scenes.hpp): before the linear programs and the
+// intersections worked in buffers that keep their capacity, it made about
+// 20 allocations per robot-step (95,526 in the quiet steps of its second
+// lap).
 TEST(FleetAllocations, FormationSquadAllocatesNothingOnceGrown) {
   ASSERT_TRUE(testing::counting_allocator_linked());
   constexpr double kDuration = 160.0;  // two rounds of the 32 m square at 0.5 m/s
   constexpr double kWarm = 80.0;       // the first round: every leg's corridor seen
-  Simulation sim = make_squad(kDuration);
+  Simulation sim = test::make_squads(1, kDuration);
   const CountedRun run = run_counted(sim, kDuration, kWarm);
   const RunStats& stats = run.stats;
   expect_safe_and_mostly_inside(stats);
@@ -280,51 +242,12 @@ TEST(FleetAllocations, FormationSquadAllocatesNothingOnceGrown) {
   EXPECT_EQ(run.after, 0u);
 }
 
-// Surveillance: an intruder looping round a 6 m square at 0.5 m/s (48 s a
-// lap), three interceptors in slots 1 m from it, each also avoiding a post
-// just outside the square's lower side, within a fixed soft and a fixed
-// hard box of their own. So every built-in task of this kind writes in
-// place (the intercept octagon moves at every instant, the post's row comes
-// into reach and leaves it at every lap), two parts of each set that are not
-// the whole plane are met (the boxes with the octagon and with the post's
-// row), and the interceptors' hull is built at every sample for the
-// "surrounded" counter.
-Simulation make_interceptors(double duration) {
-  SimulationOptions options;
-  options.dt = 0.05;
-  options.duration = duration;
-  World world;
-  world.intruders.push_back(
-      {"intruder", IntruderPath::from_waypoints({{-3.0, -3.0}, {3.0, -3.0}, {3.0, 3.0}, {-3.0, 3.0}}, 0.5, true)});
-  Simulation sim(world, options);
-  const auto model = std::make_shared<Unicycle>(2.0, 4.0);
-  const Polytope soft_box = Polytope::box(Vector2(-8.0, -8.0), Vector2(8.0, 8.0));
-  const Polytope hard_box = Polytope::box(Vector2(-9.0, -9.0), Vector2(9.0, 9.0));
-  for (int i = 0; i < 3; ++i) {
-    const double angle = 2.0 * std::numbers::pi * i / 3.0;
-    const Vector2 slot(std::cos(angle), std::sin(angle));
-    RobotSetup setup;
-    setup.name = std::string(1, 'i').append(std::to_string(i));
-    setup.model = model;
-    setup.start = StateVector(3);
-    setup.start << -3.0 + slot.x(), -3.0 + slot.y(), 0.0;
-    setup.behavior.name = "intercept";
-    setup.behavior.soft_set = soft_box;
-    setup.behavior.hard_set = hard_box;
-    setup.tasks.push_back(std::make_unique<InterceptTask>(0, slot, 0.3, 8, SensingModel{}));
-    setup.tasks.push_back(
-        std::make_unique<ObstacleAvoidanceTask>(std::vector<DiskObstacle>{{Vector2(0.0, -4.2), 0.1}},
-                                                std::vector<ConvexObstacle>{}, 1.0));
-    sim.add_robot(std::move(setup));
-  }
-  return sim;
-}
-
+// Interceptors and a post to avoid (fleet_scenes.hpp).
 TEST(FleetAllocations, InterceptorsAllocateNothingOnceGrown) {
   ASSERT_TRUE(testing::counting_allocator_linked());
   constexpr double kDuration = 150.0;
   constexpr double kWarm = 60.0;  // more than a lap
-  Simulation sim = make_interceptors(kDuration);
+  Simulation sim = test::make_interceptors(kDuration);
   const CountedRun run = run_counted(sim, kDuration, kWarm);
   const RunStats& stats = run.stats;
   expect_safe_and_mostly_inside(stats);

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "fleet_scenes.hpp"
 #include "viabot/core/error.hpp"
 #include "viabot/models/unicycle.hpp"
 #include "viabot/sim/avoid_robots_task.hpp"
@@ -157,6 +158,30 @@ TEST(SimulationFleet, GridPathIsBitIdenticalForAnyThreadCount) {
     const std::string text = obs.text() + stats_text(stats);
     if (threads == 1) {
       reference = text;
+    } else {
+      EXPECT_TRUE(text == reference);
+    }
+  }
+}
+
+// Formations on several threads: 24 squads (72 robots, five blocks), whose
+// moving slots and corridors send every update through the general
+// composition, the in-place intersections and the Chebyshev LP, all in
+// buffers kept per thread. Whichever thread steps a robot, and whatever
+// those buffers held before, every observer call and every counter is the
+// same to the last bit.
+TEST(SimulationFleet, FormationsAreBitIdenticalForAnyThreadCount) {
+  std::string reference;
+  for (int threads : {1, 2, 3}) {
+    SCOPED_TRACE("threads " + std::to_string(threads));
+    Simulation sim = test::make_squads(24, 20.0);
+    sim.set_execution({threads, 1, true, 1});
+    TextObserver obs;
+    const RunStats stats = sim.run(obs);
+    const std::string text = obs.text() + stats_text(stats);
+    if (threads == 1) {
+      reference = text;
+      EXPECT_EQ(obs.samples(), 72 * 401);
     } else {
       EXPECT_TRUE(text == reference);
     }
