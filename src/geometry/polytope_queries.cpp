@@ -87,6 +87,31 @@ std::optional<bool> bounded_by_normal_gaps(const Eigen::Ref<const Polytope::Matr
   return std::nullopt;
 }
 
+// A sufficient test for boundedness that takes no angles: the rows run
+// counter-clockwise round the circle of normal directions, once, each turn
+// from one normal to the next between asin(kOrderedTurn) ≈ 1e-5 rad and
+// π − 1e-5 rad. Then every gap between neighbouring normals is below
+// π − 1e-5, ten times kGapMargin away from π, and bounded_by_normal_gaps()
+// would say "bounded" too. A regular polygon's rows are so (regular_polygon(),
+// a formation slot turned with its leader, asked at every update); rows in
+// any other order are left to bounded_by_normal_gaps() (false here).
+constexpr double kOrderedTurn = 1e-5;
+
+bool bounded_by_ordered_normals(const Eigen::Ref<const Polytope::Matrix>& A) {
+  const Eigen::Index m = A.rows();
+  int turns_past_zero = 0;  // times the sequence passes the direction (1, 0)
+  for (Eigen::Index i = 0; i < m; ++i) {
+    const Eigen::Index j = i + 1 == m ? 0 : i + 1;
+    // Unit normals: the cross product is the sine of the turn from i to j.
+    const double turn_sine = A(i, 0) * A(j, 1) - A(i, 1) * A(j, 0);
+    if (!(turn_sine > kOrderedTurn)) return false;
+    // A counter-clockwise turn below π from below the x-axis to on or above
+    // it passes the direction (1, 0).
+    if (A(i, 1) < 0.0 && A(j, 1) >= 0.0) ++turns_past_zero;
+  }
+  return turns_past_zero == 1;
+}
+
 // Emptiness from a Chebyshev ball of P: its radius below minus the
 // rounding-level tolerance at the size of P's numbers and of the center.
 bool ball_says_empty(const Polytope::Ball& ball, double scale) {
@@ -204,6 +229,7 @@ bool Polytope::is_bounded() const {
   // formation slot's set is asked at every supervisor tick), except near a
   // gap of π.
   if (n == 2) {
+    if (bounded_by_ordered_normals(A())) return true;
     if (const std::optional<bool> bounded = bounded_by_normal_gaps(A())) return *bounded;
   }
   LpMatrix M = LpMatrix::Zero(m + 2 * n, n);

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstring>
 #include <numbers>
+#include <numeric>
 #include <string>
 #include <thread>
 #include <vector>
@@ -330,6 +331,46 @@ TEST(Queries, PlanarBoundednessFromNormalsAgreesWithTheLinearPrograms) {
   }
   EXPECT_GT(bounded, 1500);
   EXPECT_GT(unbounded, 1500);
+}
+
+// A regular polygon's rows in counter-clockwise order are bounded without
+// any angle (bounded_by_ordered_normals); in other orders, or with rows
+// missing, the gaps decide. Against the LPs of the lifted set: 3 to 64
+// facets, turned at random, in order, reversed, in a star order (every
+// k-th row, wound k times) and with one or two rows left out.
+TEST(Queries, RegularPolygonsInEveryRowOrderAgreeWithTheLinearPrograms) {
+  Rng g(20261224);
+  int bounded = 0, unbounded = 0;
+  for (int facets = 3; facets <= 64; ++facets) {
+    for (int variant = 0; variant < 5; ++variant) {
+      SCOPED_TRACE("facets " + std::to_string(facets) + ", variant " + std::to_string(variant));
+      const Polytope P = Polytope::regular_polygon(facets, test::uniform(g, 0.1, 9.0),
+                                                   Vector2(test::uniform(g, -50, 50), test::uniform(g, -50, 50)),
+                                                   test::uniform(g, -4.0, 4.0));
+      std::vector<int> order;
+      for (int i = 0; i < facets; ++i) order.push_back(i);
+      if (variant == 1) std::reverse(order.begin(), order.end());
+      if (variant == 2) {
+        int step = 2;
+        while (std::gcd(step, facets) != 1) ++step;
+        for (int i = 0; i < facets; ++i) order[static_cast<std::size_t>(i)] = (i * step) % facets;
+      }
+      if (variant >= 3) order.erase(order.begin() + test::uniform_int(g, 0, facets - 1));
+      if (variant == 4 && order.size() > 1) order.erase(order.begin() + test::uniform_int(g, 0, static_cast<int>(order.size()) - 1));
+      Polytope::Matrix A(static_cast<Eigen::Index>(order.size()), 2);
+      Vector b(static_cast<Eigen::Index>(order.size()));
+      for (std::size_t k = 0; k < order.size(); ++k) {
+        A.row(static_cast<Eigen::Index>(k)) = P.A().row(order[k]);
+        b[static_cast<Eigen::Index>(k)] = P.b()[order[k]];
+      }
+      const Polytope Q = Polytope::from_halfspaces(A, b);
+      const bool expected = lifted_to_3d(Q).is_bounded();
+      EXPECT_EQ(Q.is_bounded(), expected) << Q.to_string();
+      (expected ? bounded : unbounded)++;
+    }
+  }
+  EXPECT_GT(bounded, 200);
+  EXPECT_GT(unbounded, 5);  // triangles and squares with rows left out
 }
 
 TEST(Queries, ClosedFormsInHigherDimensions) {
