@@ -88,20 +88,6 @@ void check_dim(int dim, const char* who) {
                         " is not allowed (need dim >= 1)");
 }
 
-// Lexicographic order of rows (a₁, …, aₙ, b); -0.0 never occurs (rows are
-// normalized with +0.0 added), so this is a strict weak order on bit patterns.
-bool row_less(const Polytope::Matrix& A, const Vector& b, int i, int j) {
-  for (int k = 0; k < A.cols(); ++k) {
-    if (A(i, k) != A(j, k)) return A(i, k) < A(j, k);
-  }
-  return b[i] < b[j];
-}
-
-bool row_equal(const Polytope::Matrix& A, const Vector& b, int i, const Polytope::Matrix& B,
-               const Vector& c, int j) {
-  return A.row(i) == B.row(j) && b[i] == c[j];
-}
-
 }  // namespace
 
 Polytope::Polytope(int dim) : dim_(dim) { check_dim(dim, "Polytope"); }
@@ -269,26 +255,9 @@ Polytope Polytope::intersect(const Polytope& other) const {
   if (dim() != other.dim())
     throw GeometryError("Polytope::intersect: dimensions differ (" + std::to_string(dim()) +
                         " and " + std::to_string(other.dim()) + "); both sets must have the same");
-  const int m = num_facets() + other.num_facets();
-  Matrix rows(m, dim());
-  Vector offsets(m);
-  rows.topRows(num_facets()) = A();
-  rows.bottomRows(other.num_facets()) = other.A();
-  offsets.head(num_facets()) = b();
-  offsets.tail(other.num_facets()) = other.b();
-  std::vector<int> order(m);
-  std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(), [&](int i, int j) { return row_less(rows, offsets, i, j); });
-  Matrix As(m, dim());
-  Vector bs(m);
-  int kept = 0;
-  for (int i : order) {
-    if (kept > 0 && row_equal(rows, offsets, i, As, bs, kept - 1)) continue;
-    As.row(kept) = rows.row(i);
-    bs[kept] = offsets[i];
-    ++kept;
-  }
-  return Polytope(As.topRows(kept), bs.head(kept));
+  Polytope out(dim());
+  out.assign_intersection(*this, other);
+  return out;
 }
 
 void Polytope::assign_intersection(const Polytope& p, const Polytope& q) {
@@ -303,9 +272,9 @@ void Polytope::assign_intersection(const Polytope& p, const Polytope& q) {
   auto normal = [&](int k) { return k < mp ? p.coefficients_.data() + std::ptrdiff_t{k} * n
                                            : q.coefficients_.data() + std::ptrdiff_t{k - mp} * n; };
   auto offset = [&](int k) { return k < mp ? p.b()[k] : q.b()[k - mp]; };
-  // intersect()'s order (row_less), so the same rows in the same order.
-  // Rows that compare equal are bit-identical (no −0.0 is stored), so any
-  // sort gives the same result.
+  // The canonical order: lexicographic in (a₁, …, aₙ, b). No −0.0 is
+  // stored (rows are normalized with +0.0 added), so rows that compare
+  // equal are bit-identical, and any sort gives the same result.
   auto less = [&](int i, int j) {
     const double* a = normal(i);
     const double* c = normal(j);

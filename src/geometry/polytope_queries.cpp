@@ -21,7 +21,7 @@ namespace {
 // supervisor instant) allocates nothing once they have grown: the problem's
 // matrix and offsets, the solver's workspace and its solution, and a ball
 // for is_empty(). Nothing in them outlives a call's meaning: every entry a
-// call reads, that call wrote (test: Polytope.ChebyshevBallIsTheSameOnAFreshThread).
+// call reads, that call wrote (test: PolytopeQueries.ChebyshevBallIsTheSameOnAFreshThread).
 struct ChebyshevScratch {
   std::vector<double> matrix, offsets, products;
   Vector c, x0;

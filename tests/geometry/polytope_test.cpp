@@ -7,6 +7,7 @@
 #include <cstring>
 #include <optional>
 #include <random>
+#include <set>
 #include <string>
 #include <thread>
 #include <limits>
@@ -231,14 +232,16 @@ TEST(Polytope, AssignHalfplanesIsFromHalfplanesBitForBit) {
   EXPECT_LT(failures, 2700);  // and so did the others
 }
 
-// assign_intersection() against intersect() (which sorts a matrix's rows
-// through an index vector and builds a new polytope): the same rows bit for
-// bit and the same scale, over 2000 random pairs in the plane and in 3-D,
-// whole, empty, bounded or not, into one polytope reused throughout. One
-// pair in four shares rows (the second operand holds all of the first's),
-// and each shared row appears once. Operands of different dimensions throw
-// and leave the polytope as it was.
-TEST(Polytope, AssignIntersectionIsIntersectBitForBit) {
+// P ∩ Q as polytope.hpp specifies it, built independently: the rows of
+// both, each as the tuple (a₁, …, aₙ, b), in a std::set (lexicographic
+// order, one copy of equal tuples). assign_intersection() (and intersect(),
+// which calls it) must give those rows in that order bit for bit, and the
+// scale max(1, max|bᵢ|), over 2000 random pairs in the plane and in 3-D,
+// whole, empty, bounded or not, in both operand orders, into one polytope
+// reused throughout. One pair in four shares rows (the second operand holds
+// all of the first's), and each shared row appears once. Operands of
+// different dimensions throw and leave the polytope as it was.
+TEST(Polytope, IntersectionsAreTheSortedUniqueRowsBitForBit) {
   test::Rng rng(20261219);
   Polytope reused(2);
   int merged = 0;
@@ -247,23 +250,39 @@ TEST(Polytope, AssignIntersectionIsIntersectBitForBit) {
     const Polytope p = test::random_mixed_set(rng, n);
     Polytope q = test::random_mixed_set(rng, n);
     if (c % 4 == 0) q = q.intersect(p);
-    const Polytope expected = p.intersect(q);
-    for (int order = 0; order < 2; ++order) {
+    std::set<std::vector<double>> tuples;
+    for (const Polytope* P : {&p, static_cast<const Polytope*>(&q)}) {
+      for (int i = 0; i < P->num_facets(); ++i) {
+        std::vector<double> t(P->A().row(i).begin(), P->A().row(i).end());
+        t.push_back(P->b()[i]);
+        tuples.insert(t);
+      }
+    }
+    const auto m = tuples.size();
+    std::vector<double> rows, offsets;
+    double scale = 1.0;
+    for (const auto& t : tuples) {
+      rows.insert(rows.end(), t.begin(), t.end() - 1);
+      offsets.push_back(t.back());
+      scale = std::max(scale, std::abs(t.back()));
+    }
+    for (int order = 0; order < 3; ++order) {
       if (order == 0) {
         reused.assign_intersection(p, q);
-      } else {
+      } else if (order == 1) {
         reused.assign_intersection(q, p);
+      } else {
+        reused = p.intersect(q);
       }
       ASSERT_EQ(reused.dim(), n) << c;
-      ASSERT_EQ(reused.num_facets(), expected.num_facets()) << c;
-      const auto m = static_cast<std::size_t>(expected.num_facets());
+      ASSERT_EQ(static_cast<std::size_t>(reused.num_facets()), m) << c;
       if (m > 0) {
-        EXPECT_EQ(std::memcmp(reused.A().data(), expected.A().data(), n * m * sizeof(double)), 0) << c;
-        EXPECT_EQ(std::memcmp(reused.b().data(), expected.b().data(), m * sizeof(double)), 0) << c;
+        EXPECT_EQ(std::memcmp(reused.A().data(), rows.data(), n * m * sizeof(double)), 0) << c;
+        EXPECT_EQ(std::memcmp(reused.b().data(), offsets.data(), m * sizeof(double)), 0) << c;
       }
-      EXPECT_EQ(reused.scale(), expected.scale()) << c;
+      EXPECT_EQ(reused.scale(), scale) << c;
     }
-    if (expected.num_facets() < p.num_facets() + q.num_facets()) ++merged;
+    if (static_cast<int>(m) < p.num_facets() + q.num_facets()) ++merged;
   }
   EXPECT_GT(merged, 300);  // shared rows were met, and kept once
   const Polytope before = reused;

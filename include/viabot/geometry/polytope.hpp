@@ -190,9 +190,9 @@ class Polytope {
   /// with exact duplicates removed, so that the result is bit-identical
   /// whatever order the operands came in. Dimensions must agree.
   Polytope intersect(const Polytope& other) const;
-  /// *this = p ∩ q, the same rows as p.intersect(q), built in this
-  /// polytope's buffer: no allocation once it has held as many rows (and
-  /// this thread has sorted as many). Neither operand may be *this.
+  /// *this = p ∩ q, the same rows as p.intersect(q) (which calls it), built
+  /// in this polytope's buffer: no allocation once it has held as many rows
+  /// (and this thread has sorted as many). Neither operand may be *this.
   /// Throws GeometryError, leaving *this unchanged, if the dimensions differ.
   void assign_intersection(const Polytope& p, const Polytope& q);
 

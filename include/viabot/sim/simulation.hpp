@@ -60,8 +60,8 @@
 // automaton finds a moving bounded set's Chebyshev centre (its z1 target)
 // in kept buffers. What does allocate: events and recorded output, as they
 // are written; a user's task that does not override
-// SupervisorTask::update_into; and the z1 target of a robot outside an
-// unbounded set (BehaviorAutomaton::step, once per entry into z1). Tests:
+// SupervisorTask::update_into; and the projection onto a sliver (in the z1
+// target of a robot outside an unbounded set: Polytope::project_2d). Tests:
 // FleetAllocations.
 #include <cstdint>
 #include <limits>
