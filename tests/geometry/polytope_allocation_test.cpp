@@ -87,7 +87,7 @@ TEST(PolytopeAllocation, ChebyshevBallsAndIntersectionsKeepTheirBuffers) {
         both.chebyshev_ball(ball);
         sink += ball.center.sum() + ball.radius;
         sink += both.is_empty() ? 1.0 : 0.0;
-        sink += slot.is_empty(ball) ? 1.0 : 0.0;
+        sink += both.is_empty(ball) ? 1.0 : 0.0;  // from its own ball, as is_empty(Ball) asks
       }
     }
     return counter.allocations();
