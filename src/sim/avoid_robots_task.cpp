@@ -163,6 +163,7 @@ AvoidRobotsTask::Liveness AvoidRobotsTask::compute(const SupervisorView& view, s
     return n.x() * (own_velocity[0] - other.velocity[0]) + n.y() * (own_velocity[1] - other.velocity[1]);
   };
   double yield = 0.0;
+  bool give_way = false;
   ConeSet cones;
   // Inlined into both loops below: it runs for every neighbour (six in a
   // free-flowing Circle, dozens in its crowd), and a call per neighbour
@@ -186,8 +187,14 @@ AvoidRobotsTask::Liveness AvoidRobotsTask::compute(const SupervisorView& view, s
     if (d > 0 && contact_gap < lookahead) {
       const double urgency = 1.0 - contact_gap / lookahead;
       if (urgency > 0) {
-        cones.add({along, heading.x() * n.y() - heading.y() * n.x(),
-                   std::min(1.0, (2.0 + kConeMarginRadii) * radius_ / d), std::min(1.0, urgency), 0.0, 0.0});
+        const double across = heading.x() * n.y() - heading.y() * n.x();
+        cones.add({along, across, std::min(1.0, (2.0 + kConeMarginRadii) * radius_ / d), std::min(1.0, urgency), 0.0,
+                   0.0});
+        // Ahead on the right, moving to the left: it crosses the robot's
+        // path, and the robot gives way (header comment).
+        const StateVector& v = robots[static_cast<std::size_t>(j)].velocity;
+        if (across < 0 && along > 0 && v.size() >= 2 && heading.x() * v[1] - heading.y() * v[0] > kCrossingSpeed)
+          give_way = true;
       }
     }
   };
@@ -212,7 +219,7 @@ AvoidRobotsTask::Liveness AvoidRobotsTask::compute(const SupervisorView& view, s
   if (blocking > 0.0) {
     if (widen == 0.0) cones.resolve_angles();
     const double right = cones.exit(-1.0, kEscapeMargin, widen), left = cones.exit(+1.0, kEscapeMargin, widen);
-    if (side == 0) side = right <= kRightBias * left ? -1 : +1;
+    if (side == 0) side = give_way || right <= kRightBias * left ? -1 : +1;
     out.side = side;
     const double escape = side < 0 ? -right : left;
     out.turn = pass_gain_ * blocking * std::tanh(escape / kTurnSaturation);

@@ -9,3 +9,4 @@ viabot_add_test(test_name_index SOURCES test_name_index.cpp LAYERS geometry mode
 target_include_directories(test_name_index PRIVATE ${PROJECT_SOURCE_DIR}/src)
 viabot_add_test(test_fleet_allocations SOURCES test_fleet_allocations.cpp LAYERS geometry models behavior sim)
 target_link_libraries(test_fleet_allocations PRIVATE viabot_counting_allocator)
+viabot_add_test(test_avoid_robots_encounters SOURCES test_avoid_robots_encounters.cpp LAYERS geometry models behavior sim)

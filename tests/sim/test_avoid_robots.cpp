@@ -166,6 +166,50 @@ TEST(AvoidRobotsTask, TakesTheLeftExitWhenTheRightIsMuchLonger) {
   EXPECT_EQ(task.compute(nearly_ahead, rows).side, -1);
 }
 
+// The neighbour of TakesTheLeftExit… 0.6 rad right of the heading, now
+// with a velocity: moving to the robot's left it crosses the robot's path
+// from the right, and the robot gives way, taking the long right exit
+// (behind it), not the short left one (across its bow).
+TEST(AvoidRobotsTask, GivesWayToARobotCrossingFromTheRight) {
+  AvoidRobotsTask task(1.0, 10.0, 4.0, 0.0, 1.5);
+  std::vector<Eigen::Vector3d> rows;
+  auto moving = [](RobotSnapshot s, double vx, double vy) {
+    s.velocity = StateVector(3);
+    s.velocity << vx, vy, 0.0;
+    return s;
+  };
+  const RobotSnapshot self = moving(at(0, 0, 0), 1.0, 0.0);
+  const RobotSnapshot right = at(3 * std::cos(-0.6), 3 * std::sin(-0.6), 0);
+  const double half_width = kHalfWidthAt3, margin = AvoidRobotsTask::kEscapeMargin;
+  const double cross = AvoidRobotsTask::kCrossingSpeed;
+  // Crossing to the left: the right exit, hw + 0.6 + margin.
+  for (const double vy : {1.0, 2 * cross, 1.01 * cross}) {
+    FakeView view({self, moving(right, 0.0, vy)});
+    const AvoidRobotsTask::Liveness l = task.compute(view, rows);
+    EXPECT_EQ(l.side, -1) << vy;
+    EXPECT_LT(l.turn, 0.0);
+    EXPECT_NEAR(std::atan2(l.drive.y(), l.drive.x()), -(half_width + 0.6 + margin), 1e-12);
+  }
+  // Across the heading counts, not along it: coming at the robot head-on
+  // while drifting left is crossing too; drifting left no faster than the
+  // threshold, at rest, moving right or moving along are not.
+  FakeView drifting({self, moving(right, -1.0, 0.5)});
+  EXPECT_EQ(task.compute(drifting, rows).side, -1);
+  for (const Vector2 v : {Vector2(0.0, cross), Vector2(0.0, 0.0), Vector2(0.0, -1.0), Vector2(1.0, 0.0)}) {
+    FakeView view({self, moving(right, v.x(), v.y())});
+    EXPECT_EQ(task.compute(view, rows).side, +1) << v.transpose();
+  }
+  // On the left, moving to the right: the robot is the one on the other's
+  // right; it keeps the right-hand rule (here the short right exit), and
+  // the other gives way.
+  const RobotSnapshot left = at(3 * std::cos(0.6), 3 * std::sin(0.6), 0);
+  FakeView from_left({self, moving(left, 0.0, -1.0)});
+  EXPECT_EQ(task.compute(from_left, rows).side, -1);
+  // Once committed, the side is the commitment's, as for every escape.
+  FakeView committed({self, moving(right, 0.0, 1.0)});
+  EXPECT_EQ(task.compute(committed, rows, +1).side, +1);
+}
+
 TEST(AvoidRobotsTask, TheExitClearsOverlappingCones) {
   // Neighbours straight ahead and 60° to the right, both at d = 3: leaving
   // the first cone to the right lands in the second, so the right exit is

@@ -62,6 +62,17 @@
 //    the left one: a consistent right-hand rule, so a head-on pair swerves
 //    apart and a crowd turns into a roundabout, without making a robot turn
 //    far right past a neighbour that it could clear by a small left turn.
+//  - Give way to the right. A robot with a near neighbour (one with a
+//    cone) ahead on its right that moves to its left faster than
+//    kCrossingSpeed (from the snapshot's velocity, across the heading)
+//    takes the right exit however long it is: it passes behind the robot
+//    that crosses its path, as at sea. The other robot, which has it on its
+//    left, keeps the rule above and mostly its course. Without it, in a
+//    crossing at right angles, the one coming from the left took its right
+//    exit, the other its left (its right exit, behind the other, being the
+//    long one), and the two ran side by side away from both goals: 2–3.6
+//    times the straight-line time. With it, 1.0–1.2 times at every angle
+//    tested (docs/fleet.md).
 //  - Turn ω = pass_gain·u·tanh(δ/kTurnSaturation) towards the exit δ, and
 //    drive slide_speed·u·(cos(θ+δ), sin(θ+δ)): a robot whose heading has
 //    reached the exit also has a reason to move along it, though the goal
@@ -129,6 +140,10 @@ class AvoidRobotsTask final : public SupervisorTask {
   static constexpr double kEscapeMargin = 0.15;
   /// The right exit is taken unless it is this many times the left one.
   static constexpr double kRightBias = 1.5;
+  /// A near neighbour ahead on the right that moves to the left faster than
+  /// this [m/s] crosses the robot's path: the robot gives way to the right
+  /// (twice kRestSpeed: a robot at rest crosses nothing).
+  static constexpr double kCrossingSpeed = 0.1;
   /// The turn saturates beyond about this much heading error [rad].
   static constexpr double kTurnSaturation = 0.2;
   /// At rest while blocked this long [s], a robot switches sides.
