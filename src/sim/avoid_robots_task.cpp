@@ -1,5 +1,6 @@
 #include "viabot/sim/avoid_robots_task.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -41,6 +42,7 @@ struct Cone {
   // Filled by ConeSet::resolve_angles():
   double bearing;     // atan2(sin_bearing, cos_bearing) [rad]
   double half_width;  // asin(sin_half) [rad], in (0, π/2]
+  int neighbour;      // its index in the view's robots
 };
 
 class ConeSet {
@@ -107,6 +109,12 @@ class ConeSet {
     return 2 * std::numbers::pi;
   }
 
+  /// Whether some cone satisfies `pred`.
+  template <class Pred>
+  bool any_of(Pred pred) const {
+    return std::any_of(cones_.begin(), cones_.begin() + count_, pred);
+  }
+
  private:
   static constexpr int kCapacity = 32;
   static bool contains(const Cone& c, double a, double widen = 0.0) {
@@ -163,7 +171,6 @@ AvoidRobotsTask::Liveness AvoidRobotsTask::compute(const SupervisorView& view, s
     return n.x() * (own_velocity[0] - other.velocity[0]) + n.y() * (own_velocity[1] - other.velocity[1]);
   };
   double yield = 0.0;
-  bool give_way = false;
   ConeSet cones;
   // Inlined into both loops below: it runs for every neighbour (six in a
   // free-flowing Circle, dozens in its crowd), and a call per neighbour
@@ -187,14 +194,8 @@ AvoidRobotsTask::Liveness AvoidRobotsTask::compute(const SupervisorView& view, s
     if (d > 0 && contact_gap < lookahead) {
       const double urgency = 1.0 - contact_gap / lookahead;
       if (urgency > 0) {
-        const double across = heading.x() * n.y() - heading.y() * n.x();
-        cones.add({along, across, std::min(1.0, (2.0 + kConeMarginRadii) * radius_ / d), std::min(1.0, urgency), 0.0,
-                   0.0});
-        // Ahead on the right, moving to the left: it crosses the robot's
-        // path, and the robot gives way (header comment).
-        const StateVector& v = robots[static_cast<std::size_t>(j)].velocity;
-        if (across < 0 && along > 0 && v.size() >= 2 && heading.x() * v[1] - heading.y() * v[0] > kCrossingSpeed)
-          give_way = true;
+        cones.add({along, heading.x() * n.y() - heading.y() * n.x(),
+                   std::min(1.0, (2.0 + kConeMarginRadii) * radius_ / d), std::min(1.0, urgency), 0.0, 0.0, j});
       }
     }
   };
@@ -219,7 +220,19 @@ AvoidRobotsTask::Liveness AvoidRobotsTask::compute(const SupervisorView& view, s
   if (blocking > 0.0) {
     if (widen == 0.0) cones.resolve_angles();
     const double right = cones.exit(-1.0, kEscapeMargin, widen), left = cones.exit(+1.0, kEscapeMargin, widen);
-    if (side == 0) side = give_way || right <= kRightBias * left ? -1 : +1;
+    if (side == 0) {
+      // A neighbour with a cone, ahead on the right, moving to the left:
+      // it crosses the robot's path, and the robot gives way (header
+      // comment). Asked only when it decides: in a free-flowing Circle
+      // most neighbours have a cone, and reading their velocities cost
+      // 31 instructions per robot-step.
+      auto crosses_from_the_right = [&](const Cone& c) {
+        const StateVector& v = robots[static_cast<std::size_t>(c.neighbour)].velocity;
+        return c.sin_bearing < 0 && c.cos_bearing > 0 && v.size() >= 2 &&
+               heading.x() * v[1] - heading.y() * v[0] > kCrossingSpeed;
+      };
+      side = right <= kRightBias * left || cones.any_of(crosses_from_the_right) ? -1 : +1;
+    }
     out.side = side;
     const double escape = side < 0 ? -right : left;
     out.turn = pass_gain_ * blocking * std::tanh(escape / kTurnSaturation);
