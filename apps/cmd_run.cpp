@@ -85,7 +85,10 @@ Command add_run_command(CLI::App& app) {
       "events. summary.json holds the run's counters and is written last: a folder\n"
       "without it is not a complete run.");
   return {run, [state] {
-            const auto spec = io::load_scenario_file(state->scenario, state->limits.load_options());
+            io::LoadOptions load = state->limits.load_options();
+            load.record_every = state->record_every;
+            load.trajectory = !state->no_trajectory;
+            const auto spec = io::load_scenario_file(state->scenario, load);
             print_warnings(spec);
             ProgressBar bar(!state->quiet);
             RunRequest request;

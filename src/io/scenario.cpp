@@ -1249,11 +1249,18 @@ ScenarioSpec Loader::load(const YamlNode* root) {
                             std::to_string(limits_.max_samples) +
                             "; raise limits.max_samples (or the command-line limit), increase dt or shorten duration");
   }
-  const double bytes = robot_samples * static_cast<double>(Limits::kEstimatedBytesPerSample);
+  // The rows the run will write: samples 0, K, 2K, … and the last (the
+  // simulator's rule), or none.
+  const std::int64_t every = std::max<std::int64_t>(1, options_.record_every);
+  const std::int64_t rows_per_robot =
+      options_.trajectory ? steps / every + 1 + (steps % every != 0 ? 1 : 0) : 0;
+  const double bytes = static_cast<double>(robot_count) * static_cast<double>(rows_per_robot) *
+                       static_cast<double>(Limits::kEstimatedBytesPerSample);
   if (bytes > static_cast<double>(limits_.max_output_bytes)) {
     fail(duration_node, "the run's trajectory is estimated at " + format_number(bytes) +
                             " bytes, more than limits.max_output_bytes = " + std::to_string(limits_.max_output_bytes) +
-                            "; raise limits.max_output_bytes, increase dt or shorten duration");
+                            "; raise limits.max_output_bytes, record fewer rows (--record-every, --no-trajectory), "
+                            "increase dt or shorten duration");
   }
 
   const YamlNode* intruders = top.get("intruders");

@@ -257,5 +257,50 @@ TEST(ReadyScenarios, TheSameScenarioGivesByteIdenticalOutputsTwice) {
   std::filesystem::remove_all(base);
 }
 
+// The loader's output estimate (max_output_bytes) counts the trajectory rows
+// the run will write: every K-th sample and the last, or none. Checked
+// against the rows a run really writes, for sample counts that K divides
+// and does not, K = 1 to beyond the run, and no trajectory: the limit of
+// exactly 160 bytes per written row loads, one byte less is refused.
+TEST(ReadyScenarios, TheOutputEstimateCountsTheRowsThatWillBeWritten) {
+  const auto base = std::filesystem::temp_directory_path() / ("viabot_rows_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(base);
+  for (const int steps : {1, 7, 10, 12}) {
+    const std::string text = "dt: 0.25\nduration: " + std::to_string(0.25 * steps) +
+                             "\nrobots:\n"
+                             "  - {name: a, model: {type: unicycle, v_max: 1, w_max: 1}, start: [0, 0, 0], "
+                             "behavior: {profile: forward}}\n"
+                             "  - {name: b, model: {type: unicycle, v_max: 1, w_max: 1}, start: [0, 5, 0], "
+                             "behavior: {profile: forward}}\n";
+    for (const std::int64_t every : {1, 2, 3, 5, 10, 20}) {
+      for (const bool trajectory : {true, false}) {
+        SCOPED_TRACE(std::to_string(steps) + " steps, every " + std::to_string(every) +
+                     (trajectory ? "" : ", no trajectory"));
+        io::LoadOptions options;
+        options.record_every = every;
+        options.trajectory = trajectory;
+        RunRequest request;
+        request.out = base / "run";
+        request.force = true;
+        request.record_every = every;
+        request.trajectory = trajectory;
+        run_scenario(io::parse_scenario(text, "rows.yaml", options), request);
+        std::ifstream csv(request.out / "trajectory.csv");
+        std::int64_t rows = -1;  // the header
+        for (std::string line; std::getline(csv, line);) ++rows;
+        ASSERT_GE(rows, 0);
+        EXPECT_EQ(rows == 0, !trajectory);
+        options.max_output_bytes = std::max<std::int64_t>(1, rows * io::Limits::kEstimatedBytesPerSample);
+        EXPECT_NO_THROW((void)io::parse_scenario(text, "rows.yaml", options));
+        if (rows > 0) {
+          options.max_output_bytes = rows * io::Limits::kEstimatedBytesPerSample - 1;
+          EXPECT_THROW((void)io::parse_scenario(text, "rows.yaml", options), io::ScenarioError);
+        }
+      }
+    }
+  }
+  std::filesystem::remove_all(base);
+}
+
 }  // namespace
 }  // namespace viabot

@@ -51,6 +51,28 @@ expect_status samples_low 2
 expect_stderr samples_low 'samples'
 [[ -e "$work/out_low" ]] && fail "a run refused by --max-samples created its output folder"
 
+# The output estimate counts the rows that will be written (every K-th
+# sample and the last, or none): 101 samples of 160 bytes are over a limit
+# of 4000 bytes, 26 rows (K = 4) too, 21 rows (K = 5) and none are not.
+cat >"$work/rows.yaml" <<YAML
+dt: 0.01
+duration: 1
+limits: {max_output_bytes: 4000}
+robots:
+  - {name: a, model: {type: unicycle, v_max: 0.1, w_max: 1}, start: [0, 0, 0], behavior: {profile: forward}}
+YAML
+run_viabot rows_all run "$work/rows.yaml" --out "$work/out_rows_all" -q
+expect_status rows_all 2
+expect_stderr rows_all 'max_output_bytes'
+expect_stderr rows_all 'record-every'
+run_viabot rows_4 run "$work/rows.yaml" --out "$work/out_rows_4" -q --record-every 4
+expect_status rows_4 2
+run_viabot rows_5 run "$work/rows.yaml" --out "$work/out_rows_5" -q --record-every 5
+expect_status rows_5 0
+[[ $(wc -l <"$work/out_rows_5/trajectory.csv") -eq 22 ]] || fail "--record-every 5 did not write 21 rows and the header"
+run_viabot rows_none run "$work/rows.yaml" --out "$work/out_rows_none" -q --no-trajectory
+expect_status rows_none 0
+
 # Nonsense limit values are refused as such.
 run_viabot limit_negative validate "$work/facets.yaml" --max-samples -5
 expect_status limit_negative 2

@@ -82,15 +82,18 @@ struct Limits {
   /// max_output_bytes before running.
   static constexpr std::int64_t kEstimatedBytesPerSample = 160;
 
-  /// Largest robots × samples_per_robot (one trajectory row each).
+  /// Largest robots × samples_per_robot: the robot-samples simulated,
+  /// however many are recorded (it bounds the run's work).
   std::int64_t max_samples = kDefaultMaxSamples;
   /// Largest number of robots.
   std::int64_t max_robots = kDefaultMaxRobots;
   /// Largest number of facets, vertices or rows in one set or obstacle, and
   /// of waypoints, slots or obstacles in one behavior.
   std::int64_t max_facets = kDefaultMaxFacets;
-  /// Largest estimated size of the outputs, in bytes (the output writer
-  /// enforces it again on the real size).
+  /// Largest estimated size of the outputs, in bytes: the trajectory rows
+  /// that will be written (LoadOptions::record_every and trajectory) ×
+  /// kEstimatedBytesPerSample. The output writer enforces it again on the
+  /// real size.
   std::int64_t max_output_bytes = kDefaultMaxOutputBytes;
 };
 
@@ -107,6 +110,11 @@ struct LoadOptions {
   std::filesystem::path base_directory;
   /// If false, a `trajectory_file` is refused instead of read (for fuzzing).
   bool allow_external_files = true;
+  /// The trajectory rows the run will write, for the max_output_bytes
+  /// estimate: every `record_every`-th sample (≥ 1) and the last, or none
+  /// when `trajectory` is false. The defaults are every sample.
+  std::int64_t record_every = 1;
+  bool trajectory = true;
 };
 
 // ---------------------------------------------------------------- sets ----
