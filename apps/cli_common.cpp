@@ -23,6 +23,18 @@ io::LoadOptions LimitOptions::load_options() const {
   return o;
 }
 
+void RecordOptions::add_to(CLI::App& app) {
+  app.add_option("--record-every", every,
+                 "Write trajectory.csv rows every K-th sample (and the last); counters stay exact")
+      ->check(CLI::PositiveNumber);
+  app.add_flag("--no-trajectory", none, "Write no trajectory rows; counters stay exact");
+}
+
+void RecordOptions::apply_to(io::LoadOptions& load) const {
+  load.record_every = every;
+  load.trajectory = !none;
+}
+
 void print_warnings(const io::ScenarioSpec& spec) {
   for (const auto& w : spec.warnings) std::cerr << "viabot: " << w.to_string() << "\n";
 }

@@ -50,8 +50,7 @@ Command add_run_command(CLI::App& app) {
     bool plot = false, force = false, quiet = false;
     bool html = false;
     int threads = 1;
-    std::int64_t record_every = 1;
-    bool no_trajectory = false;
+    RecordOptions record;
     std::vector<std::string> formats;
     LimitOptions limits;
   };
@@ -71,10 +70,7 @@ Command add_run_command(CLI::App& app) {
       ->type_name("FORMAT[,FORMAT]");
   run->add_option("--threads", state->threads, "Step the robots on up to this many threads, at least 64 robots each (output is identical)")
       ->check(CLI::Range(1, 1024));
-  run->add_option("--record-every", state->record_every,
-                  "Write trajectory.csv rows every K-th sample (and the last); counters stay exact")
-      ->check(CLI::PositiveNumber);
-  run->add_flag("--no-trajectory", state->no_trajectory, "Write no trajectory rows; counters stay exact");
+  state->record.add_to(*run);
   run->add_flag("--quiet,-q", state->quiet, "No progress bar and no closing line");
   state->limits.add_to(*run);
   run->footer(
@@ -86,8 +82,7 @@ Command add_run_command(CLI::App& app) {
       "without it is not a complete run.");
   return {run, [state] {
             io::LoadOptions load = state->limits.load_options();
-            load.record_every = state->record_every;
-            load.trajectory = !state->no_trajectory;
+            state->record.apply_to(load);
             const auto spec = io::load_scenario_file(state->scenario, load);
             print_warnings(spec);
             ProgressBar bar(!state->quiet);
@@ -98,8 +93,8 @@ Command add_run_command(CLI::App& app) {
             request.force = state->force;
             request.formats = state->formats;
             request.threads = state->threads;
-            request.record_every = state->record_every;
-            request.trajectory = !state->no_trajectory;
+            request.record_every = state->record.every;
+            request.trajectory = !state->record.none;
             request.progress = [&bar](double f) { bar.update(f); };
             const auto result = run_scenario(spec, request);
             if (!state->quiet) {

@@ -23,6 +23,17 @@ struct LimitOptions {
   io::LoadOptions load_options() const;
 };
 
+/// --record-every and --no-trajectory: which trajectory rows a run writes.
+/// `run` and `validate` share them, so that the output-size limit is
+/// checked against the rows the run will write, the same in both.
+struct RecordOptions {
+  std::int64_t every = 1;
+  bool none = false;
+  void add_to(CLI::App& app);
+  /// Into the loader's options (LoadOptions::record_every, trajectory).
+  void apply_to(io::LoadOptions& load) const;
+};
+
 /// Prints the loader's warnings on stderr.
 void print_warnings(const io::ScenarioSpec& spec);
 

@@ -72,6 +72,16 @@ expect_status rows_5 0
 [[ $(wc -l <"$work/out_rows_5/trajectory.csv") -eq 22 ]] || fail "--record-every 5 did not write 21 rows and the header"
 run_viabot rows_none run "$work/rows.yaml" --out "$work/out_rows_none" -q --no-trajectory
 expect_status rows_none 0
+# validate takes the same options and agrees with run.
+run_viabot rows_all_validate validate "$work/rows.yaml"
+expect_status rows_all_validate 2
+cmp -s "$work/rows_all.err" "$work/rows_all_validate.err" || fail "validate and run disagree on the output limit"
+run_viabot rows_4_validate validate "$work/rows.yaml" --record-every 4
+expect_status rows_4_validate 2
+run_viabot rows_5_validate validate "$work/rows.yaml" --record-every 5
+expect_status rows_5_validate 0
+run_viabot rows_none_validate validate "$work/rows.yaml" --no-trajectory
+expect_status rows_none_validate 0
 
 # Nonsense limit values are refused as such.
 run_viabot limit_negative validate "$work/facets.yaml" --max-samples -5
