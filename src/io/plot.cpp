@@ -8,6 +8,7 @@
 #include <functional>
 #include <limits>
 #include <map>
+#include <set>
 #include <numbers>
 
 #include "viabot/io/output_error.hpp"
@@ -304,7 +305,19 @@ class Figure {
     };
     if (viable) entries_.push_back({"viable (z\u2080)", mode_line(kViable)});
     if (not_viable) entries_.push_back({"not viable (z\u2081)", mode_line(kNotViable)});
-    if (paths_.size() > 1)
+    // One row per robot, with its line width and marker, up to
+    // kMaxRobotRows robots; a fleet gets one row for all (its robots are
+    // drawn alike, thin and without markers: a row each made the figure of
+    // a 1000-robot fleet 15,000 pt tall, more than an image surface may be).
+    if (fleet()) {
+      entries_.push_back({std::to_string(paths_.size()) + " robots", [](cairo_t* cr, double x, double y) {
+                            set(cr, kText, 0.8);
+                            cairo_set_line_width(cr, kFleetLineWidth);
+                            cairo_move_to(cr, x, y);
+                            cairo_line_to(cr, x + 22, y);
+                            cairo_stroke(cr);
+                          }});
+    } else if (paths_.size() > 1) {
       for (std::size_t i = 0; i < paths_.size(); ++i) {
         const double w = i == 0 ? 2.2 : 1.0;
         const Marker m = robot_marker(i);
@@ -318,6 +331,7 @@ class Figure {
                               draw_marker(cr, m, x + 11, y, 3.5);
                             }});
       }
+    }
     if (!paths_.empty())
       entries_.push_back({"start", [](cairo_t* cr, double x, double y) {
                             cairo_arc(cr, x + 11, y, 3.2, 0, 2 * std::numbers::pi);
@@ -679,6 +693,15 @@ class Figure {
 
   void draw_sets(cairo_t* cr) {
     const auto groups = set_groups();
+    // A set that several robots share (a fleet's whole plane, a common
+    // arena) is drawn once in each pass: its translucent fill drawn a
+    // thousand times over was an opaque sheet.
+    std::set<std::vector<double>> drawn;
+    auto first_time = [&drawn](const SetSnapshot& set, bool strong) {
+      std::vector<double> key{strong ? 1.0 : 0.0, set.role == SetRole::kSoft ? 1.0 : 0.0};
+      for (const Vector2& v : set.vertices) key.insert(key.end(), {v.x(), v.y()});
+      return drawn.insert(std::move(key)).second;
+    };
     // Faint snapshots first, over all groups, then the strong last ones.
     for (const auto& [key, idx] : groups) {
       // Earlier snapshots of an unbounded set (obstacle avoidance refreshed
@@ -689,10 +712,11 @@ class Figure {
       const std::size_t shown = std::min<std::size_t>(faint, static_cast<std::size_t>(opt_.max_snapshots));
       for (std::size_t k = 0; k < shown; ++k) {
         const std::size_t j = shown == faint ? k : (k * faint) / shown;
-        draw_set(cr, in_.sets[idx[j]], false);
+        if (first_time(in_.sets[idx[j]], false)) draw_set(cr, in_.sets[idx[j]], false);
       }
     }
-    for (const auto& [key, idx] : groups) draw_set(cr, in_.sets[idx.back()], true);
+    for (const auto& [key, idx] : groups)
+      if (first_time(in_.sets[idx.back()], true)) draw_set(cr, in_.sets[idx.back()], true);
   }
 
   void draw_intruders(cairo_t* cr) {
@@ -759,7 +783,7 @@ class Figure {
       const RobotPath& p = paths_[r];
       const std::size_t n = p.x.size();
       if (n == 0) continue;
-      const double width = (paths_.size() > 1 && r == 0) ? 2.2 : 1.3;
+      const double width = fleet() ? kFleetLineWidth : (paths_.size() > 1 && r == 0) ? 2.2 : 1.3;
       cairo_set_line_width(cr, width);
       // Runs of equal mode; a run starts at the last point of the previous one
       // so that the line is continuous. Points closer than 0.2 pt to the last
@@ -785,7 +809,7 @@ class Figure {
         i = j;
       }
       const Marker m = robot_marker(r);
-      if (paths_.size() > 1 && m != Marker::kNone) {
+      if (paths_.size() > 1 && !fleet() && m != Marker::kNone) {
         // Markers evenly spaced along the path length, ~14 per path.
         double length = 0;
         for (std::size_t k = 1; k < n; ++k) length += std::hypot(X(p.x[k]) - X(p.x[k - 1]), Y(p.y[k]) - Y(p.y[k - 1]));
@@ -805,11 +829,11 @@ class Figure {
     for (const auto& p : paths_) {  // starts on top of every line
       if (p.x.empty()) continue;
       cairo_new_sub_path(cr);
-      cairo_arc(cr, X(p.x[0]), Y(p.y[0]), 3.4, 0, 2 * std::numbers::pi);
+      cairo_arc(cr, X(p.x[0]), Y(p.y[0]), fleet() ? 1.2 : 3.4, 0, 2 * std::numbers::pi);
       cairo_set_source_rgb(cr, 1, 1, 1);
       cairo_fill_preserve(cr);
       set(cr, kText);
-      cairo_set_line_width(cr, 1.1);
+      cairo_set_line_width(cr, fleet() ? kFleetLineWidth : 1.1);
       cairo_stroke(cr);
     }
   }
@@ -831,6 +855,11 @@ class Figure {
   }
 
   static constexpr double kRowH = 15.0;
+  // More robots than this are a fleet: one legend row, thin lines, no
+  // markers, small starts.
+  static constexpr std::size_t kMaxRobotRows = 12;
+  static constexpr double kFleetLineWidth = 0.5;
+  bool fleet() const { return paths_.size() > kMaxRobotRows; }
   const PlotInput& in_;
   const PlotOptions& opt_;
   std::vector<RobotPath> paths_;

@@ -152,6 +152,39 @@ TEST_F(Plot, RendersADegenerateScene) {
   EXPECT_TRUE(is_png(render_png(in)));
 }
 
+// A fleet (more than 12 robots) has one legend row for all its robots: with
+// a row per robot the figure of 1000 robots was 15,000 pt tall, and the PNG
+// could not be made (Cairo's image surfaces stop at 32,767 pixels).
+PlotInput fleet(int robots) {
+  PlotInput in;
+  for (int i = 0; i < robots; ++i) {
+    const double a = 2 * kPi * i / robots;
+    for (int k = 0; k < 2; ++k) {
+      const double r = 800.0 * (1 - k);
+      in.trajectory.push_back({1.0 * k, std::string(1, 'r').append(std::to_string(i)), r * std::cos(a),
+                               r * std::sin(a), 0, 1, 0, TrajectoryRow::Mode::kViable, "go"});
+    }
+  }
+  return in;
+}
+
+TEST_F(Plot, AFleetsLegendStaysShort) {
+  auto png_height = [this](const fs::path& file, const std::string& png) {
+    spit(file, png);
+    cairo_surface_t* img = cairo_image_surface_create_from_png(file.c_str());
+    const int h = cairo_surface_status(img) == CAIRO_STATUS_SUCCESS ? cairo_image_surface_get_height(img) : -1;
+    const int w = h < 0 ? 0 : cairo_image_surface_get_width(img);
+    cairo_surface_destroy(img);
+    EXPECT_LE(h, 3 * w / 2) << file;  // the axes are at most 1.25 times as tall as wide
+    return h;
+  };
+  for (const int robots : {12, 13, 1000, 10000}) {
+    const PlotInput in = fleet(robots);
+    EXPECT_GT(png_height(root_ / (std::to_string(robots) + ".png"), render_png(in)), 0) << robots;
+    EXPECT_CONTAINS(render_svg(in), "<svg");
+  }
+}
+
 TEST_F(Plot, OptionsAreValidated) {
   PlotOptions opt;
   opt.width = 10;

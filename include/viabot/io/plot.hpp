@@ -15,7 +15,8 @@
 //    outlines of at most `max_snapshots` snapshots spread over the run, the
 //    last one drawn strong. Of an unbounded set only the last snapshot is
 //    drawn (earlier ones would be lines across the whole figure), and only
-//    its real facets, never the edges of its drawing box (see records.hpp);
+//    its real facets, never the edges of its drawing box (see records.hpp).
+//    A polygon that several robots share is drawn once;
 //  - the intruder's true path dashed red, its estimates as red crosses with
 //    their uncertainty circles;
 //  - formation links: thin grey segments leader–follower at sampled instants
@@ -23,7 +24,8 @@
 //  - trajectories coloured by mode, blue where viable (z0) and orange where
 //    not (z1); the first robot drawn thicker, the others with their own
 //    marker (+, ×, *, △, ◇ …) repeated along the path; a hollow circle at
-//    every start;
+//    every start. A fleet (more than 12 robots) is drawn in thin lines
+//    without markers, with small starts and one legend row for all;
 //  - events (events.csv) as small diamonds at the robot's position, if there
 //    are at most `max_events` of them.
 // The view box is the union of everything bounded above, with a margin.
