@@ -195,7 +195,7 @@ TEST(AvoidRobotsTask, GivesWayToARobotCrossingFromTheRight) {
   // threshold, at rest, moving right or moving along are not.
   FakeView drifting({self, moving(right, -1.0, 0.5)});
   EXPECT_EQ(task.compute(drifting, rows).side, -1);
-  for (const Vector2 v : {Vector2(0.0, cross), Vector2(0.0, 0.0), Vector2(0.0, -1.0), Vector2(1.0, 0.0)}) {
+  for (const Vector2& v : {Vector2(0.0, cross), Vector2(0.0, 0.0), Vector2(0.0, -1.0), Vector2(1.0, 0.0)}) {
     FakeView view({self, moving(right, v.x(), v.y())});
     EXPECT_EQ(task.compute(view, rows).side, +1) << v.transpose();
   }
