@@ -8,8 +8,8 @@
 #include <functional>
 #include <limits>
 #include <map>
-#include <set>
 #include <numbers>
+#include <set>
 
 #include "viabot/io/output_error.hpp"
 #include "viabot/io/output_writer.hpp"
@@ -697,9 +697,9 @@ class Figure {
     // arena) is drawn once in each pass: its translucent fill drawn a
     // thousand times over was an opaque sheet.
     std::set<std::vector<double>> drawn;
-    auto first_time = [&drawn](const SetSnapshot& set, bool strong) {
-      std::vector<double> key{strong ? 1.0 : 0.0, set.role == SetRole::kSoft ? 1.0 : 0.0};
-      for (const Vector2& v : set.vertices) key.insert(key.end(), {v.x(), v.y()});
+    auto first_time = [&drawn](const SetSnapshot& snapshot, bool strong) {
+      std::vector<double> key{strong ? 1.0 : 0.0, snapshot.role == SetRole::kSoft ? 1.0 : 0.0};
+      for (const Vector2& v : snapshot.vertices) key.insert(key.end(), {v.x(), v.y()});
       return drawn.insert(std::move(key)).second;
     };
     // Faint snapshots first, over all groups, then the strong last ones.
