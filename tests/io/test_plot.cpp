@@ -169,7 +169,7 @@ PlotInput fleet(int robots) {
 }
 
 TEST_F(Plot, AFleetsLegendStaysShort) {
-  auto png_height = [this](const fs::path& file, const std::string& png) {
+  auto png_height = [](const fs::path& file, const std::string& png) {
     spit(file, png);
     cairo_surface_t* img = cairo_image_surface_create_from_png(file.c_str());
     const int h = cairo_surface_status(img) == CAIRO_STATUS_SUCCESS ? cairo_image_surface_get_height(img) : -1;
