@@ -32,6 +32,14 @@ import pathlib
 import sys
 
 
+# The loader's default limits and its estimate of a trajectory row
+# (Limits::kDefaultMaxSamples, kDefaultMaxOutputBytes and
+# kEstimatedBytesPerSample in include/viabot/io/scenario.hpp).
+DEFAULT_MAX_SAMPLES = 50_000_000
+DEFAULT_MAX_OUTPUT_BYTES = 10_000_000_000
+BYTES_PER_ROW = 160
+
+
 def g17(x):
     return "%.17g" % x
 
@@ -54,11 +62,12 @@ def circle(n):
     # with --no-trajectory or a sparse --record-every.
     steps = round(duration / dt)
     robot_samples = n * (steps + 1)
-    if robot_samples > 50_000_000:
+    raise_limit = robot_samples > DEFAULT_MAX_SAMPLES
+    if raise_limit:
         # The smallest K whose rows (every K-th sample and the last, per
-        # robot) fit the default max_output_bytes at 160 bytes a row.
+        # robot) fit the default output limit.
         every = 1
-        while n * (steps // every + 1 + (steps % every != 0)) * 160 > 10_000_000_000:
+        while n * (steps // every + 1 + (steps % every != 0)) * BYTES_PER_ROW > DEFAULT_MAX_OUTPUT_BYTES:
             every += 1
         out += [
             f"# {robot_samples} robot-samples: run it with --no-trajectory, or --record-every {every} or more.",
@@ -69,7 +78,7 @@ def circle(n):
         f"duration: {'%.2f' % duration}",
         "seed: 1",
     ]
-    if robot_samples > 50_000_000:
+    if raise_limit:
         out.append(f"limits: {{max_samples: {robot_samples}}}")
     out += [
         "behaviors:",
