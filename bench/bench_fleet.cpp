@@ -111,19 +111,23 @@ void BM_FleetCircleCrowd(benchmark::State& state) {
   const double radius = n * fleet.spacing / (2.0 * std::numbers::pi);
   const auto begin = static_cast<std::int64_t>(radius / fleet.preferred_speed / fleet.dt);
   double seconds = 0.0;
+  double bytes = 0.0;
   for (auto _ : state) {
+    const long before = heap_bytes_in_use();
     auto sim = make_circle(n, 1e5);
     sim->set_execution({threads, 1, false});
     WindowTimer timer;
     timer.begin_ = begin;
     timer.end_ = begin + kSteps;
     sim->run(timer);
+    bytes = static_cast<double>(heap_bytes_in_use() - before);
     seconds += timer.seconds_;
     state.SetIterationTime(timer.seconds_);  // the benchmark's own time column: the window
   }
   const double robot_steps = static_cast<double>(state.iterations()) * static_cast<double>(kSteps) * n;
   state.counters["ns_per_robot_step"] = 1e9 * seconds / robot_steps;
   state.counters["first_step"] = static_cast<double>(begin);
+  state.counters["bytes_per_robot"] = bytes / n;
   state.counters["threads"] = threads;
 }
 
