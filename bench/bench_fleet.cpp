@@ -102,6 +102,9 @@ void BM_FleetCircle(benchmark::State& state) {
 // window, and hands that to the benchmark as the iteration's time).
 // ns_per_robot_step is over the window only. A fleet of 100 runs on one
 // thread whatever T is (ExecutionOptions::min_robots_per_thread).
+// bytes_per_robot is counted as BM_FleetCircle's, after the window: the
+// crowd has grown the rows, profiles and neighbour lists that free flow
+// leaves small, so this is the fleet's memory at its largest.
 
 void BM_FleetCircleCrowd(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));

@@ -59,6 +59,16 @@ TargetScratch& target_scratch() {
   return scratch;
 }
 
+// step()'s facets within reach, gathered for the command, in a buffer kept
+// per thread (a step runs inside no other) of at least `rows` entries: one
+// buffer per thread instead of one per robot, asked for only by a step that
+// has a facet within reach.
+PathConstraint* constraint_scratch(std::size_t rows) {
+  thread_local std::vector<PathConstraint> scratch;
+  if (scratch.size() < rows) scratch.resize(rows);
+  return scratch.data();
+}
+
 }  // namespace
 
 const char* to_string(Mode m) { return m == Mode::kViable ? "viable" : "not_viable"; }
@@ -119,7 +129,9 @@ BehaviorAutomaton::BehaviorAutomaton(const RobotModel& model, Behavior behavior,
 void BehaviorAutomaton::load_rows(const Polytope& soft, const Polytope& hard) {
   soft_rows_.assign(soft);
   hard_rows_.assign(hard);
-  constraints_.resize(static_cast<std::size_t>(soft_rows_.size() + hard_rows_.size()));
+  // Grown here, at the supervisor's rate, so that a step on this thread
+  // allocates nothing; a step on another thread grows that thread's once.
+  constraint_scratch(static_cast<std::size_t>(soft_rows_.size() + hard_rows_.size()));
   set_scale_ = std::max(soft.scale(), hard.scale());
 }
 
@@ -193,8 +205,6 @@ std::uint32_t BehaviorAutomaton::update_sets(const Polytope& soft, const Polytop
 void BehaviorAutomaton::update_profile(VelocityProfile&& profile) { behavior_.profile = std::move(profile); }
 
 void BehaviorAutomaton::update_profile(const VelocityProfile& profile) { behavior_.profile = profile; }
-
-void BehaviorAutomaton::exchange_profile(VelocityProfile& profile) { std::swap(behavior_.profile, profile); }
 
 void BehaviorAutomaton::update_window(TimeWindow window) { behavior_.window = window; }
 
@@ -277,24 +287,28 @@ double BehaviorAutomaton::locate_crossing(const PlanarRows& rows) const {
   return previous_t_ + hi;
 }
 
-double BehaviorAutomaton::scan_rows(const PlanarRows& rows, const Vector2& x, double reach, int& count) {
+double BehaviorAutomaton::scan_rows(const PlanarRows& rows, const Vector2& x, double reach, int& count,
+                                    PathConstraint*& constraints) const {
   // One vectorized pass per set gives the largest violation (for the
   // guards); only when some facet is within reach in one period, the only
   // ones the held motion can touch, a second pass gathers them for the
   // command. Most steps have none.
   if (rows.size() == 0) return -std::numeric_limits<double>::infinity();  // the whole plane
   const double least = rows.least_slack(x);
-  if (least <= reach) gather_within_reach(rows, x, reach, count);
+  if (least <= reach) gather_within_reach(rows, x, reach, count, constraints);
   return -least;
 }
 
 [[gnu::noinline]] void BehaviorAutomaton::gather_within_reach(const PlanarRows& rows, const Vector2& x, double reach,
-                                                              int& count) {
+                                                              int& count, PathConstraint*& constraints) const {
+  if (constraints == nullptr) {
+    constraints = constraint_scratch(static_cast<std::size_t>(soft_rows_.size() + hard_rows_.size()));
+  }
   rows.for_each_within(x, reach, [&](int i, double slack) {
     // A facet already crossed by rounding may not grow further, yet motion
     // along it or inwards stays allowed (turning inwards makes the arc's
     // support 0), so the robot neither creeps out nor freezes on the border.
-    constraints_[static_cast<std::size_t>(count++)] = {Vector2(rows.a0(i), rows.a1(i)), std::max(slack, 0.0)};
+    constraints[count++] = {Vector2(rows.a0(i), rows.a1(i)), std::max(slack, 0.0)};
   });
 }
 
@@ -317,11 +331,12 @@ StepResult BehaviorAutomaton::step(double t, const StateVector& q) {
   const double tolerance = tolerance_at(x);
   const double reach = model_->max_speed() * dt_ + tolerance;
   int hard_count = 0;
-  out.hard_violation = scan_rows(hard_rows_, x, reach, hard_count);
+  PathConstraint* constraints = nullptr;  // the thread's buffer, once a facet is within reach
+  out.hard_violation = scan_rows(hard_rows_, x, reach, hard_count, constraints);
   int all_count = hard_count;
-  out.soft_violation = scan_rows(soft_rows_, x, reach, all_count);
-  const std::span<const PathConstraint> hard_constraints(constraints_.data(), static_cast<std::size_t>(hard_count));
-  const std::span<const PathConstraint> all_constraints(constraints_.data(), static_cast<std::size_t>(all_count));
+  out.soft_violation = scan_rows(soft_rows_, x, reach, all_count, constraints);
+  const std::span<const PathConstraint> hard_constraints(constraints, static_cast<std::size_t>(hard_count));
+  const std::span<const PathConstraint> all_constraints(constraints, static_cast<std::size_t>(all_count));
 
   // Guards: first the motion over the previous interval, judged against the
   // set that was in force then; then the jump of the set, if any.

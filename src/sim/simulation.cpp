@@ -226,11 +226,10 @@ struct Simulation::Impl {
     std::string label;
     // Its only task, when that is robot avoidance: composed in place.
     AvoidRobotsTask* avoid_only = nullptr;
-    VelocityProfile composed;  // its composed profile's buffer, exchanged with the automaton's
-    // Which of the two buffers (this one, the automaton's) already hold
-    // base.profile + a constant, and where each one's constant is: then only
-    // it is rewritten (VelocityProfile::replace_added_constant).
-    std::size_t composed_constant = 0, automaton_constant = 0;
+    // Where the constant is in the automaton's profile, when that is
+    // base.profile + a constant (automaton_has_base): then only that term
+    // is rewritten (VelocityProfile::replace_added_constant).
+    std::size_t automaton_constant = 0;
     double remedy_until = -1.0;
     std::unique_ptr<Polytope> remedy_set;  // the remedy's octagon, from its first remedy on
     // A set changed while output was not being recorded: reported at the
@@ -247,7 +246,7 @@ struct Simulation::Impl {
     bool applied = false;
     bool profile_is_base = true;   // the automaton's profile is base.profile
     bool applied_is_base = false;  // applied_soft/hard() equal base.soft_set/hard_set
-    bool composed_has_base = false, automaton_has_base = false;
+    bool automaton_has_base = false;
     bool outside_window = false;
     bool soft_pending = false, hard_pending = false;
     bool deadlock_reported = false;
@@ -445,11 +444,7 @@ struct Simulation::Impl {
       sink.event(t, self, "remedy_end", "the behavior's own set is back");
     }
     if (!view.profiles.empty()) {
-      r.composed.assign_sum(view.profiles);
-      r.automaton->exchange_profile(r.composed);
-      // r.composed now holds the automaton's previous profile.
-      r.composed_has_base = r.automaton_has_base;
-      r.composed_constant = r.automaton_constant;
+      r.automaton->profile_in_force().assign_sum(view.profiles);
       r.automaton_has_base = false;
       r.profile_is_base = false;
     } else if (!r.profile_is_base) {
@@ -469,13 +464,11 @@ struct Simulation::Impl {
     // add_robot() and supervise_robot() leave it: not compared, which cost
     // two cache lines of the record per robot-step.
     if (r.avoid_only->update_rows(view, view.profile)) {
-      if (!r.composed_has_base || !r.composed.replace_added_constant(r.composed_constant, view.profile)) {
-        r.composed_constant = r.composed.assign_sum_with_constant(r.base.profile, view.profile);
-        r.composed_has_base = true;
+      VelocityProfile& profile = r.automaton->profile_in_force();
+      if (!r.automaton_has_base || !profile.replace_added_constant(r.automaton_constant, view.profile)) {
+        r.automaton_constant = profile.assign_sum_with_constant(r.base.profile, view.profile);
+        r.automaton_has_base = true;
       }
-      r.automaton->exchange_profile(r.composed);
-      std::swap(r.composed_has_base, r.automaton_has_base);
-      std::swap(r.composed_constant, r.automaton_constant);
       r.profile_is_base = false;
     } else if (!r.profile_is_base) {
       r.automaton->update_profile(r.base.profile);

@@ -59,9 +59,14 @@
 //                            min_reachable_radius; the robot is driven as
 //                            usual but entry is not guaranteed.
 //
-// step() throws nothing, and update_sets() and step() allocate nothing once
-// their buffers have grown; construction may allocate. update_sets() copies
-// the sets into buffers that keep their capacity. The z1 target and the
+// update_sets() and step() allocate nothing once their buffers have grown;
+// construction may allocate. update_sets() copies the sets into buffers that
+// keep their capacity. The facets within reach that step() gathers for its
+// command go into a buffer kept per thread (one per thread, not per robot:
+// 24 bytes and the rows' worth less in every automaton of a fleet), which
+// update_sets() grows on its thread to the new sets' row count; so a step
+// allocates only on a thread that has never seen that many rows, and
+// throws nothing but the std::bad_alloc of that growth. The z1 target and the
 // emptiness question (when no witness, below, lies in the sets) are
 // answered by linear programs and intersections in buffers kept per thread
 // (C = C_s ∩ C_h, its Chebyshev ball, an unbounded C's box), which grow to
@@ -162,10 +167,13 @@ class BehaviorAutomaton {
   /// The same by copy, into the automaton's own storage: no allocation once
   /// it has held that many terms.
   void update_profile(const VelocityProfile& profile);
-  /// update_profile() by exchange: the automaton takes `profile` and hands
-  /// back the one it had, so that a caller can recompose into that one's
-  /// storage without allocating.
-  void exchange_profile(VelocityProfile& profile);
+  /// The profile in force, for a caller to rewrite in place (its assign_*
+  /// and replace_added_constant): a supervisor that recomposes at every
+  /// instant then keeps one buffer per robot, copies nothing, and
+  /// allocates nothing once it has held that many terms. Like
+  /// update_profile(), a change takes effect at the next step(): the
+  /// automaton keeps nothing derived from the profile.
+  VelocityProfile& profile_in_force() { return behavior_.profile; }
   /// Replaces the time window.
   void update_window(TimeWindow window);
 
@@ -183,9 +191,13 @@ class BehaviorAutomaton {
   Mode guard(const PlanarRows& rows, const Vector2& x, Mode from) const;
   double tolerance_at(const Vector2& x) const;
   double locate_crossing(const PlanarRows& rows) const;
-  double scan_rows(const PlanarRows& rows, const Vector2& x, double reach, int& count);
+  // The largest violation of `rows` at x; the facets within `reach` go to
+  // constraints[count…], the thread's buffer, fetched by the first of them.
+  double scan_rows(const PlanarRows& rows, const Vector2& x, double reach, int& count,
+                   PathConstraint*& constraints) const;
   // scan_rows()' second pass, out of line: most steps do not need it.
-  void gather_within_reach(const PlanarRows& rows, const Vector2& x, double reach, int& count);
+  void gather_within_reach(const PlanarRows& rows, const Vector2& x, double reach, int& count,
+                           PathConstraint*& constraints) const;
   Mode guard_from(double violation, double tolerance, Mode from) const;
 
   const RobotModel* model_;
@@ -194,7 +206,6 @@ class BehaviorAutomaton {
   AutomatonOptions options_;
 
   PlanarRows soft_rows_, previous_soft_rows_, hard_rows_;
-  std::vector<PathConstraint> constraints_;  // scratch, capacity = rows
   double set_scale_ = 1.0;
   bool viable_set_empty_ = false;
   bool hard_set_empty_ = false;
