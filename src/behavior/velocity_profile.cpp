@@ -201,15 +201,29 @@ VelocityProfile VelocityProfile::scaled(double k) const {
 std::size_t VelocityProfile::assign_sum_with_constant(const VelocityProfile& base, const StateVector& c) {
   require_constant(c);
   terms_ = base.terms_;  // copy-assignment keeps this vector's capacity
+  return insert_constant(c);
+}
+
+std::size_t VelocityProfile::add_constant(const StateVector& c) {
+  require_constant(c);
+  return insert_constant(c);
+}
+
+std::size_t VelocityProfile::insert_constant(const StateVector& c) {
   Term& added = terms_.emplace_back();
   added.kind = Kind::kConstant;
   added.constant = c;
-  // base's terms are canonical already, and stable_sort of the
+  // The other terms are canonical already, and stable_sort of the
   // concatenation would put the new term after every term not greater than
   // it: that is where it is rotated to.
   const auto at = std::upper_bound(terms_.begin(), terms_.end() - 1, terms_.back(), term_less);
   std::rotate(at, terms_.end() - 1, terms_.end());
   return static_cast<std::size_t>(at - terms_.begin());
+}
+
+void VelocityProfile::remove_term(std::size_t index) {
+  VIABOT_ASSERT(index < terms_.size(), "remove_term: no such term");
+  terms_.erase(terms_.begin() + static_cast<std::ptrdiff_t>(index));
 }
 
 bool VelocityProfile::replace_added_constant(std::size_t index, const StateVector& c) {

@@ -228,7 +228,8 @@ struct Simulation::Impl {
     AvoidRobotsTask* avoid_only = nullptr;
     // Where the constant is in the automaton's profile, when that is
     // base.profile + a constant (automaton_has_base): then only that term
-    // is rewritten (VelocityProfile::replace_added_constant).
+    // is rewritten (VelocityProfile::replace_added_constant), or removed to
+    // give base back.
     std::size_t automaton_constant = 0;
     double remedy_until = -1.0;
     std::unique_ptr<Polytope> remedy_set;  // the remedy's octagon, from its first remedy on
@@ -247,6 +248,9 @@ struct Simulation::Impl {
     bool profile_is_base = true;   // the automaton's profile is base.profile
     bool applied_is_base = false;  // applied_soft/hard() equal base.soft_set/hard_set
     bool automaton_has_base = false;
+    // base.profile is kept only in the automaton's profile (which is base
+    // or base + a constant), and base.profile itself is empty: see run().
+    bool base_profile_in_automaton = false;
     bool outside_window = false;
     bool soft_pending = false, hard_pending = false;
     bool deadlock_reported = false;
@@ -404,6 +408,7 @@ struct Simulation::Impl {
     // have grown. The whole plane is the identity of the intersection, so
     // it is skipped; two parts that are not are met in a spare polytope,
     // which then changes places with the result.
+    VIABOT_ASSERT(!r.base_profile_in_automaton, "a robot whose base profile is the automaton's composed in general");
     Polytope& soft = view.soft;
     Polytope& hard = view.hard;
     soft = r.base.soft_set;
@@ -448,11 +453,37 @@ struct Simulation::Impl {
       r.automaton_has_base = false;
       r.profile_is_base = false;
     } else if (!r.profile_is_base) {
-      r.automaton->update_profile(r.base.profile);
-      r.automaton_has_base = false;
-      r.profile_is_base = true;
+      restore_base_profile(r);
     }
     apply_sets(r, self, soft, hard, t, set_velocity, record_now, sink);
+  }
+
+  // The automaton's profile becomes base.profile + c: by rewriting or moving
+  // the constant when it holds base + c′ already, else by adding c to base.
+  static void add_to_base_profile(Robot& r, const StateVector& c) {
+    VelocityProfile& profile = r.automaton->profile_in_force();
+    if (r.automaton_has_base) {
+      if (profile.replace_added_constant(r.automaton_constant, c)) return;
+      profile.remove_term(r.automaton_constant);  // c sorts elsewhere among base's constants
+    } else if (!r.profile_is_base) {
+      VIABOT_ASSERT(!r.base_profile_in_automaton, "a robot whose base profile is the automaton's composed another");
+      profile = r.base.profile;
+    }
+    r.automaton_constant = profile.add_constant(c);
+    r.automaton_has_base = true;
+    r.profile_is_base = false;
+  }
+
+  // The automaton's profile becomes base.profile again.
+  static void restore_base_profile(Robot& r) {
+    if (r.automaton_has_base) {
+      r.automaton->profile_in_force().remove_term(r.automaton_constant);
+    } else {
+      VIABOT_ASSERT(!r.base_profile_in_automaton, "a robot whose base profile is the automaton's composed another");
+      r.automaton->update_profile(r.base.profile);
+    }
+    r.automaton_has_base = false;
+    r.profile_is_base = true;
   }
 
   // supervise_robot() for a robot whose only task is robot avoidance, with
@@ -464,16 +495,9 @@ struct Simulation::Impl {
     // add_robot() and supervise_robot() leave it: not compared, which cost
     // two cache lines of the record per robot-step.
     if (r.avoid_only->update_rows(view, view.profile)) {
-      VelocityProfile& profile = r.automaton->profile_in_force();
-      if (!r.automaton_has_base || !profile.replace_added_constant(r.automaton_constant, view.profile)) {
-        r.automaton_constant = profile.assign_sum_with_constant(r.base.profile, view.profile);
-        r.automaton_has_base = true;
-      }
-      r.profile_is_base = false;
+      add_to_base_profile(r, view.profile);
     } else if (!r.profile_is_base) {
-      r.automaton->update_profile(r.base.profile);
-      r.automaton_has_base = false;
-      r.profile_is_base = true;
+      restore_base_profile(r);
     }
     const auto& rows = r.avoid_only->rows();
     if (rows.empty() && r.applied && r.applied_is_base) return;
@@ -851,7 +875,17 @@ RunStats Simulation::run(RunObserver& observer) {
     for (auto& task : r.tasks) {
       if (auto* a = dynamic_cast<AvoidRobotsTask*>(task.get())) {
         a->set_neighbors(n > kBruteForceRobots ? &s.lists_ : nullptr);
-        if (r.tasks.size() == 1) r.avoid_only = a;
+        if (r.tasks.size() == 1) {
+          r.avoid_only = a;
+          // Such a robot's profile is only ever base or base + a constant
+          // (supervise_avoiding), so base need not be kept apart: the
+          // automaton's copy serves (144 bytes less per robot of a
+          // fleet). Not with remedies, which compose in general.
+          if (!s.options_.remedy.enabled && r.profile_is_base) {
+            r.base.profile = VelocityProfile();
+            r.base_profile_in_automaton = true;
+          }
+        }
         const double reach = r.model->max_speed() * period;
         a->bind(reach + 1e-9 * std::max(1.0, reach));
         const double needed = 2 * a->radius() + (r.model->max_speed() + fastest) * period;

@@ -311,5 +311,64 @@ TEST(VelocityProfile, ReplaceAddedConstantIsTheFullCallOrNothing) {
   EXPECT_THROW(built.replace_added_constant(at, bad), BehaviorError);
 }
 
+// Whether a and b have the same terms, field for field.
+void expect_same_terms(const VelocityProfile& a, const VelocityProfile& b) {
+  ASSERT_EQ(a.terms().size(), b.terms().size());
+  for (std::size_t i = 0; i < a.terms().size(); ++i) {
+    const VelocityProfile::Term &x = a.terms()[i], &y = b.terms()[i];
+    ASSERT_EQ(x.kind, y.kind);
+    ASSERT_EQ(x.weight, y.weight);
+    ASSERT_EQ(x.constant, y.constant);
+    ASSERT_EQ(x.goal, y.goal);
+    ASSERT_EQ(x.speed, y.speed);
+    ASSERT_EQ(x.heading_gain, y.heading_gain);
+    ASSERT_EQ(x.slow_radius, y.slow_radius);
+  }
+}
+
+// add_constant is the sum with constant(c), and assign_sum_with_constant on
+// a copy of itself (the same index), and remove_term of that index gives
+// the profile back, term for term: over random bases of one to five terms of every kind (constants
+// among them, with ties), and constants of 3 components, some of them
+// equal to one of the base's. A supervisor keeps a robot's base profile in
+// the buffer that holds base + c on the strength of this.
+TEST(VelocityProfile, AddConstantAndRemoveTermAreTheFullCallInPlace) {
+  testing::Random rng(20261218);
+  StateVector q(3);
+  q << 0.5, 1.5, 0.3;
+  int among_constants = 0;
+  for (int k = 0; k < 3000; ++k) {
+    std::vector<VelocityProfile> parts;
+    const int n = rng.integer(1, 5);
+    for (int i = 0; i < n; ++i) parts.push_back(random_part(rng, 5));
+    const VelocityProfile base = VelocityProfile::sum(parts);
+    StateVector c(3);
+    c << rng.uniform(-1, 1), rng.coin() ? 0.5 : rng.uniform(-1, 1), rng.uniform(-1, 1);
+    for (const auto& t : base.terms()) {
+      if (t.kind == VelocityProfile::Kind::kConstant && rng.coin(0.3)) c = t.constant;  // a tie
+    }
+    const VelocityProfile sum = VelocityProfile::sum({base, VelocityProfile::constant(c)});
+    VelocityProfile full;
+    const std::size_t full_at = full.assign_sum_with_constant(base, c);
+    VelocityProfile in_place = base;
+    const std::size_t at = in_place.add_constant(c);
+    ASSERT_EQ(at, full_at);
+    expect_same_terms(in_place, sum);  // the sum's own sort, not add_constant's
+    ASSERT_EQ(in_place.terms()[at].kind, VelocityProfile::Kind::kConstant);
+    ASSERT_EQ(in_place.terms()[at].constant, c);
+    const StateVector a = in_place.evaluate(1.0, q), b = full.evaluate(1.0, q);
+    for (int i = 0; i < 3; ++i) ASSERT_EQ(a[i], b[i]);
+    among_constants += at > 0 && in_place.terms()[at - 1].kind == VelocityProfile::Kind::kConstant;
+    in_place.remove_term(at);
+    expect_same_terms(in_place, base);
+  }
+  EXPECT_GT(among_constants, 300);  // c sorted after one of the base's constants
+  VelocityProfile p = VelocityProfile::forward();
+  StateVector bad(3);
+  bad << 0.0, std::numeric_limits<double>::quiet_NaN(), 0.0;
+  EXPECT_THROW(p.add_constant(bad), BehaviorError);
+  expect_same_terms(p, VelocityProfile::forward());  // unchanged
+}
+
 }  // namespace
 }  // namespace viabot

@@ -189,13 +189,13 @@ class NothingTask final : public SupervisorTask {
 // the remedy's octagon for); every third one's profile has a constant drift
 // of its own besides its go-to, so that robot avoidance's constant sorts
 // among the base's terms.
-Simulation make_swap_round_a_post(std::uint64_t seed, bool general) {
+Simulation make_swap_round_a_post(std::uint64_t seed, bool general, bool remedy = true) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   SimulationOptions options;
   options.dt = 0.1;
   options.duration = 40.0;
-  options.remedy.enabled = true;
+  options.remedy.enabled = remedy;
   Simulation sim(World{}, options);
   const auto model = std::make_shared<Unicycle>(1.0, 2.0);
   const int n = 3 + static_cast<int>(u(rng) * 8);
@@ -227,11 +227,15 @@ Simulation make_swap_round_a_post(std::uint64_t seed, bool general) {
   return sim;
 }
 
+// Without remedies the own path keeps a robot's base profile only in its
+// automaton (base, or base + the avoidance constant, which is rewritten,
+// moved among the drift's constants and removed in place); with them, apart.
 TEST(SimulationFleet, RobotAvoidancesOwnPathIsTheGeneralComposition) {
   int remedies = 0, drifted_with_rows = 0;
-  for (std::uint64_t seed = 1; seed <= 30; ++seed) {
-    SCOPED_TRACE("seed " + std::to_string(seed));
-    Simulation own = make_swap_round_a_post(seed, false), general = make_swap_round_a_post(seed, true);
+  for (std::uint64_t seed = 1; seed <= 60; ++seed) {
+    const bool remedy = seed <= 30;
+    SCOPED_TRACE("seed " + std::to_string(seed) + (remedy ? ", remedies" : ", no remedies"));
+    Simulation own = make_swap_round_a_post(seed, false, remedy), general = make_swap_round_a_post(seed, true, remedy);
     TextObserver a, b;
     const RunStats sa = own.run(a), sb = general.run(b);
     ASSERT_EQ(a.text(), b.text());

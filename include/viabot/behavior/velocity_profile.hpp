@@ -116,6 +116,17 @@ class VelocityProfile {
   /// supervisor whose base profile is fixed for the run recomposes with this
   /// at every instant without copying the base's terms.
   bool replace_added_constant(std::size_t index, const StateVector& c);
+  /// *this = sum({*this, constant(c)}) in place: term for term what
+  /// assign_sum_with_constant(a copy of *this, c) makes, and the same
+  /// index returned. No allocation once the profile has held that many
+  /// terms. Throws as constant(c) does, leaving *this unchanged.
+  std::size_t add_constant(const StateVector& c);
+  /// Removes term `index` (< terms().size()), keeping the storage. For a
+  /// profile that add_constant(c) or assign_sum_with_constant(base, c) made,
+  /// with the index it returned, the result is what it was before, or base,
+  /// term for term: a supervisor can then keep a robot's base profile in
+  /// the one buffer that also holds base + c.
+  void remove_term(std::size_t index);
   /// k·p, k finite.
   VelocityProfile scaled(double k) const;
 
@@ -131,6 +142,8 @@ class VelocityProfile {
   void canonicalize();
   // terms_ = {Term{}}, in place; the term to fill in.
   Term& single_term();
+  // add_constant() once c is validated.
+  std::size_t insert_constant(const StateVector& c);
   std::vector<Term> terms_;
 };
 
