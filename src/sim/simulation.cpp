@@ -238,7 +238,7 @@ struct Simulation::Impl {
     double soft_time = 0.0, hard_time = 0.0;
     std::unique_ptr<Clearances> clearances;  // only with obstacles to avoid
     // Deadlock detection (DeadlockOptions).
-    std::optional<Vector2> goal;
+    Vector2 goal = Vector2::Zero();  // when stats.has_goal
     double goal_tolerance = 0.0;
     double best_goal_distance = std::numeric_limits<double>::infinity();
     double last_progress = 0.0;
@@ -595,8 +595,8 @@ struct Simulation::Impl {
   }
 
   void track_goal(Robot& r, int self, double t, const Vector2& x, Sink& sink) {
-    if (!r.goal || r.stats.time_to_goal) return;
-    const double d = (x - *r.goal).norm();
+    if (!r.stats.has_goal || r.stats.time_to_goal) return;
+    const double d = (x - r.goal).norm();
     if (d <= r.goal_tolerance) {
       r.stats.time_to_goal = t;
       return;
@@ -614,8 +614,8 @@ struct Simulation::Impl {
       r.deadlock_reported = true;
       ++r.stats.deadlock_events;
       sink.event(t, self, "deadlock",
-                 "robot '" + r.stats.name + "' has not come closer to its goal (" + format_value(r.goal->x()) + ", " +
-                     format_value(r.goal->y()) + ") for " + format_value(t - r.last_progress) + " s; " +
+                 "robot '" + r.stats.name + "' has not come closer to its goal (" + format_value(r.goal.x()) + ", " +
+                     format_value(r.goal.y()) + ") for " + format_value(t - r.last_progress) + " s; " +
                      format_value(d) + " m away");
     }
   }
@@ -793,10 +793,10 @@ int Simulation::add_robot(RobotSetup setup) {
   for (const auto& term : r.base.profile.terms()) {
     if (term.kind == VelocityProfile::Kind::kGoTo) {
       r.goal = term.goal;
+      r.stats.has_goal = true;
       break;
     }
   }
-  r.stats.has_goal = r.goal.has_value();
   r.goal_tolerance = s.options_.deadlock.goal_tolerance > 0
                          ? s.options_.deadlock.goal_tolerance
                          : std::max(0.1, r.model->max_speed() * s.options_.dt);
@@ -1083,14 +1083,14 @@ RunStats Simulation::run(RunObserver& observer) {
   stats.simulated_time = static_cast<double>(std::min(k - 1, steps)) * dt;
   for (std::size_t i = 0; i < n; ++i) {
     auto& r = s.robots_[i];
-    if (r.goal) {
+    if (r.stats.has_goal) {
       ++stats.robots_with_goal;
       if (r.stats.time_to_goal) {
         ++stats.robots_at_goal;
       } else {
         observer.on_event(stats.simulated_time, static_cast<int>(i), "goal_not_reached",
                           "robot '" + r.stats.name + "' is " +
-                              format_value((RobotModel::position(r.q) - *r.goal).norm()) +
+                              format_value((RobotModel::position(r.q) - r.goal).norm()) +
                               " m from its goal at the end of the run");
       }
     }

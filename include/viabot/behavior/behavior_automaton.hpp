@@ -200,37 +200,39 @@ class BehaviorAutomaton {
                            PathConstraint*& constraints) const;
   Mode guard_from(double violation, double tolerance, Mode from) const;
 
+  // Members by size and alignment, the flags last, so that there is no
+  // padding between them: 512 bytes (544 in the order of their meaning),
+  // and a fleet has one automaton per robot.
   const RobotModel* model_;
   Behavior behavior_;
   double dt_;
   AutomatonOptions options_;
-
   PlanarRows soft_rows_, previous_soft_rows_, hard_rows_;
   double set_scale_ = 1.0;
-  bool viable_set_empty_ = false;
-  bool hard_set_empty_ = false;
-  bool soft_bounded_ = false;
-  Vector2 set_velocity_ = Vector2::Zero();
-  Vector2 target_ = Vector2::Zero();
-  bool target_valid_ = false;
-
-  Mode mode_ = Mode::kViable;
-  StabilizerMemory stabilizer_memory_;
-  double rest_time_ = 0.0;
-  bool stuck_reported_ = false;
-
-  // The previous sample, for locating crossings inside its interval.
-  bool has_previous_ = false;
+  double rest_time_ = 0.0;  // at rest in z0 with p ≠ 0 so far (kStuck)
+  // The previous sample, for locating crossings inside its interval (with
+  // previous_q_, previous_u_ and has_previous_ below), and the time of the
+  // sets' last jump.
   double previous_t_ = 0.0;
-  StateVector previous_q_;
-  InputVector previous_u_;
-  bool sets_jumped_ = false;
   double jump_time_ = 0.0;
   // The heading's sincos, which the model's projection and motion ask for
   // (heading_sincos_through): the thread's memo has served every other robot
   // since this one's last step, but a robot driving straight keeps its
   // heading.
   SinCosMemo heading_memo_;
+  Vector2 set_velocity_ = Vector2::Zero();
+  Vector2 target_ = Vector2::Zero();
+  StateVector previous_q_;
+  InputVector previous_u_;
+  StabilizerMemory stabilizer_memory_;
+  bool viable_set_empty_ = false;
+  bool hard_set_empty_ = false;
+  bool soft_bounded_ = false;
+  bool target_valid_ = false;
+  bool stuck_reported_ = false;
+  bool has_previous_ = false;
+  bool sets_jumped_ = false;
+  Mode mode_ = Mode::kViable;
 };
 
 }  // namespace viabot

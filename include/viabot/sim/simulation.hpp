@@ -175,9 +175,9 @@ struct RobotStats {
   std::vector<ObstacleClearance> clearances;
   double min_robot_distance = std::numeric_limits<double>::infinity();  // to any other robot [m]
   double path_length = 0.0;  // [m]
-  bool has_goal = false;                // its fixed profile has a goto term
   std::optional<double> time_to_goal;   // first time within goal_tolerance of it [s]
   int deadlock_events = 0;
+  bool has_goal = false;                // its fixed profile has a goto term
 };
 
 struct IntruderStats {
