@@ -249,20 +249,23 @@ TaskOutput AvoidRobotsTask::update(const SupervisorView& view) {
 }
 
 void AvoidRobotsTask::update_into(const SupervisorView& view, TaskOutput& out) {
+  // The rows' buffer is the thread's: out.hard keeps them.
+  thread_local std::vector<Eigen::Vector3d> rows;
   StateVector p;
-  if (update_rows(view, p)) {
+  if (update_rows(view, p, rows)) {
     out.profile.assign_constant(p);
   } else {
     out.profile.clear();
   }
   out.soft.assign_halfplanes({});
-  out.hard.assign_halfplanes(rows_);
+  out.hard.assign_halfplanes(rows);
   out.set_velocity.setZero();
   out.label.clear();
 }
 
-bool AvoidRobotsTask::update_rows(const SupervisorView& view, StateVector& profile) {
-  Liveness l = compute(view, rows_, side_);
+bool AvoidRobotsTask::update_rows(const SupervisorView& view, StateVector& profile,
+                                  std::vector<Eigen::Vector3d>& rows) {
+  Liveness l = compute(view, rows, side_);
   const StateVector& velocity = view.robots()[static_cast<std::size_t>(view.self())].velocity;
   const double elapsed = view.time() - last_time_;
   last_time_ = view.time();
@@ -277,7 +280,7 @@ bool AvoidRobotsTask::update_rows(const SupervisorView& view, StateVector& profi
     if (rest_time_ >= kFlipTime) {
       side_ = -l.side;
       rest_time_ = 0.0;
-      l = compute(view, rows_, side_);  // rare: the switch takes effect now
+      l = compute(view, rows, side_);  // rare: the switch takes effect now
     }
   }
   if (l.turn == 0 && !(l.brake > 0) && l.drive.isZero()) return false;

@@ -277,8 +277,9 @@ struct Simulation::Impl {
     }
     const RobotSnapshot& delayed(int j, double delay) const override { return impl->delayed(j, delay); }
     StateVector profile;  // scratch of the composition
-    // Scratch of supervise_avoiding(): a robot's avoidance rows as a set,
-    // and their intersection with a fixed hard set.
+    // Scratch of supervise_avoiding(): a robot's avoidance rows, as a list
+    // and as a set, and their intersection with a fixed hard set.
+    std::vector<Eigen::Vector3d> avoidance_row_list;
     Polytope avoidance_rows{2}, composed_hard{2};
     // Scratch of supervise_robot(): the composed sets, the spare that two
     // parts are met in, each task's output (by its index in the robot's
@@ -494,12 +495,12 @@ struct Simulation::Impl {
     // Its label is its behavior's name (robot avoidance gives none), as
     // add_robot() and supervise_robot() leave it: not compared, which cost
     // two cache lines of the record per robot-step.
-    if (r.avoid_only->update_rows(view, view.profile)) {
+    if (r.avoid_only->update_rows(view, view.profile, view.avoidance_row_list)) {
       add_to_base_profile(r, view.profile);
     } else if (!r.profile_is_base) {
       restore_base_profile(r);
     }
-    const auto& rows = r.avoid_only->rows();
+    const auto& rows = view.avoidance_row_list;
     if (rows.empty() && r.applied && r.applied_is_base) return;
     // The rows go into the block's own polytope, whose buffer a crowd has
     // grown already, and the automaton copies them into its own: no

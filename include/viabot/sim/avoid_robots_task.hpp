@@ -174,13 +174,13 @@ class AvoidRobotsTask final : public SupervisorTask {
   void update_into(const SupervisorView& view, TaskOutput& out) override;
 
   /// update() without building its output, for a caller that composes in
-  /// place: afterwards rows() holds the hard set's rows (empty: the whole
-  /// plane) and, when it returns true, `profile` the constant profile
-  /// vector (false: the null profile; `profile` is then left as it was).
-  /// Allocation-free once the row buffer has grown. update() is exactly
-  /// this plus the TaskOutput.
-  bool update_rows(const SupervisorView& view, StateVector& profile);
-  const std::vector<Eigen::Vector3d>& rows() const { return rows_; }
+  /// place: afterwards `rows` (cleared first) holds the hard set's rows
+  /// (empty: the whole plane) and, when it returns true, `profile` the
+  /// constant profile vector (false: the null profile; `profile` is then
+  /// left as it was). The rows go into the caller's buffer, one per
+  /// thread rather than one per robot of a fleet; allocation-free once it
+  /// has grown. update() is exactly this plus the TaskOutput.
+  bool update_rows(const SupervisorView& view, StateVector& profile, std::vector<Eigen::Vector3d>& rows);
 
   /// The rows of update()'s hard set, (a1, a2, b) meaning a1 x + a2 y ≤ b,
   /// into `rows` (cleared first), and the profile part; allocation-free once
@@ -211,7 +211,6 @@ class AvoidRobotsTask final : public SupervisorTask {
   double slide_speed_;
   double reach_;
   const NeighborLists* lists_ = nullptr;
-  std::vector<Eigen::Vector3d> rows_;
   // The commitment: the side taken while blocked, and how long the robot has
   // been at rest since (reset when it moves or is no longer blocked).
   int side_ = 0;
