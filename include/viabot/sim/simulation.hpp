@@ -53,8 +53,9 @@
 // bit-identical, for any thread count.
 //
 // Allocation. A step allocates nothing once its buffers (each robot's
-// rows, sets, tasks' outputs and profile terms, the neighbour lists, and
-// each thread's linear-program and sorting buffers) have grown to their
+// sets and profile terms, each block's rows and tasks' outputs, the
+// neighbour lists, and each thread's linear-program, facet and sorting
+// buffers) have grown to their
 // largest size, supervisor instants included: every built-in task writes in
 // place, the parts of a set are met in the block's polytopes, and the
 // automaton finds a moving bounded set's Chebyshev centre (its z1 target)
