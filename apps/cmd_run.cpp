@@ -83,7 +83,7 @@ Command add_run_command(CLI::App& app) {
   return {run, [state] {
             io::LoadOptions load = state->limits.load_options();
             state->record.apply_to(load);
-            const auto spec = io::load_scenario_file(state->scenario, load);
+            auto spec = io::load_scenario_file(state->scenario, load);
             print_warnings(spec);
             ProgressBar bar(!state->quiet);
             RunRequest request;
@@ -96,7 +96,9 @@ Command add_run_command(CLI::App& app) {
             request.record_every = state->record.every;
             request.trajectory = !state->record.none;
             request.progress = [&bar](double f) { bar.update(f); };
-            const auto result = run_scenario(spec, request);
+            // The spec is released once the run is built: a fleet's parsed
+            // scenario would otherwise stay resident for the whole run.
+            const auto result = run_scenario(std::move(spec), request);
             if (!state->quiet) {
               const auto violations = result.summary.value("viability_violations", std::int64_t{0});
               std::printf("viabot: %s: %lld steps, %d robot(s), %lld viability violations -> %s\n",

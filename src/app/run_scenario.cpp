@@ -1,6 +1,9 @@
 #include "viabot/app/run_scenario.hpp"
 
 #include <cmath>
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 
 #include "viabot/io/html_replay.hpp"
 #include "viabot/io/output_reader.hpp"
@@ -122,7 +125,21 @@ nlohmann::json intruder_stats_json(const IntruderStats& i) {
           {"fraction_surrounded_after_reached", i.fraction_surrounded_after_reached}};
 }
 
-nlohmann::json summary_json(const io::ScenarioSpec& spec, const Simulation& sim, const RunStats& stats) {
+namespace {
+
+// What the outputs need of the spec once the simulation is built: the
+// summary's head and the plots' title.
+struct SpecHead {
+  std::string file, description;
+  double dt = 0.0, duration = 0.0;
+  std::uint64_t seed = 0;
+
+  explicit SpecHead(const io::ScenarioSpec& spec)
+      : file(spec.file), description(spec.description), dt(spec.dt), duration(spec.duration), seed(spec.seed) {}
+  const std::string& title() const { return description.empty() ? file : description; }
+};
+
+nlohmann::json summary_json(const SpecHead& spec, const Simulation& sim, const RunStats& stats) {
   nlohmann::json j;
   j["scenario"] = spec.file;
   if (!spec.description.empty()) j["title"] = spec.description;
@@ -154,8 +171,7 @@ nlohmann::json summary_json(const io::ScenarioSpec& spec, const Simulation& sim,
   return j;
 }
 
-RunResult run_scenario(const io::ScenarioSpec& spec, const RunRequest& request) {
-  BuiltScenario built = build_scenario(spec);
+RunResult run_built(BuiltScenario& built, const SpecHead& spec, const RunRequest& request) {
   built.simulation.set_execution({request.threads, request.record_every, request.trajectory});
   const std::vector<ExportFormat> formats = parse_export_formats(request.formats);
   OutputDirectory dir = OutputDirectory::create(request.out, request.force);
@@ -174,13 +190,13 @@ RunResult run_scenario(const io::ScenarioSpec& spec, const RunRequest& request) 
     // draw it, titled with the scenario's description.
     RunOutput written = read_output_directory(dir.path());
     PlotInput input{std::move(written.trajectory), std::move(written.sets), std::move(written.events),
-                    std::move(written.scene), spec.description.empty() ? spec.file : spec.description};
+                    std::move(written.scene), spec.title()};
     write_plot(dir, input);
   }
   if (request.html) {
     // The replay too, from the files just written, titled like the plot.
     ReplayOptions replay;
-    replay.title = spec.description.empty() ? spec.file : spec.description;
+    replay.title = spec.title();
     replay_output_directory(dir.path(), replay, /*force=*/true);
   }
   if (!formats.empty()) {
@@ -191,6 +207,32 @@ RunResult run_scenario(const io::ScenarioSpec& spec, const RunRequest& request) 
   result.summary = summary_json(spec, built.simulation, result.stats);
   dir.write_summary(result.summary);
   return result;
+}
+
+}  // namespace
+
+nlohmann::json summary_json(const io::ScenarioSpec& spec, const Simulation& sim, const RunStats& stats) {
+  return summary_json(SpecHead(spec), sim, stats);
+}
+
+RunResult run_scenario(const io::ScenarioSpec& spec, const RunRequest& request) {
+  BuiltScenario built = build_scenario(spec);
+  return run_built(built, SpecHead(spec), request);
+}
+
+RunResult run_scenario(io::ScenarioSpec&& spec, const RunRequest& request) {
+  BuiltScenario built = build_scenario(spec);
+  const SpecHead head(spec);
+  { const io::ScenarioSpec released = std::move(spec); }
+#if defined(__GLIBC__)
+  // The spec's many small blocks are free now, and the parser's before
+  // them, but glibc keeps such pages mapped: hand them back, so that a
+  // long run of a big fleet holds what the simulation needs (circle_10000
+  // with --no-trajectory: 34 MB resident through its run, where it held
+  // the 153 MB of its loading).
+  malloc_trim(0);
+#endif
+  return run_built(built, head, request);
 }
 
 }  // namespace viabot

@@ -231,6 +231,8 @@ std::string slurp(const std::filesystem::path& p) {
   return s.str();
 }
 
+// Twice, the second time through run_scenario's overload that releases the
+// spec before the run.
 TEST(ReadyScenarios, TheSameScenarioGivesByteIdenticalOutputsTwice) {
   const auto base = std::filesystem::temp_directory_path() / ("viabot_determinism_" + std::to_string(::getpid()));
   std::filesystem::remove_all(base);
@@ -243,7 +245,15 @@ TEST(ReadyScenarios, TheSameScenarioGivesByteIdenticalOutputsTwice) {
     for (int k = 0; k < 2; ++k) {
       RunRequest request;
       request.out = base / std::to_string(k);
-      run_scenario(spec, request);
+      if (k == 0) {
+        run_scenario(spec, request);
+      } else {
+        // The second run releases its spec once the simulation is built:
+        // the same bytes, so nothing built kept a reference into it.
+        io::ScenarioSpec released = spec;
+        run_scenario(std::move(released), request);
+        EXPECT_TRUE(released.robots.empty() && released.behaviors.empty());  // NOLINT(bugprone-use-after-move)
+      }
       int f = 0;
       for (const char* file : {"trajectory.csv", "events.csv", "sets.json", "summary.json"}) {
         const std::string bytes = slurp(request.out / file);

@@ -42,6 +42,12 @@ struct RunResult {
 };
 
 RunResult run_scenario(const io::ScenarioSpec& spec, const RunRequest& request);
+/// The same for a caller that has no further use for the spec: it is
+/// released once the simulation is built, before the run, and with glibc
+/// the heap's free pages are handed back to the system (malloc_trim). A
+/// fleet's parsed scenario is several times the simulation's memory
+/// (circle_10000: about 65 MB against 20 MB).
+RunResult run_scenario(io::ScenarioSpec&& spec, const RunRequest& request);
 
 /// summary.json's content (without "completed"): the scenario, the run's
 /// size, and every counter of RunStats per robot and per intruder.
