@@ -223,7 +223,7 @@ RunResult run_scenario(const io::ScenarioSpec& spec, const RunRequest& request) 
 RunResult run_scenario(io::ScenarioSpec&& spec, const RunRequest& request) {
   BuiltScenario built = build_scenario(spec);
   const SpecHead head(spec);
-  { const io::ScenarioSpec released = std::move(spec); }
+  spec = io::ScenarioSpec();  // every part of it freed now
 #if defined(__GLIBC__)
   // The spec's many small blocks are free now, and the parser's before
   // them, but glibc keeps such pages mapped: hand them back, so that a
