@@ -42,7 +42,9 @@ struct Cone {
   // Filled by ConeSet::resolve_angles():
   double bearing;     // atan2(sin_bearing, cos_bearing) [rad]
   double half_width;  // asin(sin_half) [rad], in (0, π/2]
-  int neighbour;      // its index in the view's robots
+  // Set when the cone is made, like the first four: the neighbour's index
+  // in the view's robots.
+  int neighbour;
 };
 
 class ConeSet {

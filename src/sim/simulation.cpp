@@ -459,17 +459,14 @@ struct Simulation::Impl {
     apply_sets(r, self, soft, hard, t, set_velocity, record_now, sink);
   }
 
-  // The automaton's profile becomes base.profile + c: by rewriting or moving
-  // the constant when it holds base + c′ already, else by adding c to base.
+  // The automaton's profile becomes base.profile + c: by rewriting the
+  // constant when it holds base + c′ already, else by adding c to base
+  // (restored first when c sorts elsewhere among base's constants, or the
+  // profile was composed otherwise).
   static void add_to_base_profile(Robot& r, const StateVector& c) {
     VelocityProfile& profile = r.automaton->profile_in_force();
-    if (r.automaton_has_base) {
-      if (profile.replace_added_constant(r.automaton_constant, c)) return;
-      profile.remove_term(r.automaton_constant);  // c sorts elsewhere among base's constants
-    } else if (!r.profile_is_base) {
-      VIABOT_ASSERT(!r.base_profile_in_automaton, "a robot whose base profile is the automaton's composed another");
-      profile = r.base.profile;
-    }
+    if (r.automaton_has_base && profile.replace_added_constant(r.automaton_constant, c)) return;
+    if (!r.profile_is_base) restore_base_profile(r);
     r.automaton_constant = profile.add_constant(c);
     r.automaton_has_base = true;
     r.profile_is_base = false;
