@@ -405,6 +405,7 @@ class Loader {
   BehaviorSpec parse_behavior(const YamlNode& n, const std::string& path, const std::string& name,
                               bool allow_reference);
   BehaviorSpec resolve_behavior(const YamlNode& ref, const std::string& path, const std::string& name);
+  void put_in_file_order(std::vector<BehaviorSpec>& resolved) const;
   void check_composition(const ComposeBehavior& c, const YamlNode& n, const std::string& path) const;
   TimeWindow parse_window(const YamlNode& n, const std::string& path) const;
   RobotSpec parse_robot(const YamlNode& n, const std::string& path);
@@ -683,6 +684,27 @@ TimeWindow Loader::parse_window(const YamlNode& n, const std::string& path) cons
   return w;
 }
 
+void Loader::put_in_file_order(std::vector<BehaviorSpec>& resolved) const {
+  // resolved[node.index] goes to position p of its node: the permutation's
+  // cycles, each moved along through one spare.
+  const std::size_t n = behavior_nodes_.size();
+  VIABOT_ASSERT(resolved.size() == n, "every named behavior is resolved once");
+  std::vector<char> placed(n, 0);
+  for (std::size_t start = 0; start < n; ++start) {
+    if (placed[start]) continue;
+    BehaviorSpec spare = std::move(resolved[start]);
+    std::size_t p = start;
+    for (;;) {
+      placed[p] = 1;
+      const std::size_t from = behavior_nodes_[p].index;
+      if (from == start) break;
+      resolved[p] = std::move(resolved[from]);
+      p = from;
+    }
+    resolved[p] = std::move(spare);
+  }
+}
+
 BehaviorSpec Loader::resolve_behavior(const YamlNode& ref, const std::string& path, const std::string& name) {
   const auto it = behavior_index_.find(name);
   if (it == behavior_index_.end()) {
@@ -705,8 +727,8 @@ BehaviorSpec Loader::resolve_behavior(const YamlNode& ref, const std::string& pa
   resolving_.pop_back();
   node.state = NamedBehaviorNode::State::kDone;
   node.index = behaviors_.size();
-  behaviors_.push_back(b);
-  return b;
+  behaviors_.push_back(std::move(b));
+  return behaviors_.back();
 }
 
 BehaviorSpec Loader::parse_behavior(const YamlNode& n, const std::string& path, const std::string& name,
@@ -1294,14 +1316,19 @@ ScenarioSpec Loader::load(const YamlNode* root) {
       behavior_index_[node.name] = behavior_nodes_.size();
       behavior_nodes_.push_back(std::move(node));
     }
+    behaviors_.reserve(behavior_nodes_.size());
     for (const auto& node : behavior_nodes_) resolve_behavior(*node.key, "behaviors." + node.name, node.name);
-    // File order, whatever order the references resolved them in.
-    for (const auto& node : behavior_nodes_) spec.behaviors.push_back(behaviors_[node.index]);
   }
 
+  spec.robots.reserve(robots.items.size());
   for (std::size_t i = 0; i < robots.items.size(); ++i) {
     spec.robots.push_back(parse_robot(*robots.items[i], index_path("robots", i)));
   }
+  // File order, whatever order the references resolved them in: permuted
+  // in place and handed over, now that no robot will copy one. (Copied, a
+  // scenario of 10⁴ robots with a behavior each held them twice.)
+  put_in_file_order(behaviors_);
+  spec.behaviors = std::move(behaviors_);
 
   spec.sensing.period = spec.supervisor_period;
   if (auto* s = top.get("sensing")) {

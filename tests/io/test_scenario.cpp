@@ -5,9 +5,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cstdint>
 #include <fstream>
+#include <functional>
 #include <random>
 #include <sstream>
 #include <string>
@@ -374,6 +376,82 @@ TEST(ScenarioRobustness, CorruptedGoodFilesAreRefusedCleanly) {
   }
   EXPECT_GT(refused, 100);
   std::printf("[ corrupt ] %d refused, %d still valid\n", refused, accepted);
+}
+
+// Named behaviors come out in file order, each with its own content,
+// whatever order the references resolved them in (a composition resolves
+// its parts first, so a part written after it is resolved before it): 300
+// random files of up to 12 behaviors, each a constant profile that names it
+// or a composition of one or two behaviors further down a random ranking
+// (so that there is no cycle), written in a random order.
+std::string behavior_name(int k) {
+  std::string name = "b";
+  name += std::to_string(k);
+  return name;
+}
+
+TEST(ScenarioGood, NamedBehaviorsKeepFileOrderWhateverOrderTheyResolveIn) {
+  std::mt19937 rng(20261218);
+  for (int trial = 0; trial < 300; ++trial) {
+    const int n = 1 + static_cast<int>(rng() % 12);
+    // rank[k]: behavior k may compose only behaviors of a lower rank.
+    std::vector<int> rank(static_cast<std::size_t>(n)), order(static_cast<std::size_t>(n));
+    for (int k = 0; k < n; ++k) rank[static_cast<std::size_t>(k)] = order[static_cast<std::size_t>(k)] = k;
+    std::shuffle(rank.begin(), rank.end(), rng);
+    std::shuffle(order.begin(), order.end(), rng);  // file order
+    std::vector<std::vector<int>> parts(static_cast<std::size_t>(n));
+    std::ostringstream yaml;
+    yaml << "dt: 0.1\nduration: 1\nbehaviors:\n";
+    for (const int k : order) {
+      std::vector<int> lower;
+      for (int j = 0; j < n; ++j) {
+        if (rank[static_cast<std::size_t>(j)] < rank[static_cast<std::size_t>(k)]) lower.push_back(j);
+      }
+      auto& p = parts[static_cast<std::size_t>(k)];
+      if (!lower.empty() && rng() % 3 != 0) {
+        p.push_back(lower[rng() % lower.size()]);
+        if (rng() % 2) p.push_back(lower[rng() % lower.size()]);
+      }
+      yaml << "  b" << k << ": ";
+      if (p.empty()) {
+        yaml << "{profile: {constant: [" << k << ", 0, 0]}}\n";
+      } else {
+        yaml << "{compose: [";
+        for (std::size_t i = 0; i < p.size(); ++i) yaml << (i ? ", " : "") << "b" << p[i];
+        yaml << "]}\n";
+      }
+    }
+    yaml << "robots:\n  - {name: r, model: {type: unicycle, v_max: 1, w_max: 1}, start: [0, 0, 0], behavior: b"
+         << order[rng() % order.size()] << "}\n";
+    const ScenarioSpec s = parse_scenario(yaml.str(), "order.yaml");
+    ASSERT_EQ(s.behaviors.size(), static_cast<std::size_t>(n)) << yaml.str();
+    // Every behavior, and every part within it, is the one its name says.
+    std::function<void(const BehaviorSpec&)> check = [&](const BehaviorSpec& b) {
+      ASSERT_EQ(b.name.front(), 'b');
+      const int k = std::stoi(b.name.substr(1));
+      const auto& p = parts[static_cast<std::size_t>(k)];
+      if (p.empty()) {
+        ASSERT_TRUE(std::holds_alternative<BasicBehavior>(b.kind)) << b.name << "\n" << yaml.str();
+        EXPECT_EQ(std::get<BasicBehavior>(b.kind).profile.constant.x(), k) << yaml.str();
+        return;
+      }
+      ASSERT_TRUE(std::holds_alternative<ComposeBehavior>(b.kind)) << b.name << "\n" << yaml.str();
+      const auto& c = std::get<ComposeBehavior>(b.kind);
+      ASSERT_EQ(c.parts.size(), p.size()) << yaml.str();
+      for (std::size_t i = 0; i < p.size(); ++i) {
+        EXPECT_EQ(c.names[i], behavior_name(p[i]));
+        EXPECT_EQ(c.parts[i].name, c.names[i]);
+        check(c.parts[i]);
+      }
+    };
+    for (int i = 0; i < n; ++i) {
+      EXPECT_EQ(s.behaviors[static_cast<std::size_t>(i)].name, behavior_name(order[static_cast<std::size_t>(i)]))
+          << yaml.str();
+      check(s.behaviors[static_cast<std::size_t>(i)]);
+      EXPECT_EQ(s.find_behavior(behavior_name(i))->name, behavior_name(i));
+    }
+    check(s.robots[0].behavior);
+  }
 }
 
 }  // namespace
