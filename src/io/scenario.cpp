@@ -210,13 +210,13 @@ class MapView {
 
   const YamlNode* get(std::string_view key) const {
     for (const auto& [k, v] : node_.entries) {
-      if (k->scalar == key) return v.get();
+      if (k->scalar == key) return v;
     }
     return nullptr;
   }
   const YamlNode* key_node(std::string_view key) const {
     for (const auto& [k, v] : node_.entries) {
-      if (k->scalar == key) return k.get();
+      if (k->scalar == key) return k;
     }
     return nullptr;
   }
@@ -538,7 +538,7 @@ SetSpec Loader::parse_set(const YamlNode& n, const std::string& path, bool allow
       fail(*k, path + " has both '" + shape_name + "' and '" + k->scalar +
                    "'; a set has exactly one of polygon, vertices, halfplanes, box");
     }
-    shape_key = k.get();
+    shape_key = k;
     shape_name = k->scalar;
   }
   if (!shape_key) fail(n, path + " has no shape; a set has exactly one of polygon, vertices, halfplanes, box");
@@ -760,7 +760,7 @@ BehaviorSpec Loader::parse_behavior(const YamlNode& n, const std::string& path, 
         fail(*k, path + " mixes '" + special + "' with '" + k->scalar +
                      "'; a behavior is either {set, profile, window, hard_set} or exactly one of " + join(kSpecial));
       }
-      if (!first_basic) first_basic = k.get();
+      if (!first_basic) first_basic = k;
     }
   }
   if (special.empty() && !first_basic) {
@@ -977,7 +977,7 @@ ModelSpec Loader::parse_model(const YamlNode& n, const std::string& path) const 
   }
   const YamlNode* type = nullptr;
   for (const auto& [k, v] : n.entries) {
-    if (k->scalar == "type") type = v.get();
+    if (k->scalar == "type") type = v;
   }
   if (!type) fail(n, path + " is missing the required key 'type'; allowed types: unicycle, car");
   const std::string t = type->kind == NodeKind::kScalar ? type->scalar : std::string();
@@ -1311,8 +1311,8 @@ ScenarioSpec Loader::load(const YamlNode* root) {
     for (const auto& [k, v] : behaviors->entries) {
       NamedBehaviorNode node;
       node.name = identifier(*k, "behaviors key");
-      node.key = k.get();
-      node.value = v.get();
+      node.key = k;
+      node.value = v;
       behavior_index_[node.name] = behavior_nodes_.size();
       behavior_nodes_.push_back(std::move(node));
     }

@@ -6,6 +6,7 @@
 #include <yaml-cpp/parser.h>
 
 #include <cstdio>
+#include <deque>
 #include <map>
 #include <sstream>
 #include <unordered_set>
@@ -103,9 +104,11 @@ bool is_null_plain(const std::string& s) {
 // parser before it recurses further, which is what bounds the depth.
 class TreeBuilder final : public YAML::EventHandler {
  public:
-  TreeBuilder(std::string file, const YamlLimits& limits) : file_(std::move(file)), limits_(limits) {}
+  TreeBuilder(std::string file, const YamlLimits& limits)
+      : file_(std::move(file)), limits_(limits), nodes_(std::make_shared<std::deque<YamlNode>>()) {}
 
-  YamlNodePtr root() const { return root_; }
+  /// The root, sharing ownership of every node; nullptr before a document.
+  YamlNodePtr root() const { return root_ ? YamlNodePtr(nodes_, root_) : nullptr; }
   int documents() const { return documents_; }
 
   void OnDocumentStart(const YAML::Mark& mark) override {
@@ -128,7 +131,7 @@ class TreeBuilder final : public YAML::EventHandler {
         node->column = key.column + static_cast<int>(key.scalar.size()) + 1;
       }
     }
-    finish(std::move(node), anchor);
+    finish(node, anchor);
   }
 
   void OnAlias(const YAML::Mark& mark, YAML::anchor_t anchor) override {
@@ -149,10 +152,10 @@ class TreeBuilder final : public YAML::EventHandler {
       finish(make(YamlNode::Kind::kNull, mark), anchor);
       return;
     }
-    auto node = make(YamlNode::Kind::kScalar, mark);
+    YamlNode* node = make(YamlNode::Kind::kScalar, mark);
     node->scalar = value;
     node->quoted = quoted;
-    finish(std::move(node), anchor);
+    finish(node, anchor);
   }
 
   void OnSequenceStart(const YAML::Mark& mark, const std::string& tag, YAML::anchor_t anchor,
@@ -169,14 +172,14 @@ class TreeBuilder final : public YAML::EventHandler {
 
  private:
   struct Open {
-    std::shared_ptr<YamlNode> node;
+    YamlNode* node = nullptr;
     YAML::anchor_t anchor = 0;
-    YamlNodePtr pending_key;             // maps: key waiting for its value
+    const YamlNode* pending_key = nullptr;  // maps: key waiting for its value
     std::unordered_set<std::string> keys;  // maps: keys seen so far
   };
 
-  std::shared_ptr<YamlNode> make(YamlNode::Kind kind, const YAML::Mark& mark) const {
-    auto node = std::make_shared<YamlNode>();
+  YamlNode* make(YamlNode::Kind kind, const YAML::Mark& mark) {
+    YamlNode* node = &nodes_->emplace_back();
     node->kind = kind;
     node->line = mark.line + 1;
     node->column = mark.column + 1;
@@ -212,24 +215,24 @@ class TreeBuilder final : public YAML::EventHandler {
       // means the event stream ended early.
       fail(file_, o.pending_key->line, o.pending_key->column, "key without a value");
     }
-    finish(std::move(o.node), o.anchor);
+    finish(o.node, o.anchor);
   }
 
-  void finish(std::shared_ptr<YamlNode> node, YAML::anchor_t anchor) {
+  void finish(const YamlNode* node, YAML::anchor_t anchor) {
     if (anchor != 0) anchors_[anchor] = node;
     YAML::Mark mark;
     mark.line = node->line - 1;
     mark.column = node->column - 1;
-    attach(std::move(node), mark);
+    attach(node, mark);
   }
 
   static std::size_t saturating_add(std::size_t a, std::size_t b, std::size_t cap) {
     return (a > cap || b > cap - std::min(cap, a)) ? cap + 1 : a + b;
   }
 
-  void attach(YamlNodePtr node, const YAML::Mark& mark) {
+  void attach(const YamlNode* node, const YAML::Mark& mark) {
     if (stack_.empty()) {
-      root_ = std::move(node);
+      root_ = node;
       return;
     }
     Open& parent = stack_.back();
@@ -241,7 +244,7 @@ class TreeBuilder final : public YAML::EventHandler {
                " nodes (through aliases); a scenario may have at most that many");
     }
     if (parent.node->kind == YamlNode::Kind::kSequence) {
-      parent.node->items.push_back(std::move(node));
+      parent.node->items.push_back(node);
       return;
     }
     if (!parent.pending_key) {
@@ -255,18 +258,21 @@ class TreeBuilder final : public YAML::EventHandler {
         fail(file_, node->line, node->column,
              "duplicate key '" + node->scalar + "'; each key may appear once in a mapping");
       }
-      parent.pending_key = std::move(node);
+      parent.pending_key = node;
       return;
     }
-    parent.node->entries.emplace_back(std::move(parent.pending_key), std::move(node));
+    parent.node->entries.emplace_back(parent.pending_key, node);
     parent.pending_key = nullptr;
   }
 
   std::string file_;
   YamlLimits limits_;
   std::vector<Open> stack_;
-  std::map<YAML::anchor_t, YamlNodePtr> anchors_;
-  YamlNodePtr root_;
+  std::map<YAML::anchor_t, const YamlNode*> anchors_;
+  // Every node, in one deque: its elements never move, so the pointers
+  // between them stay valid as it grows.
+  std::shared_ptr<std::deque<YamlNode>> nodes_;
+  const YamlNode* root_ = nullptr;
   int documents_ = 0;
 };
 

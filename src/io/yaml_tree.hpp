@@ -5,6 +5,7 @@
 // unbounded nesting (recursion in the parser), alias bombs (exponential
 // expansion), and positions of keys. Private to src/io.
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -14,18 +15,23 @@
 namespace viabot::io::detail {
 
 struct YamlNode {
-  enum class Kind { kNull, kScalar, kSequence, kMap };
+  enum class Kind : std::uint8_t { kNull, kScalar, kSequence, kMap };
   Kind kind = Kind::kNull;
+  bool quoted = false;  // kScalar: written in quotes (always a string)
   int line = 1;    // 1-based
   int column = 1;  // 1-based
   std::string scalar;   // kScalar: the text
-  bool quoted = false;  // kScalar: written in quotes (always a string)
-  std::vector<std::shared_ptr<const YamlNode>> items;  // kSequence
+  // Children are nodes of the same document, which owns them all (an alias
+  // is a second pointer to its anchor's node).
+  std::vector<const YamlNode*> items;  // kSequence
   // kMap: (key, value) in document order; keys are unique scalars.
-  std::vector<std::pair<std::shared_ptr<const YamlNode>, std::shared_ptr<const YamlNode>>> entries;
+  std::vector<std::pair<const YamlNode*, const YamlNode*>> entries;
   // Number of nodes with aliases expanded (saturating).
   std::size_t expanded_size = 1;
 };
+/// The root of a document; it keeps every node of the document alive (they
+/// are allocated together, not one by one: a scenario of 10⁴ robots has
+/// some 4·10⁵ nodes).
 using YamlNodePtr = std::shared_ptr<const YamlNode>;
 
 struct YamlLimits {
