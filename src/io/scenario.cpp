@@ -92,7 +92,7 @@ std::string describe(const YamlNode& n) {
 
 // describe(), with the length of a list (for "[x, y]"-shaped values).
 std::string describe_shape(const YamlNode& n) {
-  if (n.kind == NodeKind::kSequence) return "a list of " + std::to_string(n.items.size()) + " values";
+  if (n.kind == NodeKind::kSequence) return "a list of " + std::to_string(n.items().size()) + " values";
   return describe(n);
 }
 
@@ -209,13 +209,13 @@ class MapView {
           std::vector<std::string> allowed);
 
   const YamlNode* get(std::string_view key) const {
-    for (const auto& [k, v] : node_.entries) {
+    for (const auto& [k, v] : node_.entries()) {
       if (k->scalar == key) return v;
     }
     return nullptr;
   }
   const YamlNode* key_node(std::string_view key) const {
-    for (const auto& [k, v] : node_.entries) {
+    for (const auto& [k, v] : node_.entries()) {
       if (k->scalar == key) return k;
     }
     return nullptr;
@@ -369,24 +369,24 @@ class Loader {
   }
 
   Vector2 point(const YamlNode& n, const std::string& path) const {
-    if (n.kind != NodeKind::kSequence || n.items.size() != 2) {
+    if (n.kind != NodeKind::kSequence || n.items().size() != 2) {
       fail(n, path + " must be a point [x, y] in metres (got " + describe_shape(n) + ")");
     }
     const Range r = Range::symmetric(kMaxCoordinate, "m");
-    return Vector2(number(*n.items[0], index_path(path, 0), r), number(*n.items[1], index_path(path, 1), r));
+    return Vector2(number(*n.items()[0], index_path(path, 0), r), number(*n.items()[1], index_path(path, 1), r));
   }
 
   std::vector<Vector2> points(const YamlNode& n, const std::string& path, std::size_t min_count,
                               const char* what) const {
     expect_list(n, path, "points [x, y]");
-    if (n.items.size() < min_count) {
+    if (n.items().size() < min_count) {
       fail(n, path + " must have at least " + std::to_string(min_count) + " " + what + " (got " +
-                  std::to_string(n.items.size()) + ")");
+                  std::to_string(n.items().size()) + ")");
     }
-    check_count(n, path, n.items.size(), what);
+    check_count(n, path, n.items().size(), what);
     std::vector<Vector2> out;
-    out.reserve(n.items.size());
-    for (std::size_t i = 0; i < n.items.size(); ++i) out.push_back(point(*n.items[i], index_path(path, i)));
+    out.reserve(n.items().size());
+    for (std::size_t i = 0; i < n.items().size(); ++i) out.push_back(point(*n.items()[i], index_path(path, i)));
     return out;
   }
 
@@ -444,7 +444,7 @@ MapView::MapView(const Loader& loader, const YamlNode& node, std::string path,
   if (node_.kind != NodeKind::kMap) {
     loader_.fail(node_, what + " must be a mapping with keys " + join(allowed_) + " (got " + describe(node_) + ")");
   }
-  for (const auto& [k, v] : node_.entries) {
+  for (const auto& [k, v] : node_.entries()) {
     if (std::find(allowed_.begin(), allowed_.end(), k->scalar) == allowed_.end()) {
       loader_.fail(*k, "unknown key '" + truncate_utf8(k->scalar, 40) + "' in " + what + "; allowed keys: " +
                            join(allowed_) + suggestion(k->scalar, allowed_));
@@ -532,7 +532,7 @@ SetSpec Loader::parse_set(const YamlNode& n, const std::string& path, bool allow
   MapView m(*this, n, path, {"polygon", "vertices", "halfplanes", "box", "hard"});
   const YamlNode* shape_key = nullptr;
   std::string shape_name;
-  for (const auto& [k, v] : n.entries) {
+  for (const auto& [k, v] : n.entries()) {
     if (std::find(kShapes.begin(), kShapes.end(), k->scalar) == kShapes.end()) continue;
     if (shape_key) {
       fail(*k, path + " has both '" + shape_name + "' and '" + k->scalar +
@@ -567,17 +567,17 @@ SetSpec Loader::parse_set(const YamlNode& n, const std::string& path, bool allow
     out.shape = std::move(s);
   } else if (shape_name == "halfplanes") {
     expect_list(v, vpath, "rows [a1, a2, b]");
-    check_count(v, vpath, v.items.size(), "rows");
+    check_count(v, vpath, v.items().size(), "rows");
     HalfplanesShape s;
-    for (std::size_t i = 0; i < v.items.size(); ++i) {
-      const YamlNode& row = *v.items[i];
+    for (std::size_t i = 0; i < v.items().size(); ++i) {
+      const YamlNode& row = *v.items()[i];
       const std::string rpath = index_path(vpath, i);
-      if (row.kind != NodeKind::kSequence || row.items.size() != 3) {
+      if (row.kind != NodeKind::kSequence || row.items().size() != 3) {
         fail(row, rpath + " must be a row [a1, a2, b] meaning a1*x + a2*y <= b (got " + describe_shape(row) + ")");
       }
       const Range r = Range::symmetric(kMaxCoordinate, "");
-      Eigen::Vector3d e(number(*row.items[0], index_path(rpath, 0), r), number(*row.items[1], index_path(rpath, 1), r),
-                        number(*row.items[2], index_path(rpath, 2), r));
+      Eigen::Vector3d e(number(*row.items()[0], index_path(rpath, 0), r), number(*row.items()[1], index_path(rpath, 1), r),
+                        number(*row.items()[2], index_path(rpath, 2), r));
       if (e[0] == 0.0 && e[1] == 0.0) {
         fail(row, rpath + " has a zero normal (a1 = a2 = 0); a half-plane needs (a1, a2) != (0, 0)");
       }
@@ -630,21 +630,21 @@ ProfileSpec Loader::parse_profile(const YamlNode& n, const std::string& path) co
                 "goto, sum, scale (got " + describe(n) + ")");
   }
   MapView m(*this, n, path, kKinds);
-  if (n.entries.size() != 1) {
-    fail(n, path + " has " + std::to_string(n.entries.size()) +
+  if (n.entries().size() != 1) {
+    fail(n, path + " has " + std::to_string(n.entries().size()) +
                 " keys; a profile mapping has exactly one of constant, goto, sum, scale");
   }
-  const std::string kind = n.entries[0].first->scalar;
-  const YamlNode& v = *n.entries[0].second;
+  const std::string kind = n.entries()[0].first->scalar;
+  const YamlNode& v = *n.entries()[0].second;
   const std::string vpath = m.path(kind);
   if (kind == "constant") {
-    if (v.kind != NodeKind::kSequence || v.items.size() != 3) {
+    if (v.kind != NodeKind::kSequence || v.items().size() != 3) {
       fail(v, vpath + " must be [xdot, ydot, thetadot] in m/s, m/s, rad/s (got " + describe_shape(v) + ")");
     }
     p.kind = ProfileSpec::Kind::kConstant;
-    p.constant = Eigen::Vector3d(number(*v.items[0], index_path(vpath, 0), Range::symmetric(kMaxSpeed, "m/s")),
-                                 number(*v.items[1], index_path(vpath, 1), Range::symmetric(kMaxSpeed, "m/s")),
-                                 number(*v.items[2], index_path(vpath, 2), Range::symmetric(kMaxRate, "rad/s")));
+    p.constant = Eigen::Vector3d(number(*v.items()[0], index_path(vpath, 0), Range::symmetric(kMaxSpeed, "m/s")),
+                                 number(*v.items()[1], index_path(vpath, 1), Range::symmetric(kMaxSpeed, "m/s")),
+                                 number(*v.items()[2], index_path(vpath, 2), Range::symmetric(kMaxRate, "rad/s")));
   } else if (kind == "goto") {
     MapView g(*this, v, vpath, {"point", "speed", "gain", "slow_radius"});
     p.kind = ProfileSpec::Kind::kGoto;
@@ -656,9 +656,9 @@ ProfileSpec Loader::parse_profile(const YamlNode& n, const std::string& path) co
     }
   } else if (kind == "sum") {
     expect_list(v, vpath, "profiles");
-    if (v.items.empty()) fail(v, vpath + " is empty; a sum needs at least one profile");
+    if (v.items().empty()) fail(v, vpath + " is empty; a sum needs at least one profile");
     p.kind = ProfileSpec::Kind::kSum;
-    for (std::size_t i = 0; i < v.items.size(); ++i) p.terms.push_back(parse_profile(*v.items[i], index_path(vpath, i)));
+    for (std::size_t i = 0; i < v.items().size(); ++i) p.terms.push_back(parse_profile(*v.items()[i], index_path(vpath, i)));
   } else {
     MapView s(*this, v, vpath, {"by", "profile"});
     p.kind = ProfileSpec::Kind::kScale;
@@ -671,12 +671,12 @@ ProfileSpec Loader::parse_profile(const YamlNode& n, const std::string& path) co
 // --------------------------------------------------------------- behaviors --
 
 TimeWindow Loader::parse_window(const YamlNode& n, const std::string& path) const {
-  if (n.kind != NodeKind::kSequence || n.items.size() != 2) {
+  if (n.kind != NodeKind::kSequence || n.items().size() != 2) {
     fail(n, path + " must be a time window [t0, t1] in seconds (got " + describe_shape(n) + ")");
   }
   TimeWindow w;
-  w.t0 = number(*n.items[0], index_path(path, 0), Range::non_negative(kMaxTime, "s"));
-  w.t1 = number(*n.items[1], index_path(path, 1), Range::non_negative(kMaxTime, "s"));
+  w.t0 = number(*n.items()[0], index_path(path, 0), Range::non_negative(kMaxTime, "s"));
+  w.t1 = number(*n.items()[1], index_path(path, 1), Range::non_negative(kMaxTime, "s"));
   if (!(w.t0 < w.t1)) {
     fail(n, path + " is empty: [" + format_number(w.t0) + ", " + format_number(w.t1) +
                 "]; a window needs t0 < t1");
@@ -747,7 +747,7 @@ BehaviorSpec Loader::parse_behavior(const YamlNode& n, const std::string& path, 
   MapView m(*this, n, path, allowed);
   std::string special;
   const YamlNode* first_basic = nullptr;
-  for (const auto& [k, v] : n.entries) {
+  for (const auto& [k, v] : n.entries()) {
     const bool is_special = std::find(kSpecial.begin(), kSpecial.end(), k->scalar) != kSpecial.end();
     if (is_special) {
       if (!special.empty() || first_basic) {
@@ -787,14 +787,14 @@ BehaviorSpec Loader::parse_behavior(const YamlNode& n, const std::string& path, 
   const std::string vpath = m.path(special);
   if (special == "compose") {
     expect_list(v, vpath, "behavior names");
-    if (v.items.empty()) fail(v, vpath + " is empty; a composition needs at least one behavior name");
-    check_count(v, vpath, v.items.size(), "parts");
+    if (v.items().empty()) fail(v, vpath + " is empty; a composition needs at least one behavior name");
+    check_count(v, vpath, v.items().size(), "parts");
     ComposeBehavior c;
-    for (std::size_t i = 0; i < v.items.size(); ++i) {
+    for (std::size_t i = 0; i < v.items().size(); ++i) {
       const std::string ipath = index_path(vpath, i);
-      const std::string part = identifier(*v.items[i], ipath);
+      const std::string part = identifier(*v.items()[i], ipath);
       c.names.push_back(part);
-      c.parts.push_back(resolve_behavior(*v.items[i], ipath, part));
+      c.parts.push_back(resolve_behavior(*v.items()[i], ipath, part));
     }
     check_composition(c, v, vpath);
     b.kind = std::move(c);
@@ -805,11 +805,11 @@ BehaviorSpec Loader::parse_behavior(const YamlNode& n, const std::string& path, 
     if (auto* x = o.get("polygons")) {
       const std::string ppath = o.path("polygons");
       expect_list(*x, ppath, "polygons [[x, y], ...]");
-      check_count(*x, ppath, x->items.size(), "polygons");
-      for (std::size_t i = 0; i < x->items.size(); ++i) {
+      check_count(*x, ppath, x->items().size(), "polygons");
+      for (std::size_t i = 0; i < x->items().size(); ++i) {
         ObstaclePolygon poly;
-        poly.vertices = points(*x->items[i], index_path(ppath, i), 3, "vertices");
-        poly.polytope = build_polytope(*x->items[i], index_path(ppath, i), VerticesShape{poly.vertices});
+        poly.vertices = points(*x->items()[i], index_path(ppath, i), 3, "vertices");
+        poly.polytope = build_polytope(*x->items()[i], index_path(ppath, i), VerticesShape{poly.vertices});
         oa.polygons.push_back(std::move(poly));
       }
     }
@@ -860,13 +860,13 @@ BehaviorSpec Loader::parse_behavior(const YamlNode& n, const std::string& path, 
     pb.waypoints = points(wp, p.path("waypoints"), 2, "waypoints");
     for (std::size_t i = 1; i < pb.waypoints.size(); ++i) {
       if (pb.waypoints[i] == pb.waypoints[i - 1]) {
-        fail(*wp.items[i], index_path(p.path("waypoints"), i) +
+        fail(*wp.items()[i], index_path(p.path("waypoints"), i) +
                                " repeats the previous waypoint; consecutive waypoints must differ (a leg needs a length)");
       }
     }
     if (auto* c = p.get("closed")) pb.closed = boolean(*c, p.path("closed"));
     if (pb.closed && pb.waypoints.size() > 2 && pb.waypoints.back() == pb.waypoints.front()) {
-      fail(*wp.items.back(), index_path(p.path("waypoints"), pb.waypoints.size() - 1) +
+      fail(*wp.items().back(), index_path(p.path("waypoints"), pb.waypoints.size() - 1) +
                                  " repeats the first waypoint of a closed route; closed routes return to the "
                                  "first waypoint by themselves");
     }
@@ -976,7 +976,7 @@ ModelSpec Loader::parse_model(const YamlNode& n, const std::string& path) const 
     fail(n, path + " must be a mapping {type: unicycle|car, ...} (got " + describe(n) + ")");
   }
   const YamlNode* type = nullptr;
-  for (const auto& [k, v] : n.entries) {
+  for (const auto& [k, v] : n.entries()) {
     if (k->scalar == "type") type = v;
   }
   if (!type) fail(n, path + " is missing the required key 'type'; allowed types: unicycle, car");
@@ -1007,12 +1007,12 @@ RobotSpec Loader::parse_robot(const YamlNode& n, const std::string& path) {
   r.name = identifier(m.require("name"), m.path("name"));
   r.model = parse_model(m.require("model"), m.path("model"));
   const YamlNode& s = m.require("start");
-  if (s.kind != NodeKind::kSequence || s.items.size() != 3) {
+  if (s.kind != NodeKind::kSequence || s.items().size() != 3) {
     fail(s, m.path("start") + " must be a pose [x, y, theta] in m, m, rad (got " + describe_shape(s) + ")");
   }
-  r.start = Eigen::Vector3d(number(*s.items[0], index_path(m.path("start"), 0), Range::symmetric(kMaxCoordinate, "m")),
-                            number(*s.items[1], index_path(m.path("start"), 1), Range::symmetric(kMaxCoordinate, "m")),
-                            number(*s.items[2], index_path(m.path("start"), 2), Range::symmetric(kMaxAngle, "rad")));
+  r.start = Eigen::Vector3d(number(*s.items()[0], index_path(m.path("start"), 0), Range::symmetric(kMaxCoordinate, "m")),
+                            number(*s.items()[1], index_path(m.path("start"), 1), Range::symmetric(kMaxCoordinate, "m")),
+                            number(*s.items()[2], index_path(m.path("start"), 2), Range::symmetric(kMaxAngle, "rad")));
   r.behavior = parse_behavior(m.require("behavior"), m.path("behavior"), "", true);
   return r;
 }
@@ -1112,11 +1112,11 @@ void Loader::prepass_names(const YamlNode* robots, const YamlNode* intruders) {
   const auto scan = [&](const YamlNode* list, const char* section, std::vector<std::string>& names) {
     if (!list) return;
     expect_list(*list, section, section == std::string("robots") ? "robots" : "intruders");
-    for (std::size_t i = 0; i < list->items.size(); ++i) {
-      const YamlNode& item = *list->items[i];
+    for (std::size_t i = 0; i < list->items().size(); ++i) {
+      const YamlNode& item = *list->items()[i];
       const std::string ipath = index_path(section, i);
       if (item.kind != NodeKind::kMap) continue;  // reported when parsed
-      for (const auto& [k, v] : item.entries) {
+      for (const auto& [k, v] : item.entries()) {
         if (k->scalar != "name") continue;
         const std::string name = identifier(*v, ipath + ".name");
         auto [it, inserted] = seen.emplace(name, ipath);
@@ -1248,8 +1248,8 @@ ScenarioSpec Loader::load(const YamlNode* root) {
 
   const YamlNode& robots = top.require("robots");
   expect_list(robots, "robots", "robots");
-  if (robots.items.empty()) fail(robots, "robots is empty; a scenario needs at least one robot");
-  const auto robot_count = static_cast<std::int64_t>(robots.items.size());
+  if (robots.items().empty()) fail(robots, "robots is empty; a scenario needs at least one robot");
+  const auto robot_count = static_cast<std::int64_t>(robots.items().size());
   if (robot_count > limits_.max_robots) {
     fail(robots, "robots has " + std::to_string(robot_count) + " robots, more than limits.max_robots = " +
                      std::to_string(limits_.max_robots) + "; raise limits.max_robots (or the command-line limit)");
@@ -1290,7 +1290,7 @@ ScenarioSpec Loader::load(const YamlNode* root) {
 
   if (auto* sets = top.get("sets")) {
     expect(*sets, NodeKind::kMap, "sets", "a mapping of set names to sets");
-    for (const auto& [k, v] : sets->entries) {
+    for (const auto& [k, v] : sets->entries()) {
       const std::string name = identifier(*k, "sets key");
       SetSpec s = parse_set(*v, "sets." + name, false);
       s.name = name;
@@ -1301,14 +1301,14 @@ ScenarioSpec Loader::load(const YamlNode* root) {
   spec.sets = sets_;
 
   if (intruders) {
-    for (std::size_t i = 0; i < intruders->items.size(); ++i) {
-      spec.intruders.push_back(parse_intruder(*intruders->items[i], index_path("intruders", i)));
+    for (std::size_t i = 0; i < intruders->items().size(); ++i) {
+      spec.intruders.push_back(parse_intruder(*intruders->items()[i], index_path("intruders", i)));
     }
   }
 
   if (auto* behaviors = top.get("behaviors")) {
     expect(*behaviors, NodeKind::kMap, "behaviors", "a mapping of behavior names to behaviors");
-    for (const auto& [k, v] : behaviors->entries) {
+    for (const auto& [k, v] : behaviors->entries()) {
       NamedBehaviorNode node;
       node.name = identifier(*k, "behaviors key");
       node.key = k;
@@ -1320,9 +1320,9 @@ ScenarioSpec Loader::load(const YamlNode* root) {
     for (const auto& node : behavior_nodes_) resolve_behavior(*node.key, "behaviors." + node.name, node.name);
   }
 
-  spec.robots.reserve(robots.items.size());
-  for (std::size_t i = 0; i < robots.items.size(); ++i) {
-    spec.robots.push_back(parse_robot(*robots.items[i], index_path("robots", i)));
+  spec.robots.reserve(robots.items().size());
+  for (std::size_t i = 0; i < robots.items().size(); ++i) {
+    spec.robots.push_back(parse_robot(*robots.items()[i], index_path("robots", i)));
   }
   // File order, whatever order the references resolved them in: permuted
   // in place and handed over, now that no robot will copy one. (Copied, a

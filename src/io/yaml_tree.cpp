@@ -141,7 +141,7 @@ class TreeBuilder final : public YAML::EventHandler {
            "alias to an anchor that is not complete here; an alias may only refer to a node "
            "defined before it and outside of it");
     }
-    attach(it->second, mark);
+    attach(it->second.node, mark, it->second.expanded_size);
   }
 
   void OnScalar(const YAML::Mark& mark, const std::string& tag, YAML::anchor_t anchor,
@@ -176,6 +176,7 @@ class TreeBuilder final : public YAML::EventHandler {
     YAML::anchor_t anchor = 0;
     const YamlNode* pending_key = nullptr;  // maps: key waiting for its value
     std::unordered_set<std::string> keys;  // maps: keys seen so far
+    std::size_t expanded_size = 1;         // with aliases expanded, saturating
   };
 
   YamlNode* make(YamlNode::Kind kind, const YAML::Mark& mark) {
@@ -215,36 +216,37 @@ class TreeBuilder final : public YAML::EventHandler {
       // means the event stream ended early.
       fail(file_, o.pending_key->line, o.pending_key->column, "key without a value");
     }
-    finish(o.node, o.anchor);
+    finish(o.node, o.anchor, o.expanded_size);
   }
 
-  void finish(const YamlNode* node, YAML::anchor_t anchor) {
-    if (anchor != 0) anchors_[anchor] = node;
+  // `expanded_size`: the node's count with aliases expanded (1 for a
+  // scalar or null).
+  void finish(const YamlNode* node, YAML::anchor_t anchor, std::size_t expanded_size = 1) {
+    if (anchor != 0) anchors_[anchor] = Anchored{node, expanded_size};
     YAML::Mark mark;
     mark.line = node->line - 1;
     mark.column = node->column - 1;
-    attach(node, mark);
+    attach(node, mark, expanded_size);
   }
 
   static std::size_t saturating_add(std::size_t a, std::size_t b, std::size_t cap) {
     return (a > cap || b > cap - std::min(cap, a)) ? cap + 1 : a + b;
   }
 
-  void attach(const YamlNode* node, const YAML::Mark& mark) {
+  void attach(const YamlNode* node, const YAML::Mark& mark, std::size_t expanded_size) {
     if (stack_.empty()) {
       root_ = node;
       return;
     }
     Open& parent = stack_.back();
-    parent.node->expanded_size =
-        saturating_add(parent.node->expanded_size, node->expanded_size, limits_.max_nodes);
-    if (parent.node->expanded_size > limits_.max_nodes) {
+    parent.expanded_size = saturating_add(parent.expanded_size, expanded_size, limits_.max_nodes);
+    if (parent.expanded_size > limits_.max_nodes) {
       fail(file_, mark.line + 1, mark.column + 1,
            "the document expands to more than " + std::to_string(limits_.max_nodes) +
                " nodes (through aliases); a scenario may have at most that many");
     }
     if (parent.node->kind == YamlNode::Kind::kSequence) {
-      parent.node->items.push_back(node);
+      parent.node->children.push_back(node);
       return;
     }
     if (!parent.pending_key) {
@@ -261,14 +263,19 @@ class TreeBuilder final : public YAML::EventHandler {
       parent.pending_key = node;
       return;
     }
-    parent.node->entries.emplace_back(parent.pending_key, node);
+    parent.node->children.push_back(parent.pending_key);
+    parent.node->children.push_back(node);
     parent.pending_key = nullptr;
   }
 
   std::string file_;
   YamlLimits limits_;
   std::vector<Open> stack_;
-  std::map<YAML::anchor_t, const YamlNode*> anchors_;
+  struct Anchored {
+    const YamlNode* node = nullptr;
+    std::size_t expanded_size = 1;
+  };
+  std::map<YAML::anchor_t, Anchored> anchors_;
   // Every node, in one deque: its elements never move, so the pointers
   // between them stay valid as it grows.
   std::shared_ptr<std::deque<YamlNode>> nodes_;

@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <span>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -21,13 +22,43 @@ struct YamlNode {
   int line = 1;    // 1-based
   int column = 1;  // 1-based
   std::string scalar;   // kScalar: the text
-  // Children are nodes of the same document, which owns them all (an alias
-  // is a second pointer to its anchor's node).
-  std::vector<const YamlNode*> items;  // kSequence
-  // kMap: (key, value) in document order; keys are unique scalars.
-  std::vector<std::pair<const YamlNode*, const YamlNode*>> entries;
-  // Number of nodes with aliases expanded (saturating).
-  std::size_t expanded_size = 1;
+  // kSequence: the items; kMap: key, value, key, value, … in document
+  // order, the keys unique scalars. Nodes of the same document, which owns
+  // them all (an alias is a second pointer to its anchor's node). One
+  // vector for both kinds: a node is 72 bytes, and a scenario of 10⁴
+  // robots has some 4·10⁵ of them.
+  std::vector<const YamlNode*> children;
+
+  /// kSequence: its items.
+  std::span<const YamlNode* const> items() const { return children; }
+
+  /// kMap: its (key, value) pairs, in document order.
+  class Entries {
+   public:
+    using Entry = std::pair<const YamlNode*, const YamlNode*>;
+    class Iterator {
+     public:
+      explicit Iterator(const YamlNode* const* at) : at_(at) {}
+      Entry operator*() const { return {at_[0], at_[1]}; }
+      Iterator& operator++() {
+        at_ += 2;
+        return *this;
+      }
+      bool operator==(const Iterator&) const = default;
+
+     private:
+      const YamlNode* const* at_;
+    };
+    explicit Entries(std::span<const YamlNode* const> children) : children_(children) {}
+    std::size_t size() const { return children_.size() / 2; }
+    Entry operator[](std::size_t i) const { return {children_[2 * i], children_[2 * i + 1]}; }
+    Iterator begin() const { return Iterator(children_.data()); }
+    Iterator end() const { return Iterator(children_.data() + children_.size()); }
+
+   private:
+    std::span<const YamlNode* const> children_;
+  };
+  Entries entries() const { return Entries(children); }
 };
 /// The root of a document; it keeps every node of the document alive (they
 /// are allocated together, not one by one: a scenario of 10⁴ robots has
