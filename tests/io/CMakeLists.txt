@@ -4,6 +4,7 @@
 viabot_add_test(test_scenario SOURCES test_scenario.cpp test_scenario_corpus.cpp LAYERS geometry io)
 target_compile_definitions(test_scenario PRIVATE
   VIABOT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../data")
+viabot_add_test(test_heap_optional SOURCES test_heap_optional.cpp LAYERS geometry io)
 
 # Outputs and plots.
 viabot_add_test(test_output_writer SOURCES test_output_writer.cpp test_output_reader.cpp LAYERS geometry io)

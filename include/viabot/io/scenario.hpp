@@ -40,6 +40,7 @@
 #include "viabot/core/error.hpp"
 #include "viabot/core/numeric.hpp"
 #include "viabot/geometry/polytope.hpp"
+#include "viabot/io/heap_optional.hpp"
 
 namespace viabot::io {
 
@@ -188,11 +189,13 @@ struct TimeWindow {
 };
 
 /// {set, profile, window, hard_set}: the paper's behavior ⟨C_τ, p, Γ⟩.
+/// The sets are held on the heap (HeapOptional): most behaviors have none,
+/// and every composition that names one holds a copy of it.
 struct BasicBehavior {
-  std::optional<SetSpec> set;       ///< absent: the whole plane
+  HeapOptional<SetSpec> set;        ///< absent: the whole plane
   ProfileSpec profile;              ///< absent: zero
   std::optional<TimeWindow> window; ///< absent: always
-  std::optional<SetSpec> hard_set;  ///< extra hard constraint (point 10)
+  HeapOptional<SetSpec> hard_set;   ///< extra hard constraint (point 10)
 };
 
 struct BehaviorSpec;
@@ -241,7 +244,7 @@ struct FollowBehavior {
   Vector2 offset = Vector2::Zero();   ///< m, leader frame
   SetSpec set;                        ///< slot frame
   double delay = 0.0;                 ///< s, ≥ 0, link delay of the leader's state
-  std::optional<ProfileSpec> profile; ///< added to the slot motion
+  HeapOptional<ProfileSpec> profile;  ///< added to the slot motion
   SourceLocation leader_where;
 };
 
