@@ -139,14 +139,15 @@ struct SpecHead {
   const std::string& title() const { return description.empty() ? file : description; }
 };
 
-nlohmann::json summary_json(const SpecHead& spec, const Simulation& sim, const RunStats& stats) {
+// `supervisor_period`: the simulation's option (0: every step).
+nlohmann::json summary_json(const SpecHead& spec, double supervisor_period, const RunStats& stats) {
   nlohmann::json j;
   j["scenario"] = spec.file;
   if (!spec.description.empty()) j["title"] = spec.description;
   j["dt"] = spec.dt;
   j["duration"] = spec.duration;
   j["seed"] = spec.seed;
-  j["supervisor_period"] = sim.options().supervisor_period == 0.0 ? spec.dt : sim.options().supervisor_period;
+  j["supervisor_period"] = supervisor_period == 0.0 ? spec.dt : supervisor_period;
   j["steps"] = stats.steps;
   j["simulated_time"] = stats.simulated_time;
   j["run_completed"] = stats.completed;
@@ -171,7 +172,9 @@ nlohmann::json summary_json(const SpecHead& spec, const Simulation& sim, const R
   return j;
 }
 
-RunResult run_built(BuiltScenario& built, const SpecHead& spec, const RunRequest& request) {
+// Runs `built` and writes its outputs; the simulation is used up (freed
+// before the summary is built).
+RunResult run_built(BuiltScenario&& built, const SpecHead& spec, const RunRequest& request) {
   built.simulation.set_execution({request.threads, request.record_every, request.trajectory});
   const std::vector<ExportFormat> formats = parse_export_formats(request.formats);
   OutputDirectory dir = OutputDirectory::create(request.out, request.force);
@@ -204,7 +207,12 @@ RunResult run_built(BuiltScenario& built, const SpecHead& spec, const RunRequest
     // exactly what the CSV files hold.
     write_exports(dir, read_output_directory(dir.path()), formats);
   }
-  result.summary = summary_json(spec, built.simulation, result.stats);
+  const double supervisor_period = built.simulation.options().supervisor_period;
+  // Everything the simulation holds goes before the summary's JSON is built
+  // beside the stats: for 10⁴ robots, 20 MB beside 35 MB, and the run's
+  // last peak of memory.
+  { const Simulation finished = std::move(built.simulation); }
+  result.summary = summary_json(spec, supervisor_period, result.stats);
   dir.write_summary(result.summary);
   return result;
 }
@@ -212,12 +220,12 @@ RunResult run_built(BuiltScenario& built, const SpecHead& spec, const RunRequest
 }  // namespace
 
 nlohmann::json summary_json(const io::ScenarioSpec& spec, const Simulation& sim, const RunStats& stats) {
-  return summary_json(SpecHead(spec), sim, stats);
+  return summary_json(SpecHead(spec), sim.options().supervisor_period, stats);
 }
 
 RunResult run_scenario(const io::ScenarioSpec& spec, const RunRequest& request) {
   BuiltScenario built = build_scenario(spec);
-  return run_built(built, SpecHead(spec), request);
+  return run_built(std::move(built), SpecHead(spec), request);
 }
 
 RunResult run_scenario(io::ScenarioSpec&& spec, const RunRequest& request) {
@@ -232,7 +240,7 @@ RunResult run_scenario(io::ScenarioSpec&& spec, const RunRequest& request) {
   // the 153 MB of its loading).
   malloc_trim(0);
 #endif
-  return run_built(built, head, request);
+  return run_built(std::move(built), head, request);
 }
 
 }  // namespace viabot

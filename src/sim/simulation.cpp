@@ -1079,6 +1079,7 @@ RunStats Simulation::run(RunObserver& observer) {
   stats.completed = !stopped;
   stats.steps = std::min(k, steps + 1);
   stats.simulated_time = static_cast<double>(std::min(k - 1, steps)) * dt;
+  stats.robots.reserve(n);
   for (std::size_t i = 0; i < n; ++i) {
     auto& r = s.robots_[i];
     if (r.stats.has_goal) {
