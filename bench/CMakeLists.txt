@@ -14,11 +14,12 @@ set(VIABOT_BENCH_SOURCES
   bench_step.cpp
   bench_fleet.cpp
   bench_formation.cpp
+  bench_loader.cpp
 )
 
 add_executable(viabot_bench ${VIABOT_BENCH_SOURCES})
 target_include_directories(viabot_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-# BM_FormationPatrol reads scenarios/bench/formation_patrol_1000.yaml.
+# BM_FormationPatrol and BM_LoadScenario read scenarios/bench/.
 target_compile_definitions(viabot_bench PRIVATE VIABOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(viabot_bench PRIVATE viabot::viabot benchmark::benchmark)
 

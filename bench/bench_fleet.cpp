@@ -29,8 +29,6 @@
 // the observer keeps nothing.
 #include <benchmark/benchmark.h>
 
-#include <malloc.h>
-
 #include <chrono>
 #include <memory>
 #include <numbers>
@@ -43,11 +41,6 @@
 namespace viabot {
 namespace {
 
-long heap_bytes_in_use() {
-  const struct mallinfo2 m = mallinfo2();
-  return static_cast<long>(m.uordblks + m.hblkhd);
-}
-
 std::unique_ptr<Simulation> make_circle(int n, double duration) {
   CircleFleet fleet;
   fleet.robots = n;
@@ -55,6 +48,7 @@ std::unique_ptr<Simulation> make_circle(int n, double duration) {
   return std::make_unique<Simulation>(make_circle_fleet(fleet));
 }
 
+using bench::heap_bytes_in_use;
 using bench::WindowTimer;
 
 void BM_FleetCircle(benchmark::State& state) {

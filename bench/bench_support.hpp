@@ -7,12 +7,22 @@
 // instructions per iteration. (Google Benchmark 1.8 has
 // --benchmark_min_time=Nx for this; Debian 12 ships 1.7.1, which has not.)
 #include <benchmark/benchmark.h>
+#include <malloc.h>
 
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
 
 namespace viabot::bench {
+
+/// Heap bytes in use now: glibc's mallinfo2() counts every allocation,
+/// operator new and Eigen's malloc alike, in every arena, the allocator's
+/// own chunk headers included. A count, not a sample of resident pages, so
+/// the same on every run.
+inline long heap_bytes_in_use() {
+  const struct mallinfo2 m = mallinfo2();
+  return static_cast<long>(m.uordblks + m.hblkhd);
+}
 
 inline void apply_environment(benchmark::internal::Benchmark* b) {
   const char* text = std::getenv("VIABOT_BENCH_ITERATIONS");
