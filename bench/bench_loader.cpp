@@ -13,7 +13,7 @@
 // minus before the parse), over the robots. The load's peak, the YAML tree
 // beside the spec, is not a count mallinfo2 gives (it tells what is in use,
 // not the most that was); massif measures it. Three iterations, whatever
-// VIABOT_BENCH_ITERATIONS says (about a second in all at N = 10⁴, which
+// VIABOT_BENCH_ITERATIONS says (a second and a half in all at N = 10⁴, which
 // the test suite's smoke run pays too); --benchmark_repetitions gives more.
 #include <benchmark/benchmark.h>
 

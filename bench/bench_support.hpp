@@ -1,5 +1,6 @@
 #pragma once
-// Registration of viabot's benchmarks.
+// Registration of viabot's benchmarks, and the heap count their memory
+// figures are made of.
 //
 // VIABOT_BENCHMARK(fn) is BENCHMARK(fn) plus one thing: when the environment
 // variable VIABOT_BENCH_ITERATIONS=N is set, every benchmark runs exactly N
