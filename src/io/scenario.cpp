@@ -404,7 +404,10 @@ class Loader {
   ProfileSpec parse_profile(const YamlNode& n, const std::string& path) const;
   BehaviorSpec parse_behavior(const YamlNode& n, const std::string& path, const std::string& name,
                               bool allow_reference);
-  BehaviorSpec resolve_behavior(const YamlNode& ref, const std::string& path, const std::string& name);
+  // The named behavior, resolved once: a reference into behaviors_, for the
+  // caller to copy where it needs one (the loop over the named behaviors
+  // needs none).
+  const BehaviorSpec& resolve_behavior(const YamlNode& ref, const std::string& path, const std::string& name);
   void put_in_file_order(std::vector<BehaviorSpec>& resolved) const;
   void check_composition(const ComposeBehavior& c, const YamlNode& n, const std::string& path) const;
   TimeWindow parse_window(const YamlNode& n, const std::string& path) const;
@@ -705,7 +708,8 @@ void Loader::put_in_file_order(std::vector<BehaviorSpec>& resolved) const {
   }
 }
 
-BehaviorSpec Loader::resolve_behavior(const YamlNode& ref, const std::string& path, const std::string& name) {
+const BehaviorSpec& Loader::resolve_behavior(const YamlNode& ref, const std::string& path,
+                                             const std::string& name) {
   const auto it = behavior_index_.find(name);
   if (it == behavior_index_.end()) {
     std::vector<std::string> names;
