@@ -1,5 +1,6 @@
 #include "output_format.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <fstream>
@@ -198,6 +199,62 @@ json to_json(const SetSnapshot& s) {
   return j;
 }
 
+namespace {
+
+void append_json_number(std::string& out, double value) {
+  char buf[64];  // the library's formatter needs at most 25 bytes for a double
+  char* end = nlohmann::detail::to_chars(buf, buf + sizeof buf, value);
+  out.append(buf, end);
+}
+
+// dump()'s string: quoted, with the double quote, the backslash and control
+// characters escaped and the rest as it is (checked to be UTF-8). Names are
+// nearly always plain printable ASCII, which needs neither: those are
+// written here, the others by dump() itself.
+void append_json_string(std::string& out, std::string_view s) {
+  const bool plain =
+      std::all_of(s.begin(), s.end(), [](char c) { return c >= 0x20 && c < 0x7f && c != '"' && c != '\\'; });
+  if (!plain) {
+    out += json(s).dump();
+    return;
+  }
+  out.push_back('"');
+  out.append(s);
+  out.push_back('"');
+}
+
+}  // namespace
+
+void append_json(std::string& out, const SetSnapshot& s) {
+  // The members in to_json()'s tree order: its object is a std::map.
+  out += "{\"behavior\":";
+  append_json_string(out, s.behavior);
+  out += ",\"clip\":[";
+  append_json_number(out, s.clip.x_min);
+  out.push_back(',');
+  append_json_number(out, s.clip.y_min);
+  out.push_back(',');
+  append_json_number(out, s.clip.x_max);
+  out.push_back(',');
+  append_json_number(out, s.clip.y_max);
+  out += "],\"robot\":";
+  append_json_string(out, s.robot);
+  out += ",\"role\":";
+  append_json_string(out, to_string(s.role));
+  out += ",\"t\":";
+  append_json_number(out, s.t);
+  out += s.unbounded ? ",\"unbounded\":true" : ",\"unbounded\":false";
+  out += ",\"vertices\":[";
+  for (std::size_t i = 0; i < s.vertices.size(); ++i) {
+    out += i == 0 ? "[" : ",[";
+    append_json_number(out, s.vertices[i].x());
+    out.push_back(',');
+    append_json_number(out, s.vertices[i].y());
+    out.push_back(']');
+  }
+  out += "]}";
+}
+
 json to_json(const SceneOverlay& scene) {
   json j = json::object();
   json po = json::array();
@@ -314,6 +371,13 @@ void check_finite(const SetSnapshot& s, const std::string& what) {
   require_finite(s.t, what, "t");
   require_finite(s.vertices, what, "vertices");
   for (double c : {s.clip.x_min, s.clip.y_min, s.clip.x_max, s.clip.y_max}) require_finite(c, what, "clip");
+}
+
+bool is_finite(const SetSnapshot& s) {
+  const auto finite_point = [](const Vector2& p) { return std::isfinite(p.x()) && std::isfinite(p.y()); };
+  return std::isfinite(s.t) && std::all_of(s.vertices.begin(), s.vertices.end(), finite_point) &&
+         std::isfinite(s.clip.x_min) && std::isfinite(s.clip.y_min) && std::isfinite(s.clip.x_max) &&
+         std::isfinite(s.clip.y_max);
 }
 
 void check_finite(const SceneOverlay& scene, const std::string& what) {

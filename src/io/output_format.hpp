@@ -31,6 +31,12 @@ double parse_double(const std::string& text, const std::string& file, int line, 
 std::string read_file(const std::string& file);
 
 nlohmann::json to_json(const SetSnapshot& s);
+/// Appends to_json(s).dump(), to the byte, without building the tree: a
+/// fleet's run writes a set per robot at most supervisor instants, and the
+/// tree cost five times the text. Numbers go through the library's own
+/// formatter, the one dump() calls, and strings through dump() unless they
+/// are plain printable ASCII. Precondition: is_finite(s).
+void append_json(std::string& out, const SetSnapshot& s);
 nlohmann::json to_json(const SceneOverlay& scene);
 /// `where` prefixes messages (e.g. "sets.json: set 3").
 SetSnapshot set_from_json(const nlohmann::json& j, const std::string& where);
@@ -39,6 +45,9 @@ SceneOverlay scene_from_json(const nlohmann::json& j, const std::string& where);
 /// Throws NonFiniteValueError naming `what` if any number in `snapshot` /
 /// `scene` / `j` is NaN or infinite.
 void check_finite(const SetSnapshot& snapshot, const std::string& what);
+/// Whether every number in `snapshot` is finite: check_finite() without a
+/// message, so that a writer builds the message only when it is needed.
+bool is_finite(const SetSnapshot& snapshot);
 void check_finite(const SceneOverlay& scene, const std::string& what);
 void check_finite(const nlohmann::json& j, const std::string& what);
 

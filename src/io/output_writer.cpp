@@ -138,9 +138,13 @@ SetsWriter::~SetsWriter() = default;
 
 void SetsWriter::write(const SetSnapshot& s) {
   VIABOT_ASSERT(file_ != nullptr, "SetsWriter used after move");
-  output_format::check_finite(
-      s, "sets.json: set " + std::to_string(count_) + " (robot '" + s.robot + "', behavior '" + s.behavior + "')");
-  file_->write((count_ == 0 ? "\n" : ",\n") + output_format::to_json(s).dump());
+  if (!output_format::is_finite(s)) {
+    output_format::check_finite(
+        s, "sets.json: set " + std::to_string(count_) + " (robot '" + s.robot + "', behavior '" + s.behavior + "')");
+  }
+  line_ = count_ == 0 ? "\n" : ",\n";
+  output_format::append_json(line_, s);
+  file_->write(line_);
   ++count_;
 }
 

@@ -142,6 +142,7 @@ class SetsWriter {
   friend class OutputDirectory;
   explicit SetsWriter(std::unique_ptr<AtomicFile> file);
   std::unique_ptr<AtomicFile> file_;
+  std::string line_;  // reused, so that a set costs no allocation once warm
   std::uint64_t count_ = 0;
 };
 
