@@ -1,6 +1,7 @@
 #include "viabot/app/run_scenario.hpp"
 
 #include <cmath>
+#include <optional>
 #if defined(__GLIBC__)
 #include <malloc.h>
 #endif
@@ -56,7 +57,8 @@ class FolderObserver final : public RunObserver {
     } else {
       s.unbounded = true;
       s.clip = clip_;
-      s.vertices = set.vertices_2d(Polytope::box(Vector2(clip_.x_min, clip_.y_min), Vector2(clip_.x_max, clip_.y_max)));
+      if (!clip_set_) clip_set_ = Polytope::box(Vector2(clip_.x_min, clip_.y_min), Vector2(clip_.x_max, clip_.y_max));
+      s.vertices = set.vertices_2d(*clip_set_);
     }
     sets_.write(s);
   }
@@ -72,6 +74,9 @@ class FolderObserver final : public RunObserver {
   EventWriter& events_;
   SetsWriter& sets_;
   Box2 clip_;
+  // clip_ as a set, built at the first unbounded set and kept: a fleet
+  // writes a set per robot at most instants.
+  std::optional<Polytope> clip_set_;
   std::function<void(double)> progress_;
   TrajectoryRow row_;
 };
