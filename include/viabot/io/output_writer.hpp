@@ -32,7 +32,8 @@
 //     while a file is still open is a bug and aborts).
 //
 // File formats (UTF-8, '\n' line ends; CSV numbers printed as %.17g, JSON
-// numbers in the shortest form that reads back to the same double, so both
+// numbers in nlohmann_json's form that reads back to the same double (its
+// Grisu2: the shortest such form for nearly every double), so both
 // round-trip bit for bit; NaN and ±Inf are refused with NonFiniteValueError
 // naming the file, the field and the row; locale-independent):
 //
