@@ -19,6 +19,7 @@ set(VIABOT_IO_OUTPUT_SOURCES
   output_reader.cpp
   output_writer.cpp
   plot.cpp
+  seventeen_digits.cpp
   plot_output_directory.cpp
 )
 

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "seventeen_digits.hpp"
 #include "viabot/io/output_error.hpp"
 
 namespace viabot::output_format {
@@ -97,9 +98,8 @@ void require_finite(const std::vector<Vector2>& pts, const std::string& what, co
 }  // namespace
 
 void append_double(std::string& out, double value) {
-  char buf[32];
-  auto res = std::to_chars(buf, buf + sizeof buf, value, std::chars_format::general, 17);
-  out.append(buf, res.ptr);
+  char buf[kSeventeenDigitsBuffer];
+  out.append(buf, write_seventeen_digits(buf, value));
 }
 
 void append_field(std::string& out, std::string_view field) {

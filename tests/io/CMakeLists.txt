@@ -22,7 +22,8 @@ viabot_add_test(test_export
   LAYERS geometry models behavior sim io app)
 target_link_libraries(test_export PRIVATE PkgConfig::MATIO)
 
-# The direct text form of sets.json's records against the JSON tree's dump();
-# the encoding is private to the io layer, hence its source folder.
-viabot_add_test(test_output_format SOURCES test_output_format.cpp LAYERS geometry io)
+# The direct text form of sets.json's records against the JSON tree's dump(),
+# and the 17-digit numbers of trajectory.csv against std::to_chars; both are
+# private to the io layer, hence its source folder.
+viabot_add_test(test_output_format SOURCES test_output_format.cpp test_seventeen_digits.cpp LAYERS geometry io)
 target_include_directories(test_output_format PRIVATE ${PROJECT_SOURCE_DIR}/src/io)
