@@ -83,23 +83,27 @@ bool scale(std::uint64_t m, int e, int x, std::uint64_t& whole, int& against_hal
   return true;
 }
 
-// The 17 digits of v, 10^16 ≤ v < 10^17, in two 32-bit halves two at a time.
+constexpr char kPairs[] =
+    "00010203040506070809101112131415161718192021222324252627282930313233343536373839"
+    "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
+    "8081828384858687888990919293949596979899";
+
+// The 8 digits of v < 10^8, two at a time, in straight-line 32-bit code.
+void write_eight(char* d, std::uint32_t v) {
+  const std::uint32_t high = v / 10000, low = v % 10000;
+  std::memcpy(d, kPairs + 2 * (high / 100), 2);
+  std::memcpy(d + 2, kPairs + 2 * (high % 100), 2);
+  std::memcpy(d + 4, kPairs + 2 * (low / 100), 2);
+  std::memcpy(d + 6, kPairs + 2 * (low % 100), 2);
+}
+
+// The 17 digits of v, 10^16 ≤ v < 10^17: one, then two times eight.
 void write_digits(char* d, std::uint64_t v) {
-  static constexpr char kPairs[] =
-      "00010203040506070809101112131415161718192021222324252627282930313233343536373839"
-      "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
-      "8081828384858687888990919293949596979899";
-  auto high = static_cast<std::uint32_t>(v / 1'000'000'000);  // 8 digits
-  auto low = static_cast<std::uint32_t>(v % 1'000'000'000);   // 9 digits
-  for (int i = 15; i > 8; i -= 2) {
-    std::memcpy(d + i, kPairs + 2 * (low % 100), 2);
-    low /= 100;
-  }
-  d[8] = static_cast<char>('0' + low);
-  for (int i = 6; i >= 0; i -= 2) {
-    std::memcpy(d + i, kPairs + 2 * (high % 100), 2);
-    high /= 100;
-  }
+  const std::uint64_t head = v / 10'000'000'000'000'000ull;  // 1
+  const std::uint64_t tail = v % 10'000'000'000'000'000ull;  // 16 digits
+  d[0] = static_cast<char>('0' + head);
+  write_eight(d + 1, static_cast<std::uint32_t>(tail / 100'000'000));
+  write_eight(d + 9, static_cast<std::uint32_t>(tail % 100'000'000));
 }
 
 // The 17 digits of |value| = m·2^e, correctly rounded, and their decimal
