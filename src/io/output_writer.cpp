@@ -27,15 +27,20 @@ constexpr std::string_view kRunFiles[] = {"trajectory.csv", "events.csv",     "s
                                           "plot.png",       "plot.svg",       "trajectory.mat", "trajectory.json",
                                           "replay.html"};
 
-void finite_or_throw(double v, const char* file, const char* field, std::uint64_t row, std::string_view robot,
-                     double t) {
-  if (std::isfinite(v)) return;
+[[noreturn, gnu::noinline, gnu::cold]] void throw_not_finite(double v, const char* file, const char* field,
+                                                           std::uint64_t row, std::string_view robot, double t) {
   std::string msg = std::string(file) + ": row " + std::to_string(row + 1) + " (robot '" + std::string(robot) +
                     "', t = ";
   append_double(msg, t);
   msg += std::string("): field '") + field + "' is " + (std::isnan(v) ? "NaN" : "infinite") +
          "; output files hold finite numbers only";
   throw NonFiniteValueError(msg);
+}
+
+// Inlined: every number of every row passes here.
+inline void finite_or_throw(double v, const char* file, const char* field, std::uint64_t row, std::string_view robot,
+                            double t) {
+  if (!std::isfinite(v)) throw_not_finite(v, file, field, row, robot, t);
 }
 
 [[noreturn]] void io_failure(const std::string& what, const fs::path& p, const std::error_code& ec) {
