@@ -30,15 +30,7 @@ class FolderObserver final : public RunObserver {
 
   void on_sample(double t, int robot, const StateVector& q, const InputVector& u, Mode mode,
                  const std::string& behavior) override {
-    row_.t = t;
-    row_.robot = sim_.robot_name(robot);
-    row_.x = q[0];
-    row_.y = q[1];
-    row_.theta = q[2];
-    row_.v = u.size() > 0 ? u[0] : 0.0;
-    row_.w = u.size() > 1 ? u[1] : 0.0;
-    row_.mode = to_row_mode(mode);
-    row_.behavior = behavior;
+    fill_row(row_, t, robot, q, u, mode, behavior);
     trajectory_.write(row_);
   }
 
@@ -47,21 +39,36 @@ class FolderObserver final : public RunObserver {
   }
 
   void on_set(double t, int robot, const std::string& behavior, std::string_view role, const Polytope& set) override {
-    SetSnapshot s;
-    s.robot = sim_.robot_name(robot);
-    s.behavior = behavior;
-    s.role = role == "hard" ? SetRole::kHard : SetRole::kSoft;
-    s.t = t;
-    if (set.is_bounded()) {
-      s.vertices = set.vertices_2d();
-    } else {
-      s.unbounded = true;
-      s.clip = clip_;
-      if (!clip_set_) clip_set_ = Polytope::box(Vector2(clip_.x_min, clip_.y_min), Vector2(clip_.x_max, clip_.y_max));
-      s.vertices = set.vertices_2d(*clip_set_);
+    if (!set.is_bounded() && !clip_set_) {
+      clip_set_ = Polytope::box(Vector2(clip_.x_min, clip_.y_min), Vector2(clip_.x_max, clip_.y_max));
     }
-    sets_.write(s);
+    sets_.write(snapshot(t, robot, behavior, role, set));
   }
+
+  // Rows and sets are formatted on the worker threads (RunObserver::
+  // prepares()): in a fleet's run with its whole output, formatting them
+  // one after another on the calling thread took most of the time.
+  bool prepares() const override { return true; }
+  bool prepare_sample(double t, int robot, const StateVector& q, const InputVector& u, Mode mode,
+                      const std::string& behavior, std::string& text) const override {
+    TrajectoryRow row;
+    fill_row(row, t, robot, q, u, mode, behavior);
+    return TrajectoryWriter::format(row, text);
+  }
+  bool prepare_set(double t, int robot, const std::string& behavior, std::string_view role, const Polytope& set,
+                   std::string& text) const override {
+    // The clip box is built by on_set() at the first unbounded set; until
+    // then, and for anything that throws, on_set() does the work itself, in
+    // order, and throws where it would have.
+    if (!set.is_bounded() && !clip_set_) return false;
+    try {
+      return SetsWriter::format(snapshot(t, robot, behavior, role, set), text);
+    } catch (const std::exception&) {
+      return false;
+    }
+  }
+  void on_prepared_sample(std::string_view text) override { trajectory_.write_formatted(text); }
+  void on_prepared_set(std::string_view text) override { sets_.write_formatted(text); }
 
   bool on_progress(double fraction) override {
     if (progress_) progress_(fraction);
@@ -73,9 +80,41 @@ class FolderObserver final : public RunObserver {
   TrajectoryWriter& trajectory_;
   EventWriter& events_;
   SetsWriter& sets_;
+  void fill_row(TrajectoryRow& row, double t, int robot, const StateVector& q, const InputVector& u, Mode mode,
+                const std::string& behavior) const {
+    row.t = t;
+    row.robot = sim_.robot_name(robot);
+    row.x = q[0];
+    row.y = q[1];
+    row.theta = q[2];
+    row.v = u.size() > 0 ? u[0] : 0.0;
+    row.w = u.size() > 1 ? u[1] : 0.0;
+    row.mode = to_row_mode(mode);
+    row.behavior = behavior;
+  }
+
+  // Precondition: clip_set_ is built if `set` is unbounded.
+  SetSnapshot snapshot(double t, int robot, const std::string& behavior, std::string_view role,
+                       const Polytope& set) const {
+    SetSnapshot s;
+    s.robot = sim_.robot_name(robot);
+    s.behavior = behavior;
+    s.role = role == "hard" ? SetRole::kHard : SetRole::kSoft;
+    s.t = t;
+    if (set.is_bounded()) {
+      s.vertices = set.vertices_2d();
+    } else {
+      s.unbounded = true;
+      s.clip = clip_;
+      s.vertices = set.vertices_2d(*clip_set_);
+    }
+    return s;
+  }
+
   Box2 clip_;
   // clip_ as a set, built at the first unbounded set and kept: a fleet
-  // writes a set per robot at most instants.
+  // writes a set per robot at most instants. Written only by on_set(),
+  // between phases; prepare_set() reads it on the worker threads.
   std::optional<Polytope> clip_set_;
   std::function<void(double)> progress_;
   TrajectoryRow row_;

@@ -85,19 +85,32 @@ void TrajectoryWriter::write(const TrajectoryRow& r) {
   finite_or_throw(r.v, f, "v", rows_, r.robot, r.t);
   finite_or_throw(r.w, f, "w", rows_, r.robot, r.t);
   line_.clear();
-  append_double(line_, r.t);
-  line_.push_back(',');
-  append_field(line_, r.robot);
+  format(r, line_);
+  write_formatted(line_);
+}
+
+bool TrajectoryWriter::format(const TrajectoryRow& r, std::string& line) {
+  const bool finite = std::isfinite(r.t) && std::isfinite(r.x) && std::isfinite(r.y) && std::isfinite(r.theta) &&
+                      std::isfinite(r.v) && std::isfinite(r.w);
+  if (!finite) return false;
+  append_double(line, r.t);
+  line.push_back(',');
+  append_field(line, r.robot);
   for (double v : {r.x, r.y, r.theta, r.v, r.w}) {
-    line_.push_back(',');
-    append_double(line_, v);
+    line.push_back(',');
+    append_double(line, v);
   }
-  line_.push_back(',');
-  line_.append(to_string(r.mode));
-  line_.push_back(',');
-  append_field(line_, r.behavior);
-  line_.push_back('\n');
-  file_->write(line_);
+  line.push_back(',');
+  line.append(to_string(r.mode));
+  line.push_back(',');
+  append_field(line, r.behavior);
+  line.push_back('\n');
+  return true;
+}
+
+void TrajectoryWriter::write_formatted(std::string_view line) {
+  VIABOT_ASSERT(file_ != nullptr, "TrajectoryWriter used after move");
+  file_->write(line);
   ++rows_;
 }
 
@@ -147,9 +160,21 @@ void SetsWriter::write(const SetSnapshot& s) {
     output_format::check_finite(
         s, "sets.json: set " + std::to_string(count_) + " (robot '" + s.robot + "', behavior '" + s.behavior + "')");
   }
-  line_ = count_ == 0 ? "\n" : ",\n";
-  output_format::append_json(line_, s);
-  file_->write(line_);
+  line_.clear();
+  format(s, line_);
+  write_formatted(line_);
+}
+
+bool SetsWriter::format(const SetSnapshot& s, std::string& record) {
+  if (!output_format::is_finite(s)) return false;
+  output_format::append_json(record, s);
+  return true;
+}
+
+void SetsWriter::write_formatted(std::string_view record) {
+  VIABOT_ASSERT(file_ != nullptr, "SetsWriter used after move");
+  file_->write(count_ == 0 ? "\n" : ",\n");
+  file_->write(record);
   ++count_;
 }
 

@@ -81,12 +81,36 @@ class alignas(64) Sink {
     order_.push_back({Kind::kSet, sets_.size()});
     sets_.push_back({t, robot, behavior, std::string(role), set});
   }
+  /// Whether prepare() would have anything to do.
+  bool has_records_to_prepare() const { return !samples_.empty() || !sets_.empty(); }
+  /// The observer's prepare_sample() and prepare_set() for the kept
+  /// records, into this block's text (RunObserver::prepares()); on a worker
+  /// thread, beside other blocks' sinks.
+  void prepare(const RunObserver& observer) {
+    text_.clear();
+    auto keep = [this](bool prepared, std::size_t begin, Prepared& into) {
+      if (!prepared) text_.resize(begin);  // the contract says nothing was appended; make sure
+      into = prepared ? Prepared{begin, text_.size(), true} : Prepared{};
+    };
+    for (SampleRecord& s : samples_) {
+      const std::size_t begin = text_.size();
+      keep(observer.prepare_sample(s.t, s.robot, s.q, s.u, s.mode, *s.label, text_), begin, s.prepared);
+    }
+    for (SetRecord& s : sets_) {
+      const std::size_t begin = text_.size();
+      keep(observer.prepare_set(s.t, s.robot, s.behavior, s.role, s.set, text_), begin, s.prepared);
+    }
+  }
   void flush(RunObserver& observer) {
     for (const Entry& e : order_) {
       switch (e.kind) {
         case Kind::kSample: {
           const SampleRecord& s = samples_[e.index];
-          observer.on_sample(s.t, s.robot, s.q, s.u, s.mode, *s.label);
+          if (s.prepared.done()) {
+            observer.on_prepared_sample(s.prepared.in(text_));
+          } else {
+            observer.on_sample(s.t, s.robot, s.q, s.u, s.mode, *s.label);
+          }
           break;
         }
         case Kind::kEvent: {
@@ -96,7 +120,11 @@ class alignas(64) Sink {
         }
         case Kind::kSet: {
           const SetRecord& s = sets_[e.index];
-          observer.on_set(s.t, s.robot, s.behavior, s.role, s.set);
+          if (s.prepared.done()) {
+            observer.on_prepared_set(s.prepared.in(text_));
+          } else {
+            observer.on_set(s.t, s.robot, s.behavior, s.role, s.set);
+          }
           break;
         }
       }
@@ -105,6 +133,7 @@ class alignas(64) Sink {
     samples_.clear();
     events_.clear();
     sets_.clear();
+    text_.clear();
   }
   /// Gives the buffers' memory back (swapped with empty ones: clear() and
   /// assigning {} keep the capacity).
@@ -113,6 +142,7 @@ class alignas(64) Sink {
     std::vector<SampleRecord>().swap(samples_);
     std::vector<EventRecord>().swap(events_);
     std::vector<SetRecord>().swap(sets_);
+    std::string().swap(text_);
   }
 
  private:
@@ -121,6 +151,13 @@ class alignas(64) Sink {
     Kind kind;
     std::size_t index;
   };
+  // A record's prepared bytes, [begin, end) of text_, if it was prepared.
+  struct Prepared {
+    std::size_t begin = 0, end = 0;
+    bool prepared = false;
+    bool done() const { return prepared; }
+    std::string_view in(const std::string& text) const { return std::string_view(text).substr(begin, end - begin); }
+  };
   struct SampleRecord {
     double t;
     int robot;
@@ -128,6 +165,7 @@ class alignas(64) Sink {
     InputVector u;
     Mode mode;
     const std::string* label;
+    Prepared prepared = {};
   };
   struct EventRecord {
     double t;
@@ -139,8 +177,10 @@ class alignas(64) Sink {
     int robot;
     std::string behavior, role;
     Polytope set;
+    Prepared prepared = {};
   };
   RunObserver* direct_ = nullptr;
+  std::string text_;  // the prepared records, one after another
   std::vector<Entry> order_;
   std::vector<SampleRecord> samples_;
   std::vector<EventRecord> events_;
@@ -947,8 +987,19 @@ RunStats Simulation::run(RunObserver& observer) {
   s.positions_.resize(n);
   for (std::size_t i = 0; i < n; ++i) s.positions_[i] = RobotModel::position(s.snapshots_[i].q);
   s.paths_.resize(n * kPathPoints);
+  // With several threads, what the blocks kept is handed over block after
+  // block; an observer that prepares its records (RunObserver::prepares())
+  // has them prepared first, every block at once.
+  const bool prepare_records = blocks > 1 && observer.prepares();
+  const std::function<void(int)> prepare_job = [&](int c) {
+    s.sinks_[static_cast<std::size_t>(c)].prepare(observer);
+  };
   auto flush = [&] {
     if (blocks == 1) return;
+    if (prepare_records &&
+        std::any_of(s.sinks_.begin(), s.sinks_.end(), [](const Sink& k) { return k.has_records_to_prepare(); })) {
+      pool.run_blocks(blocks, prepare_job);
+    }
     for (auto& sink : s.sinks_) sink.flush(observer);
   };
   for (const auto& [i, text] : warnings) observer.on_event(0.0, i, "warning", text);

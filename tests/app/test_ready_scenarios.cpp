@@ -1,7 +1,9 @@
 // The ready scenarios of scenarios/, run whole, checked on robust quantities
 // (violations, clearances, times, fractions), not on bytes.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -309,6 +311,60 @@ TEST(ReadyScenarios, TheOutputEstimateCountsTheRowsThatWillBeWritten) {
       }
     }
   }
+  std::filesystem::remove_all(base);
+}
+
+// Two facing rows of 100 robots, 4 m apart along each row, 24 m between the
+// rows, each robot heading for the far side: they meet after about 10 s, and
+// from about 5 s on every robot's avoidance rows change at most instants,
+// so that sets.json holds a set per robot and instant or so.
+std::string facing_rows_scenario() {
+  std::ostringstream y;
+  y.precision(17);
+  y << "dt: 0.25\nduration: 20\nseed: 1\nbehaviors:\n  clear: {avoid_robots: {radius: 1.5, range: 15}}\n";
+  for (int i = 0; i < 200; ++i) {
+    const double x = 4.0 * (i % 100) + (i < 100 ? 0.0 : 2.0);
+    y << "  go" << i << ": {compose: [to" << i << ", clear]}\n  to" << i << ": {profile: {goto: {point: [" << x
+      << ", " << (i < 100 ? 30.0 : -6.0) << "], speed: 1, slow_radius: 1}}}\n";
+  }
+  y << "robots:\n";
+  for (int i = 0; i < 200; ++i) {
+    const double x = 4.0 * (i % 100) + (i < 100 ? 0.0 : 2.0);
+    y << "  - {name: r" << i << ", model: {type: unicycle, v_max: 2, w_max: 2}, start: [" << x << ", "
+      << (i < 100 ? 0.0 : 24.0) << ", " << (i < 100 ? 1.0 : -1.0) * std::numbers::pi / 2 << "], behavior: go" << i
+      << "}\n";
+  }
+  return y.str();
+}
+
+// The output folder is the same to the byte on any number of threads: with
+// several, the rows and sets are formatted on the worker threads
+// (RunObserver::prepares()) and written block after block.
+TEST(ReadyScenarios, OutputFolderIsTheSameForAnyThreadCount) {
+  const auto base = std::filesystem::temp_directory_path() / ("viabot_threads_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(base);
+  const io::ScenarioSpec spec = io::parse_scenario(facing_rows_scenario(), "facing_rows.yaml");
+  std::map<std::string, std::string> reference;
+  for (int threads : {1, 2, 3}) {
+    SCOPED_TRACE("threads " + std::to_string(threads));
+    RunRequest request;
+    request.out = base / ("t" + std::to_string(threads));
+    request.threads = threads;
+    const RunResult result = run_scenario(spec, request);
+    ASSERT_TRUE(result.stats.completed);
+    EXPECT_GE(result.stats.min_robot_separation, 3.0);
+    for (const char* name : {"trajectory.csv", "sets.json", "events.csv"}) {
+      const std::string text = slurp(request.out / name);
+      if (threads == 1) {
+        reference[name] = text;
+      } else {
+        EXPECT_TRUE(text == reference[name]) << name << " differs from one thread's";
+      }
+    }
+  }
+  // A row per robot and sample; several sets per robot, most of them after t = 0.
+  EXPECT_EQ(std::count(reference["trajectory.csv"].begin(), reference["trajectory.csv"].end(), '\n'), 1 + 200 * 81);
+  EXPECT_GT(std::count(reference["sets.json"].begin(), reference["sets.json"].end(), '\n'), 200 * 20);
   std::filesystem::remove_all(base);
 }
 

@@ -42,10 +42,15 @@ Simulation make_circle(int n, double duration, double pass_gain = AvoidRobotsTas
 // compared byte for byte.
 class TextObserver final : public RunObserver {
  public:
+  // prepare_every > 0: the observer prepares its samples and sets on the
+  // worker threads (RunObserver::prepares()), the same lines, except those
+  // of robots whose index is a multiple of prepare_every, which it declines
+  // and so gets through on_sample() / on_set(): both paths in one run.
+  explicit TextObserver(int prepare_every = 0) : prepare_every_(prepare_every) { out_.precision(17); }
+
   void on_sample(double t, int robot, const StateVector& q, const InputVector& u, Mode mode,
                  const std::string& behavior) override {
-    out_ << "s " << t << ' ' << robot << ' ' << q[0] << ' ' << q[1] << ' ' << q[2] << ' ' << u[0] << ' ' << u[1]
-         << ' ' << to_string(mode) << ' ' << behavior << '\n';
+    out_ << sample_line(t, robot, q, u, mode, behavior);
     ++samples_;
   }
   void on_event(double t, int robot, std::string_view kind, const std::string& detail) override {
@@ -53,17 +58,59 @@ class TextObserver final : public RunObserver {
     if (kind == "deadlock") ++deadlocks_;
   }
   void on_set(double t, int robot, const std::string& behavior, std::string_view role, const Polytope& set) override {
-    out_ << "c " << t << ' ' << robot << ' ' << behavior << ' ' << role << ' ' << set.to_string() << '\n';
+    out_ << set_line(t, robot, behavior, role, set);
   }
-  TextObserver() { out_.precision(17); }
+
+  bool prepares() const override { return prepare_every_ > 0; }
+  bool prepare_sample(double t, int robot, const StateVector& q, const InputVector& u, Mode mode,
+                      const std::string& behavior, std::string& text) const override {
+    if (robot % prepare_every_ == 0) return false;
+    text += sample_line(t, robot, q, u, mode, behavior);
+    return true;
+  }
+  bool prepare_set(double t, int robot, const std::string& behavior, std::string_view role, const Polytope& set,
+                   std::string& text) const override {
+    if (robot % prepare_every_ == 0) return false;
+    text += set_line(t, robot, behavior, role, set);
+    return true;
+  }
+  void on_prepared_sample(std::string_view text) override {
+    out_ << text;
+    ++samples_;
+    ++prepared_;
+  }
+  void on_prepared_set(std::string_view text) override {
+    out_ << text;
+    ++prepared_;
+  }
+
   std::string text() const { return out_.str(); }
   int samples() const { return samples_; }
   int deadlocks() const { return deadlocks_; }
+  int prepared() const { return prepared_; }
 
  private:
+  static std::string sample_line(double t, int robot, const StateVector& q, const InputVector& u, Mode mode,
+                                 const std::string& behavior) {
+    std::ostringstream o;
+    o.precision(17);
+    o << "s " << t << ' ' << robot << ' ' << q[0] << ' ' << q[1] << ' ' << q[2] << ' ' << u[0] << ' ' << u[1] << ' '
+      << to_string(mode) << ' ' << behavior << '\n';
+    return o.str();
+  }
+  static std::string set_line(double t, int robot, const std::string& behavior, std::string_view role,
+                              const Polytope& set) {
+    std::ostringstream o;
+    o.precision(17);
+    o << "c " << t << ' ' << robot << ' ' << behavior << ' ' << role << ' ' << set.to_string() << '\n';
+    return o.str();
+  }
+
+  int prepare_every_;
   std::ostringstream out_;
   int samples_ = 0;
   int deadlocks_ = 0;
+  int prepared_ = 0;
 };
 
 std::string stats_text(const RunStats& s) {
@@ -154,6 +201,27 @@ std::string run_as_text(Simulation sim, int threads) {
   TextObserver obs;
   const RunStats stats = sim.run(obs);
   return obs.text() + stats_text(stats);
+}
+
+// An observer that prepares its records on the worker threads gets the same
+// bytes in the same order as one that does not, on any number of threads:
+// the prepared records and the declined ones (every third robot's) are
+// interleaved as they were made, with the events between them.
+TEST(SimulationFleet, PreparedRecordsArriveAsTheOthersForAnyThreadCount) {
+  const std::string reference = run_as_text(make_circle(80, 10.0), 1);
+  for (int threads : {1, 2, 3}) {
+    SCOPED_TRACE("threads " + std::to_string(threads));
+    Simulation sim = make_circle(80, 10.0);
+    sim.set_execution({threads, 1, true, 1});
+    TextObserver obs(3);
+    const RunStats stats = sim.run(obs);
+    EXPECT_TRUE(obs.text() + stats_text(stats) == reference) << "observer calls differ";
+    if (threads == 1) {
+      EXPECT_EQ(obs.prepared(), 0) << "one thread hands every record straight over";
+    } else {
+      EXPECT_GT(obs.prepared(), 80 * 41 / 2) << "most records prepared";
+    }
+  }
 }
 
 TEST(SimulationFleet, GridPathIsBitIdenticalForAnyThreadCount) {

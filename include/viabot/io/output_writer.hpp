@@ -94,6 +94,13 @@ class TrajectoryWriter {
   /// Appends one row. Throws NonFiniteValueError (and writes nothing) if a
   /// number is NaN or infinite, IoFailure if the write fails.
   void write(const TrajectoryRow& row);
+  /// The line write() would write for `row`, its '\n' included, appended
+  /// to `line`; false, appending nothing, if a number is NaN or infinite
+  /// (write() then names the row). Depends on nothing but `row`, so that
+  /// rows can be formatted on several threads at once.
+  static bool format(const TrajectoryRow& row, std::string& line);
+  /// Appends a line made by format(): write() in two halves.
+  void write_formatted(std::string_view line);
   /// Completes the file: flush, close, rename onto trajectory.csv.
   void close();
   std::uint64_t rows_written() const { return rows_; }
@@ -135,6 +142,13 @@ class SetsWriter {
 
   /// Throws NonFiniteValueError for a non-finite time or vertex.
   void write(const SetSnapshot& snapshot);
+  /// The record write() would write for `snapshot`, without the separator
+  /// before it, appended to `record`; false, appending nothing, for a
+  /// non-finite number (write() then names the set). Depends on nothing but
+  /// `snapshot`, like TrajectoryWriter::format().
+  static bool format(const SetSnapshot& snapshot, std::string& record);
+  /// Appends a record made by format(), after its separator.
+  void write_formatted(std::string_view record);
   /// Writes the scene, completes and renames the file.
   void close(const SceneOverlay& scene);
   std::uint64_t sets_written() const { return count_; }

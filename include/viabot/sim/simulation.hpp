@@ -151,6 +151,37 @@ class RunObserver {
                       const Polytope& /*set*/) {}
   /// Called once per sample with the fraction done; return false to stop.
   virtual bool on_progress(double /*fraction*/) { return true; }
+
+  /// Preparation on the worker threads (optional). With several threads the
+  /// simulator keeps each block of robots' records and hands them over after
+  /// each phase, block after block, in robot order, on the calling thread.
+  /// An observer whose on_sample() and on_set() are mostly turning a record
+  /// into bytes can have that done beforehand, by the threads: it returns
+  /// true from prepares(), and the simulator then calls prepare_sample() and
+  /// prepare_set() for the kept records on the worker threads, for several
+  /// blocks at once. They must therefore only read the observer (and what
+  /// the run does not change meanwhile) and write `text`, to which they
+  /// append the record's bytes. A record whose call returned true is handed
+  /// over as on_prepared_sample() / on_prepared_set() with exactly what it
+  /// appended; one whose call returned false (it could not be prepared, a
+  /// value the writer refuses, say) goes to on_sample() / on_set() as
+  /// without preparation, and a call that returned false must have appended
+  /// nothing. Every record is handed over once and in the same order as
+  /// without preparation, so what the observer makes of them cannot depend
+  /// on the number of threads. An exception from prepare_sample() or
+  /// prepare_set() ends the run as one from on_sample() would. With one
+  /// thread, records go straight to on_sample() and on_set().
+  virtual bool prepares() const { return false; }
+  virtual bool prepare_sample(double /*t*/, int /*robot*/, const StateVector& /*q*/, const InputVector& /*u*/,
+                              Mode /*mode*/, const std::string& /*behavior*/, std::string& /*text*/) const {
+    return false;
+  }
+  virtual bool prepare_set(double /*t*/, int /*robot*/, const std::string& /*behavior*/, std::string_view /*role*/,
+                           const Polytope& /*set*/, std::string& /*text*/) const {
+    return false;
+  }
+  virtual void on_prepared_sample(std::string_view /*text*/) {}
+  virtual void on_prepared_set(std::string_view /*text*/) {}
 };
 
 struct ObstacleClearance {
