@@ -85,14 +85,26 @@ void TrajectoryWriter::write(const TrajectoryRow& r) {
   finite_or_throw(r.v, f, "v", rows_, r.robot, r.t);
   finite_or_throw(r.w, f, "w", rows_, r.robot, r.t);
   line_.clear();
-  format(r, line_);
-  write_formatted(line_);
+  append_row(r, line_);
+  file_->write(line_);
+  ++rows_;
 }
 
 bool TrajectoryWriter::format(const TrajectoryRow& r, std::string& line) {
   const bool finite = std::isfinite(r.t) && std::isfinite(r.x) && std::isfinite(r.y) && std::isfinite(r.theta) &&
                       std::isfinite(r.v) && std::isfinite(r.w);
   if (!finite) return false;
+  append_row(r, line);
+  return true;
+}
+
+void TrajectoryWriter::write_formatted(std::string_view line) {
+  VIABOT_ASSERT(file_ != nullptr, "TrajectoryWriter used after move");
+  file_->write(line);
+  ++rows_;
+}
+
+void TrajectoryWriter::append_row(const TrajectoryRow& r, std::string& line) {
   append_double(line, r.t);
   line.push_back(',');
   append_field(line, r.robot);
@@ -105,13 +117,6 @@ bool TrajectoryWriter::format(const TrajectoryRow& r, std::string& line) {
   line.push_back(',');
   append_field(line, r.behavior);
   line.push_back('\n');
-  return true;
-}
-
-void TrajectoryWriter::write_formatted(std::string_view line) {
-  VIABOT_ASSERT(file_ != nullptr, "TrajectoryWriter used after move");
-  file_->write(line);
-  ++rows_;
 }
 
 void TrajectoryWriter::close() {
@@ -160,9 +165,10 @@ void SetsWriter::write(const SetSnapshot& s) {
     output_format::check_finite(
         s, "sets.json: set " + std::to_string(count_) + " (robot '" + s.robot + "', behavior '" + s.behavior + "')");
   }
-  line_.clear();
-  format(s, line_);
-  write_formatted(line_);
+  line_ = count_ == 0 ? "\n" : ",\n";
+  output_format::append_json(line_, s);
+  file_->write(line_);
+  ++count_;
 }
 
 bool SetsWriter::format(const SetSnapshot& s, std::string& record) {
@@ -173,8 +179,9 @@ bool SetsWriter::format(const SetSnapshot& s, std::string& record) {
 
 void SetsWriter::write_formatted(std::string_view record) {
   VIABOT_ASSERT(file_ != nullptr, "SetsWriter used after move");
-  file_->write(count_ == 0 ? "\n" : ",\n");
-  file_->write(record);
+  line_ = count_ == 0 ? "\n" : ",\n";  // one write of the file, not two
+  line_.append(record);
+  file_->write(line_);
   ++count_;
 }
 

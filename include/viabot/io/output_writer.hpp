@@ -108,6 +108,7 @@ class TrajectoryWriter {
  private:
   friend class OutputDirectory;
   explicit TrajectoryWriter(std::unique_ptr<AtomicFile> file);
+  static void append_row(const TrajectoryRow& row, std::string& line);  // format() without the check
   std::unique_ptr<AtomicFile> file_;
   std::string line_;  // reused, so that a row costs no allocation once warm
   std::uint64_t rows_ = 0;
