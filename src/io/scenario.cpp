@@ -579,8 +579,9 @@ SetSpec Loader::parse_set(const YamlNode& n, const std::string& path, bool allow
         fail(row, rpath + " must be a row [a1, a2, b] meaning a1*x + a2*y <= b (got " + describe_shape(row) + ")");
       }
       const Range r = Range::symmetric(kMaxCoordinate, "");
-      Eigen::Vector3d e(number(*row.items()[0], index_path(rpath, 0), r), number(*row.items()[1], index_path(rpath, 1), r),
-                        number(*row.items()[2], index_path(rpath, 2), r));
+      const auto abc = row.items();
+      Eigen::Vector3d e(number(*abc[0], index_path(rpath, 0), r), number(*abc[1], index_path(rpath, 1), r),
+                        number(*abc[2], index_path(rpath, 2), r));
       if (e[0] == 0.0 && e[1] == 0.0) {
         fail(row, rpath + " has a zero normal (a1 = a2 = 0); a half-plane needs (a1, a2) != (0, 0)");
       }
@@ -661,7 +662,8 @@ ProfileSpec Loader::parse_profile(const YamlNode& n, const std::string& path) co
     expect_list(v, vpath, "profiles");
     if (v.items().empty()) fail(v, vpath + " is empty; a sum needs at least one profile");
     p.kind = ProfileSpec::Kind::kSum;
-    for (std::size_t i = 0; i < v.items().size(); ++i) p.terms.push_back(parse_profile(*v.items()[i], index_path(vpath, i)));
+    const auto terms = v.items();
+    for (std::size_t i = 0; i < terms.size(); ++i) p.terms.push_back(parse_profile(*terms[i], index_path(vpath, i)));
   } else {
     MapView s(*this, v, vpath, {"by", "profile"});
     p.kind = ProfileSpec::Kind::kScale;
@@ -1014,9 +1016,11 @@ RobotSpec Loader::parse_robot(const YamlNode& n, const std::string& path) {
   if (s.kind != NodeKind::kSequence || s.items().size() != 3) {
     fail(s, m.path("start") + " must be a pose [x, y, theta] in m, m, rad (got " + describe_shape(s) + ")");
   }
-  r.start = Eigen::Vector3d(number(*s.items()[0], index_path(m.path("start"), 0), Range::symmetric(kMaxCoordinate, "m")),
-                            number(*s.items()[1], index_path(m.path("start"), 1), Range::symmetric(kMaxCoordinate, "m")),
-                            number(*s.items()[2], index_path(m.path("start"), 2), Range::symmetric(kMaxAngle, "rad")));
+  const auto pose = s.items();
+  const std::string start = m.path("start");
+  r.start = Eigen::Vector3d(number(*pose[0], index_path(start, 0), Range::symmetric(kMaxCoordinate, "m")),
+                            number(*pose[1], index_path(start, 1), Range::symmetric(kMaxCoordinate, "m")),
+                            number(*pose[2], index_path(start, 2), Range::symmetric(kMaxAngle, "rad")));
   r.behavior = parse_behavior(m.require("behavior"), m.path("behavior"), "", true);
   return r;
 }

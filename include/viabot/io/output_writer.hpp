@@ -99,7 +99,8 @@ class TrajectoryWriter {
   /// (write() then names the row). Depends on nothing but `row`, so that
   /// rows can be formatted on several threads at once.
   static bool format(const TrajectoryRow& row, std::string& line);
-  /// Appends a line made by format(): write() in two halves.
+  /// Appends a line made by format(); the two together write what write()
+  /// writes.
   void write_formatted(std::string_view line);
   /// Completes the file: flush, close, rename onto trajectory.csv.
   void close();
