@@ -25,11 +25,15 @@ endfunction()
 viabot_add_fuzzer(fuzz_scenario_loader)
 viabot_add_fuzzer(fuzz_polytope)
 viabot_add_fuzzer(fuzz_automaton_step)
+viabot_add_fuzzer(fuzz_output_numbers)
+# The io layer's private encoders (src/io/output_format.hpp,
+# seventeen_digits.hpp), which this target checks against their references.
+target_include_directories(fuzz_output_numbers PRIVATE ${PROJECT_SOURCE_DIR}/src/io)
 
 # Every finding, once fixed, is kept in regressions/TARGET/ and replayed by
 # ctest (libFuzzer runs the given files once each and fails on a crash).
 if(VIABOT_BUILD_TESTS)
-  foreach(_target fuzz_scenario_loader fuzz_polytope fuzz_automaton_step)
+  foreach(_target fuzz_scenario_loader fuzz_polytope fuzz_automaton_step fuzz_output_numbers)
     file(GLOB _inputs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${_target}/*)
     if(_inputs)
       add_test(NAME ${_target}.regressions COMMAND ${_target} ${_inputs})

@@ -6,7 +6,8 @@
 #
 # Usage: scripts/fuzz.sh [SECONDS_PER_TARGET] [TARGET...]
 #   SECONDS_PER_TARGET   default 60
-#   TARGET               fuzz_scenario_loader fuzz_polytope fuzz_automaton_step (default: all)
+#   TARGET               fuzz_scenario_loader fuzz_polytope fuzz_automaton_step
+#                        fuzz_output_numbers (default: all)
 # Environment:
 #   VIABOT_FUZZ_BUILD_DIR  build directory (default: build-fuzz/ in the source tree)
 #   VIABOT_FUZZ_CORPUS     where the growing corpora live (default: BUILD/corpus/TARGET)
@@ -31,7 +32,7 @@ build="${VIABOT_FUZZ_BUILD_DIR:-$root/build-fuzz}"
 jobs="${VIABOT_JOBS:-$(nproc)}"
 seconds="${1:-60}"
 shift || true
-all_targets=(fuzz_scenario_loader fuzz_polytope fuzz_automaton_step)
+all_targets=(fuzz_scenario_loader fuzz_polytope fuzz_automaton_step fuzz_output_numbers)
 targets=("$@")
 ((${#targets[@]})) || targets=("${all_targets[@]}")
 [[ "$seconds" =~ ^[0-9]+$ ]] || { echo "fuzz.sh: SECONDS_PER_TARGET must be a whole number (got '$seconds')" >&2; exit 2; }
