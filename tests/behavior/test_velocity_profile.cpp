@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "support/random.hpp"
+#include "support/test_seed.hpp"
 #include "viabot/core/error.hpp"
 
 namespace viabot {
@@ -128,7 +129,7 @@ TEST(VelocityProfile, SumIsBitIdenticalInAnyOrder) {
 // where canonicalize() changes from its insertion sort to std::stable_sort).
 TEST(VelocityProfile, AssignSumIsTheSumInAnyOrder) {
   testing::Random rng(20261218);
-  std::mt19937 shuffle(7);
+  std::mt19937 shuffle(viabot::test_support::test_seed(7));
   VelocityProfile reused;
   for (int trial = 0; trial < 600; ++trial) {
     SCOPED_TRACE("trial " + std::to_string(trial));
@@ -257,7 +258,7 @@ TEST(VelocityProfile, AssignSumWithConstantMatchesTheSum) {
 // that have constants of their own (so that the new one sorts elsewhere,
 // and must be refused, about half of the time).
 TEST(VelocityProfile, ReplaceAddedConstantIsTheFullCallOrNothing) {
-  std::mt19937_64 rng(20261217);
+  std::mt19937_64 rng(viabot::test_support::test_seed(20261217));
   auto unit = [&] { return static_cast<double>(rng() >> 11) * 0x1.0p-53 * 2.0 - 1.0; };
   auto random_constant = [&] {
     StateVector c(3);

@@ -14,6 +14,8 @@
 #include <thread>
 #include <vector>
 
+#include "support/test_seed.hpp"
+
 namespace viabot {
 namespace {
 
@@ -32,7 +34,7 @@ double uniform(std::mt19937_64& engine, double lo, double hi) {
 
 TEST(HeadingSincos, WithinEightTenthsOfAnUlp) {
   if (std::numeric_limits<long double>::digits < 64) GTEST_SKIP() << "needs an extended long double reference";
-  std::mt19937_64 engine(31);
+  std::mt19937_64 engine(viabot::test_support::test_seed(31));
   double worst_sin = 0.0, worst_cos = 0.0;
   auto check = [&](double theta) {
     const SinCos h = reduced_sincos(theta);
@@ -61,7 +63,7 @@ TEST(HeadingSincos, WithinEightTenthsOfAnUlp) {
 }
 
 TEST(HeadingSincos, OddEvenAndExactAtZero) {
-  std::mt19937_64 engine(32);
+  std::mt19937_64 engine(viabot::test_support::test_seed(32));
   for (int i = 0; i < 100000; ++i) {
     const double theta = uniform(engine, -kReducedRange, kReducedRange);
     ASSERT_EQ(bits(reduced_sincos(-theta).sin), bits(-reduced_sincos(theta).sin)) << theta;
@@ -85,7 +87,7 @@ TEST(HeadingSincos, LibmBeyondTheRange) {
 }
 
 TEST(HeadingSincos, MemoReturnsTheSameBits) {
-  std::mt19937_64 engine(33);
+  std::mt19937_64 engine(viabot::test_support::test_seed(33));
   for (int i = 0; i < 100000; ++i) {
     const double theta = uniform(engine, -8.0, 8.0);
     // Twice: the first call fills the memo, the second reads it.
@@ -108,7 +110,7 @@ TEST(HeadingSincos, SignedZerosAndNaNAreNotConfused) {
 TEST(HeadingSincos, AnObjectsOwnMemoReturnsTheSameBits) {
   // Two memos, one asked for a repeated angle, the other for the angles in
   // between (as a task's memo and the thread's are), and the signed zeros.
-  std::mt19937_64 engine(34);
+  std::mt19937_64 engine(viabot::test_support::test_seed(34));
   SinCosMemo own, other;
   const double kept = 2.75;
   for (int i = 0; i < 10000; ++i) {
@@ -124,7 +126,7 @@ TEST(HeadingSincos, AnObjectsOwnMemoReturnsTheSameBits) {
 }
 
 TEST(HeadingSincos, ThroughAnOwnMemoLeavesACorrectEntryForTheThread) {
-  std::mt19937_64 engine(35);
+  std::mt19937_64 engine(viabot::test_support::test_seed(35));
   SinCosMemo own;
   for (int i = 0; i < 10000; ++i) {
     const double theta = i % 2 == 0 ? -1.25 : uniform(engine, -8.0, 8.0);

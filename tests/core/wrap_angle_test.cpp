@@ -10,6 +10,7 @@
 #include <random>
 #include <vector>
 
+#include "support/test_seed.hpp"
 #include "viabot/core/numeric.hpp"
 
 namespace viabot {
@@ -53,7 +54,7 @@ TEST(WrapAngle, MatchesRemainderToTheBitAtTheBreakpoints) {
 }
 
 TEST(WrapAngle, MatchesRemainderToTheBitOnRandomAngles) {
-  std::mt19937_64 rng(20261217);
+  std::mt19937_64 rng(viabot::test_support::test_seed(20261217));
   std::uniform_real_distribution<double> near(-5.0 * std::numbers::pi, 5.0 * std::numbers::pi);
   std::uniform_real_distribution<double> far(-1e6, 1e6);
   for (int i = 0; i < 1000000; ++i) expect_same(i % 8 == 0 ? far(rng) : near(rng));

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "random_sets.hpp"
+#include "support/test_seed.hpp"
 #include "viabot/core/error.hpp"
 #include "viabot/geometry/polytope.hpp"
 
@@ -184,7 +185,7 @@ TEST(Polytope, FromHalfplanes) {
 // polytope reused throughout (its buffer holds the previous case's rows).
 // After an error it is the whole plane.
 TEST(Polytope, AssignHalfplanesIsFromHalfplanesBitForBit) {
-  std::mt19937_64 rng(20261218);
+  std::mt19937_64 rng(viabot::test_support::test_seed(20261218));
   std::uniform_real_distribution<double> unit(-1.0, 1.0), exponent(-170.0, 7.0);
   std::uniform_int_distribution<int> count(0, 12), pick(0, 19);
   auto entry = [&]() -> double {

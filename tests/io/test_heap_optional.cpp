@@ -10,6 +10,8 @@
 #include <random>
 #include <string>
 
+#include "support/test_seed.hpp"
+
 namespace viabot::io {
 namespace {
 
@@ -29,7 +31,7 @@ void expect_same(const HeapOptional<std::string>& h, const std::optional<std::st
 // nullopt, copy construction and assignment between slots (self included),
 // emplace, reset, and writes through * and ->.
 TEST(HeapOptional, AnswersAsStdOptionalOverRandomOperations) {
-  std::mt19937 rng(20261218);
+  std::mt19937 rng(viabot::test_support::test_seed(20261218));
   constexpr int kSlots = 4;
   std::array<HeapOptional<std::string>, kSlots> h;
   std::array<std::optional<std::string>, kSlots> o;

@@ -12,6 +12,8 @@
 #include <random>
 #include <string>
 
+#include "support/test_seed.hpp"
+
 namespace viabot {
 namespace {
 
@@ -68,7 +70,7 @@ SetSnapshot random_snapshot(std::mt19937_64& rng) {
 }
 
 TEST(OutputFormat, SetRecordsAreTheTreesDumpToTheByte) {
-  std::mt19937_64 rng(2026);
+  std::mt19937_64 rng(viabot::test_support::test_seed(2026));
   for (int i = 0; i < 20000; ++i) {
     const SetSnapshot s = random_snapshot(rng);
     ASSERT_TRUE(output_format::is_finite(s));

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 #include <random>
 
+#include "support/test_seed.hpp"
 #include "test_output_support.hpp"
 #include "viabot/io/output_reader.hpp"
 
@@ -61,7 +62,7 @@ TEST_F(OutputWriter, RowsUse17SignificantDigits) {
 
 TEST_F(OutputWriter, TrajectoryRoundTripsBitForBit) {
   constexpr std::uint64_t kSeed = 20240611;
-  std::mt19937_64 rng(kSeed);
+  std::mt19937_64 rng(viabot::test_support::test_seed(kSeed));
   std::vector<TrajectoryRow> rows;
   for (int i = 0; i < 2000; ++i) {
     TrajectoryRow r;
@@ -133,7 +134,7 @@ SceneOverlay sample_scene() {
 
 TEST_F(OutputWriter, SetsAndSceneRoundTrip) {
   constexpr std::uint64_t kSeed = 7;
-  std::mt19937_64 rng(kSeed);
+  std::mt19937_64 rng(viabot::test_support::test_seed(kSeed));
   std::vector<SetSnapshot> sets;
   for (int i = 0; i < 50; ++i) {
     SetSnapshot s;

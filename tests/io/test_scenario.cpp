@@ -14,6 +14,8 @@
 #include <sstream>
 #include <string>
 
+#include "support/test_seed.hpp"
+
 namespace viabot::io {
 namespace {
 
@@ -336,7 +338,7 @@ TEST(ScenarioNonFinite, EveryNumericKeyRefusesNanAndInf) {
 TEST(ScenarioRobustness, CorruptedGoodFilesAreRefusedCleanly) {
   const std::string files[] = {"design_example.yaml", "all_keys.yaml", "anchors.yaml"};
   const char alphabet[] = "-:[]{},#&*!|>'\"%@`\t\n 0123456789.eE+-abcnxyz\xff";
-  std::mt19937_64 rng(20240611);
+  std::mt19937_64 rng(viabot::test_support::test_seed(20240611));
   int refused = 0;
   int accepted = 0;
   for (const auto& f : files) {
@@ -391,7 +393,7 @@ std::string behavior_name(int k) {
 }
 
 TEST(ScenarioGood, NamedBehaviorsKeepFileOrderWhateverOrderTheyResolveIn) {
-  std::mt19937 rng(20261218);
+  std::mt19937 rng(viabot::test_support::test_seed(20261218));
   for (int trial = 0; trial < 300; ++trial) {
     const int n = 1 + static_cast<int>(rng() % 12);
     // rank[k]: behavior k may compose only behaviors of a lower rank.

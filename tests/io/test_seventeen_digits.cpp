@@ -13,6 +13,8 @@
 #include <random>
 #include <string>
 
+#include "support/test_seed.hpp"
+
 namespace viabot {
 namespace {
 
@@ -32,7 +34,7 @@ void expect_same(double x) {
 }
 
 TEST(SeventeenDigits, AnyFiniteBitPattern) {
-  std::mt19937_64 rng(17);
+  std::mt19937_64 rng(viabot::test_support::test_seed(17));
   for (int i = 0; i < 1'000'000; ++i) {
     const double x = std::bit_cast<double>(rng());
     if (std::isfinite(x)) expect_same(x);
@@ -43,7 +45,7 @@ TEST(SeventeenDigits, AnyFiniteBitPattern) {
 // robot's v and w are often 1e-16 or less), over the whole range the exact
 // product covers (1e-39 … 1e17) and beyond both ends.
 TEST(SeventeenDigits, EveryScaleOfTheCoveredRange) {
-  std::mt19937_64 rng(18);
+  std::mt19937_64 rng(viabot::test_support::test_seed(18));
   std::uniform_real_distribution<double> mantissa(1.0, 10.0);
   for (int i = 0; i < 1'000'000; ++i) {
     const int exponent = static_cast<int>(rng() % 64) - 45;  // 1e-45 … 1e18
@@ -56,7 +58,7 @@ TEST(SeventeenDigits, EveryScaleOfTheCoveredRange) {
 // m·2^−j with m odd has an exact decimal expansion ending in 5; with j = 2 and
 // m ≥ 2^52 it is 18 digits long, so the 17th is a tie, broken to even.
 TEST(SeventeenDigits, TiesRoundToEven) {
-  std::mt19937_64 rng(19);
+  std::mt19937_64 rng(viabot::test_support::test_seed(19));
   for (int j = 1; j <= 8; ++j) {
     for (int i = 0; i < 20'000; ++i) {
       const std::uint64_t m = (std::uint64_t{1} << 52) | (rng() & ((std::uint64_t{1} << 52) - 1)) | 1;
@@ -93,7 +95,7 @@ TEST(SeventeenDigits, IntegersZerosAndExtremes) {
   EXPECT_EQ(ours(-0.0), "-0");
   EXPECT_EQ(ours(0.1), "0.10000000000000001");
   EXPECT_EQ(ours(1e-5), "1.0000000000000001e-05");
-  std::mt19937_64 rng(20);
+  std::mt19937_64 rng(viabot::test_support::test_seed(20));
   for (int i = 0; i < 200'000; ++i) expect_same(static_cast<double>(static_cast<std::int64_t>(rng() >> (rng() % 64))));
 }
 

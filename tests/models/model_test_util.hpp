@@ -6,13 +6,15 @@
 #include <numbers>
 #include <random>
 
+#include "support/test_seed.hpp"
 #include "viabot/core/numeric.hpp"
 
 namespace viabot::test {
 
 class Rng {
  public:
-  explicit Rng(std::uint64_t seed) : engine_(seed) {}
+  /// Seeded through test_seed() (support/test_seed.hpp).
+  explicit Rng(std::uint64_t seed) : engine_(test_support::test_seed(seed)) {}
   /// Uniform in [0, 1).
   double unit() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }
   double uniform(double lo, double hi) { return lo + (hi - lo) * unit(); }

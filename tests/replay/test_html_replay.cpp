@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "io/test_output_support.hpp"
+#include "support/test_seed.hpp"
 #include "viabot/io/output_writer.hpp"
 
 namespace viabot {
@@ -54,7 +55,7 @@ std::string robot_name(int r) {
 
 // `robots` robots with `samples` rows each, random poses, modes and two behaviors.
 RunOutput random_run(std::uint64_t seed, int robots, int samples) {
-  std::mt19937_64 rng(seed);
+  std::mt19937_64 rng(viabot::test_support::test_seed(seed));
   RunOutput run;
   for (int k = 0; k < samples; ++k) {
     for (int r = 0; r < robots; ++r) {
@@ -187,7 +188,7 @@ std::vector<std::size_t> kept(std::size_t n, std::size_t k) {
 }
 
 TEST(HtmlReplay, LongTrajectoriesAreThinnedToTheBudgetWithExactSamples) {
-  std::mt19937_64 rng(77);
+  std::mt19937_64 rng(viabot::test_support::test_seed(77));
   for (int c = 0; c < 8; ++c) {
     const int robots = 1 + static_cast<int>(rng() % 4);
     const int samples = 50 + static_cast<int>(rng() % 400);

@@ -9,6 +9,7 @@
 #include <random>
 #include <string>
 
+#include "support/test_seed.hpp"
 #include "viabot/core/error.hpp"
 
 namespace viabot {
@@ -68,7 +69,7 @@ TEST(AvoidRobotsTask, RowsSplitTheGapEvenlyAndMirror) {
 }
 
 TEST(AvoidRobotsTask, NeighborListsGiveTheRowsOfTheFullScan) {
-  std::mt19937_64 rng(77);
+  std::mt19937_64 rng(viabot::test_support::test_seed(77));
   for (int c = 0; c < 20; ++c) {
     SCOPED_TRACE("case " + std::to_string(c));
     const int n = 2 + static_cast<int>(rng() % 150);

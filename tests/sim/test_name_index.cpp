@@ -7,6 +7,8 @@
 #include <unordered_map>
 #include <vector>
 
+#include "support/test_seed.hpp"
+
 namespace viabot {
 namespace {
 
@@ -16,7 +18,7 @@ namespace {
 // every string, with lookups of present and absent names after every
 // insertion, with and without a reserve() first.
 TEST(NameIndex, AgreesWithAnUnorderedMap) {
-  std::mt19937_64 rng(20261218);
+  std::mt19937_64 rng(viabot::test_support::test_seed(20261218));
   for (int trial = 0; trial < 60; ++trial) {
     std::vector<std::string> names;
     std::unordered_map<std::string, int> reference;

@@ -11,6 +11,7 @@
 #include <tuple>
 #include <vector>
 
+#include "support/test_seed.hpp"
 #include "viabot/core/error.hpp"
 
 namespace viabot {
@@ -19,7 +20,7 @@ namespace {
 double unit(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
 
 TEST(NeighborGrid, MatchesBruteForceOnRandomSets) {
-  std::mt19937_64 rng(20240605);
+  std::mt19937_64 rng(viabot::test_support::test_seed(20240605));
   for (int c = 0; c < 60; ++c) {
     SCOPED_TRACE("case " + std::to_string(c));
     const int n = 1 + static_cast<int>(rng() % 400);
@@ -116,7 +117,7 @@ void expect_brute_force(const NeighborLists& lists, const std::vector<Vector2>& 
 }
 
 TEST(NeighborLists, AreTheBruteForceInIndexOrderForAnySplitAndSkin) {
-  std::mt19937_64 rng(7);
+  std::mt19937_64 rng(viabot::test_support::test_seed(7));
   std::uniform_real_distribution<double> u(-40.0, 40.0);
   std::vector<Vector2> points(300);
   for (auto& p : points) p = Vector2(u(rng), u(rng));
@@ -136,7 +137,7 @@ TEST(NeighborLists, AreTheBruteForceInIndexOrderForAnySplitAndSkin) {
 // points then query the same block of cells, whose slots the gathering of
 // candidates reuses. The lists must still be the brute force's.
 TEST(NeighborLists, ReusedCellBlocksGiveTheBruteForce) {
-  std::mt19937_64 rng(11);
+  std::mt19937_64 rng(viabot::test_support::test_seed(11));
   std::uniform_real_distribution<double> jitter(-0.5, 0.5);
   std::vector<Vector2> points;
   for (int k = 0; k < 200; ++k) {  // a ring of radius 150 m, 4.7 m apart
@@ -169,7 +170,7 @@ TEST(NeighborLists, ReusedCellBlocksGiveTheBruteForce) {
 // is more than s/2 from where it was at the last rebuild (or, within the
 // margin of 10⁻⁶·(ρ + s) + 10⁻⁸ m below that, may be).
 TEST(NeighborLists, KeptCandidatesGiveTheBruteForceAtEveryInstant) {
-  std::mt19937_64 rng(2026);
+  std::mt19937_64 rng(viabot::test_support::test_seed(2026));
   int rebuilt = 0, kept = 0;
   for (int c = 0; c < 60; ++c) {
     SCOPED_TRACE("case " + std::to_string(c));

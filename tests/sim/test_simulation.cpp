@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "fleet_scenes.hpp"
+#include "support/test_seed.hpp"
 #include "viabot/core/error.hpp"
 #include "viabot/models/unicycle.hpp"
 #include "viabot/sim/avoid_robots_task.hpp"
@@ -258,7 +259,7 @@ class NothingTask final : public SupervisorTask {
 // of its own besides its go-to, so that robot avoidance's constant sorts
 // among the base's terms.
 Simulation make_swap_round_a_post(std::uint64_t seed, bool general, bool remedy = true) {
-  std::mt19937_64 rng(seed);
+  std::mt19937_64 rng(viabot::test_support::test_seed(seed));
   std::uniform_real_distribution<double> u(0.0, 1.0);
   SimulationOptions options;
   options.dt = 0.1;
@@ -389,7 +390,7 @@ TEST(SimulationFleet, SeparationCounterMatchesBruteForce) {
     const int n = c.n;
     SCOPED_TRACE("robots " + std::to_string(n) + ", supervisor period " + std::to_string(c.supervisor_period) +
                  ", stopped after " + std::to_string(c.stop_after) + ", threads " + std::to_string(c.threads));
-    std::mt19937_64 rng(20261217 + n);
+    std::mt19937_64 rng(viabot::test_support::test_seed(20261217 + n));
     auto uniform = [&](double lo, double hi) { return lo + (hi - lo) * static_cast<double>(rng() >> 11) * 0x1.0p-53; };
     SimulationOptions options;
     options.dt = 0.25;
@@ -475,7 +476,7 @@ TEST(SimulationFleet, SeparationCounterMatchesBruteForce) {
 // spacings, speeds and time steps, on the full scan (≤ 64 robots) and on
 // the neighbour lists (more).
 TEST(SimulationFleet, SeparationHoldsToTheLastBitFarFromTheOrigin) {
-  std::mt19937_64 rng(20261218);
+  std::mt19937_64 rng(viabot::test_support::test_seed(20261218));
   auto uniform = [&](double lo, double hi) { return lo + (hi - lo) * static_cast<double>(rng() >> 11) * 0x1.0p-53; };
   int touching = 0;
   for (int trial = 0; trial < 24; ++trial) {

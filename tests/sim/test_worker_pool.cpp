@@ -10,6 +10,8 @@
 #include <thread>
 #include <vector>
 
+#include "support/test_seed.hpp"
+
 namespace viabot {
 namespace {
 
@@ -92,7 +94,7 @@ TEST(WorkerPool, RethrowsTheLowestChunksExceptionAndStaysUsable) {
 // run_blocks: each block exactly once, for block counts below, at and above
 // the thread count, with the blocks' plain writes visible afterwards.
 TEST(WorkerPool, RunBlocksRunsEveryBlockOnce) {
-  std::mt19937 rng(20261217);
+  std::mt19937 rng(viabot::test_support::test_seed(20261217));
   for (int threads = 1; threads <= 4; ++threads) {
     WorkerPool pool(threads);
     for (int round = 0; round < 500; ++round) {

@@ -5,13 +5,15 @@
 #include <cstdint>
 #include <random>
 
+#include "support/test_seed.hpp"
 #include "viabot/core/numeric.hpp"
 
 namespace viabot::testing {
 
 class Random {
  public:
-  explicit Random(std::uint64_t seed) : engine_(seed) {}
+  /// Seeded through test_seed() (support/test_seed.hpp).
+  explicit Random(std::uint64_t seed) : engine_(test_support::test_seed(seed)) {}
   /// Uniform in [0, 1), 53 random bits.
   double unit() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }
   double uniform(double lo, double hi) { return lo + (hi - lo) * unit(); }

@@ -5,6 +5,7 @@
 #include <bit>
 #include <random>
 
+#include "support/test_seed.hpp"
 #include "sweep/sweep_test_support.hpp"
 
 namespace viabot::sweep {
@@ -19,7 +20,7 @@ double raw_double(std::mt19937_64& rng) {
 }
 
 TEST(RunRecord, LogLineRoundTripsBitForBit) {
-  std::mt19937_64 rng(20240607);
+  std::mt19937_64 rng(viabot::test_support::test_seed(20240607));
   for (int i = 0; i < 300; ++i) {
     SCOPED_TRACE(i);
     RunRecord r;

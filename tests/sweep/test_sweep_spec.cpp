@@ -5,6 +5,7 @@
 #include <cmath>
 #include <random>
 
+#include "support/test_seed.hpp"
 #include "sweep/sweep_test_support.hpp"
 #include "viabot/core/counter_rng.hpp"
 
@@ -80,7 +81,7 @@ TEST(SweepSpec, DrawsDoNotDependOnTheOrderOfAsking) {
   const auto s = parse(testing::small_sweep(200));
   std::vector<std::vector<std::string>> forward;
   for (std::int64_t k = 0; k < 200; ++k) forward.push_back(draw_parameters(s, k));
-  std::mt19937_64 rng(17);
+  std::mt19937_64 rng(viabot::test_support::test_seed(17));
   for (int i = 0; i < 100; ++i) {
     const auto k = static_cast<std::int64_t>(rng() % 200);
     SCOPED_TRACE(k);
