@@ -118,6 +118,59 @@ bool ball_says_empty(const Polytope::Ball& ball, double scale) {
   return ball.radius < -scaled_tolerance(std::max(scale, ball.center.cwiseAbs().maxCoeff()));
 }
 
+// Planar sets with up to this many rows get the witness search below.
+constexpr int kMaxWitnessRows = 128;
+
+// A planar set's best vertex candidate: of the crossings of every two facet
+// lines, the one whose least slack (rows are unit) is largest, written into
+// `ball` if it beats ball.radius. Called only when the Chebyshev LP's ball
+// says empty: with facets within ~1e-14 rad of opposite, a needle ~1e-14 m
+// wide, the LP can end with the sign of the radius wrong (found by the
+// seed-offset soak of Projection.SliverWedgeIsNotEmpty: radius −1.5e-14
+// claimed for a needle whose apex, the crossing of its two long sides, is
+// inside every row). A non-empty planar set that is not a strip or a
+// half-plane has a vertex, and the LP does not come this close to zero for
+// a strip's or a half-plane's ball, so the candidates cover the cases it
+// gets wrong. A crossing is found along one of its two lines, from each in
+// turn: p = bᵢaᵢ + t·dᵢ with t from row j, so that p is on line i to
+// rounding and on line j to rounding times the small angle between them;
+// Cramer's rule, at a determinant of 7e-15, put that apex 2.7e-5 m outside.
+// Each candidate's slacks are evaluated directly, so the radius reported
+// is the one that point has. O(m³), on this rare path only; nothing is
+// allocated.
+void improve_by_vertex_candidates(const Eigen::Ref<const Polytope::Matrix>& A, const Eigen::Ref<const Vector>& b,
+                                  Polytope::Ball& ball) {
+  const auto m = A.rows();
+  if (m > kMaxWitnessRows) return;
+  auto consider = [&](double x, double y) {
+    if (!std::isfinite(x) || !std::isfinite(y)) return;
+    double slack = std::numeric_limits<double>::infinity();
+    for (Eigen::Index k = 0; k < m && slack > ball.radius; ++k) {
+      slack = std::min(slack, b[k] - (A(k, 0) * x + A(k, 1) * y));
+    }
+    if (slack > ball.radius) {
+      ball.center[0] = x;
+      ball.center[1] = y;
+      ball.radius = slack;
+    }
+  };
+  // The crossing of line `on` with line `with`, found along line `on`.
+  auto crossing_along = [&](Eigen::Index on, Eigen::Index with) {
+    const double dx = -A(on, 1), dy = A(on, 0);  // along line `on`
+    const double rate = A(with, 0) * dx + A(with, 1) * dy;
+    if (rate == 0.0) return;
+    const double px = b[on] * A(on, 0), py = b[on] * A(on, 1);
+    const double t = (b[with] - (A(with, 0) * px + A(with, 1) * py)) / rate;
+    consider(px + t * dx, py + t * dy);
+  };
+  for (Eigen::Index i = 0; i < m; ++i) {
+    for (Eigen::Index j = i + 1; j < m; ++j) {
+      crossing_along(i, j);
+      crossing_along(j, i);
+    }
+  }
+}
+
 }  // namespace
 
 Polytope::Ball Polytope::chebyshev_ball() const {
@@ -159,6 +212,7 @@ void Polytope::chebyshev_ball(Ball& ball) const {
   Eigen::Map<Vector> products(scratch.products.data(), num_facets());
   products.noalias() = A() * ball.center;
   ball.radius = std::min(sol->x[n], (b() - products).minCoeff());
+  if (n == 2 && ball_says_empty(ball, scale_)) improve_by_vertex_candidates(A(), b(), ball);
 }
 
 bool Polytope::is_empty() const {

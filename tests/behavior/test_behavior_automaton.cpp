@@ -623,8 +623,10 @@ TEST(SetJump, AnUnboundedSetsTargetIsTheCentreOfItsBoxAboutTheProjection) {
     ASSERT_EQ(automaton.target(), want);
     ++checked;
   }
-  EXPECT_GT(checked, 800);
-  EXPECT_GT(bounded, 20);
+  // Both paths met often, whatever the draw: over the seed offsets 0 … 50
+  // (scripts/soak.sh), 783–871 unbounded sets checked and 13–30 bounded.
+  EXPECT_GT(checked, 600);
+  EXPECT_GT(bounded, 5);
 }
 
 TEST(RunTimeEmptySet, IsAStatusWithTheDocumentedFallback) {

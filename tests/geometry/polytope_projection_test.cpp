@@ -39,7 +39,13 @@ void expect_kkt(const Polytope& P, const Vector& y, const Polytope::Projection& 
     const double slack = P.b()[i] - P.A().row(i).dot(pr.point);
     EXPECT_LE(std::abs(lambda * slack), 1e-12 * s * std::max(1.0, lambda)) << "complementarity " << i;
   }
-  EXPECT_LE(station.lpNorm<Eigen::Infinity>(), 1e-12 * s) << "stationarity";
+  // λ·a carries rounding ε·λ: between facets nearly parallel the
+  // multipliers grow like 1/angle (the seed-offset soak met residuals of
+  // 2e-12 to 7e-12 at λ of 10⁴ to 5·10⁴), so the bound scales as
+  // complementarity's does.
+  double largest = 1.0;
+  for (const double lambda : pr.multipliers) largest = std::max(largest, lambda);
+  EXPECT_LE(station.lpNorm<Eigen::Infinity>(), 1e-12 * s * largest) << "stationarity";
   EXPECT_LE(P.max_violation(pr.point), tol_of(P, pr.point)) << "primal feasibility";
 }
 
@@ -63,9 +69,22 @@ void check_projection(const Polytope& P, const Vector& y, const Vector& y2, bool
     EXPECT_EQ(x2d[1], x[1]);
   }
   if (ref) {
-    const auto bf = test::brute_force_projection(P, y, 1e-10 * std::max(1.0, P.scale()));
+    const double scale = std::max(1.0, P.scale());
+    const auto bf = test::brute_force_projection(P, y, 1e-10 * scale);
     ASSERT_TRUE(bf.has_value());
-    EXPECT_LE((*bf - x).norm(), 1e-9 * std::max(1.0, P.scale())) << "brute force " << bf->transpose();
+    // The same point; or else the brute force's is no better: farther from
+    // y, or outside P by more than the bound the answer is held to (4·tol,
+    // its rounding included). Its candidates may lie 1e-10·scale outside,
+    // and between facets a few degrees apart such a point can be 2e-8
+    // closer to y than the projection: the seed-offset soak met 20 of those
+    // in 200 draws of this test (each answer inside P and at KKT), and one
+    // where the brute force, its own solve rounding outside, picked a
+    // farther point.
+    if ((*bf - x).norm() > 1e-9 * scale) {
+      const bool bf_closer = (*bf - y).norm() < (x - y).norm();
+      EXPECT_FALSE(bf_closer && P.max_violation(*bf) <= 4.0 * tol)
+          << "brute force " << bf->transpose() << ", outside by " << P.max_violation(*bf);
+    }
   }
 }
 
@@ -116,7 +135,7 @@ TEST(Projection, PlanarPropertiesAgainstBruteForce) {
         SCOPED_TRACE(std::string("seed 7, family ") + fam.name + ", center " +
                      std::to_string(center.x()) + ", case " + std::to_string(c));
         const Polytope P = fam.make(g, center);
-        SCOPED_TRACE(P.to_string());
+        SCOPED_TRACE(test::exact_rows(P));
         const Vector y = test::random_point(g, Vector(center), 3.0);
         const Vector y2 = test::random_point(g, Vector(center), 3.0);
         check_projection(P, y, y2, true);
@@ -278,8 +297,14 @@ TEST(Projection, SliverWedgeIsNotEmpty) {
         {n3[0], n3[1], n3.dot(apex) + uniform(g, 0, 2)}});
     const Vector2 y = test::random_point(g, Vector(apex), 50.0);
     Vector2 p;
+    SCOPED_TRACE(test::exact_rows(W));
     ASSERT_NO_THROW(p = W.project_2d(y)) << W.to_string();
-    EXPECT_LE(W.max_violation(p), tol_of(W, p));
+    // The bound polytope.hpp gives for every answer, the fallback's
+    // included: a wedge this thin often sends the method there (the
+    // relaxed rows), and over the seed offsets 1 … 60 (scripts/soak.sh)
+    // answers lay up to 3.9·tol_of outside; seed 31's own 2000 never
+    // passed 1·tol_of.
+    EXPECT_LE(W.max_violation(p), 5.0 * tol_of(W, p));
     // Optimality (the variational inequality (y − p)·(z − p) ≤ 0) against
     // points z known to be in W: the apex and points down the wedge's axis.
     // The rows fix the apex only to within ~ε·|apex|/δ along the axis (two

@@ -23,9 +23,15 @@ using test::Rng;
 using test::uniform;
 
 constexpr double kBruteTol = 1e-9;
+// A vertex to rounding: the 2×2 solve of two facet lines at coordinates up
+// to 1e4 leaves about 1e-16 of the scale; a line crossing up to kBruteTol
+// outside a third facet near a thin corner is not a vertex, though
+// kBruteTol accepts it (a corner 6·10⁻⁶ rad wide at 10⁴ m made one 1.3·10⁻⁵
+// m outside, 1.4·10⁻⁵ m from the true vertex: the test's seed offset 1).
+constexpr double kStrictTol = 1e-12;
 
-// All feasible pairwise intersections of the facet lines.
-std::vector<Vector2> brute_vertices(const Polytope& P) {
+// All pairwise intersections of the facet lines within `tol`·scale of P.
+std::vector<Vector2> brute_vertices(const Polytope& P, double tol = kBruteTol) {
   std::vector<Vector2> out;
   for (int i = 0; i < P.num_facets(); ++i) {
     for (int j = i + 1; j < P.num_facets(); ++j) {
@@ -33,7 +39,7 @@ std::vector<Vector2> brute_vertices(const Polytope& P) {
       M << P.A()(i, 0), P.A()(i, 1), P.A()(j, 0), P.A()(j, 1);
       if (std::abs(M.determinant()) < 1e-12) continue;
       const Vector2 v = M.partialPivLu().solve(Vector2(P.b()[i], P.b()[j]));
-      if (P.max_violation(v) <= kBruteTol * std::max(1.0, P.scale())) out.push_back(v);
+      if (P.max_violation(v) <= tol * std::max(1.0, P.scale())) out.push_back(v);
     }
   }
   return out;
@@ -84,6 +90,13 @@ bool same_vertex_sets(const std::vector<Vector2>& a, const std::vector<Vector2>&
   return true;
 }
 
+// Whether every point of `a` lies within `tol` of a point of `b`.
+bool covered_by(const std::vector<Vector2>& a, const std::vector<Vector2>& b, double tol) {
+  return std::all_of(a.begin(), a.end(), [&](const Vector2& p) {
+    return std::any_of(b.begin(), b.end(), [&](const Vector2& q) { return (p - q).norm() <= tol; });
+  });
+}
+
 TEST(Queries, EmptinessAndChebyshevAgainstVertexEnumeration) {
   Rng g(101);
   int empty = 0, nonempty = 0;
@@ -91,9 +104,17 @@ TEST(Queries, EmptinessAndChebyshevAgainstVertexEnumeration) {
     for (int k = 0; k < 2500; ++k) {
       SCOPED_TRACE("seed 101, center " + std::to_string(c.x()) + ", case " + std::to_string(k));
       const Polytope P = random_pair_intersection(g, c);
-      SCOPED_TRACE(P.to_string());
+      SCOPED_TRACE(test::exact_rows(P));
       const std::vector<Vector2> v = brute_vertices(P);
-      EXPECT_EQ(P.is_empty(), v.empty());
+      // A vertex to rounding proves P non-empty; no crossing within
+      // kBruteTol proves it empty. Between the two, a set empty by less
+      // than kBruteTol·scale (7.6e-7 m at 10⁴ m, the soak's seed offset
+      // 20, where the exact Chebyshev radius is −7.6e-7) is empty to
+      // is_empty() and has crossings to the loose enumeration: the
+      // Chebyshev radius below decides those.
+      const std::vector<Vector2> strict = brute_vertices(P, kStrictTol);
+      if (!strict.empty()) EXPECT_FALSE(P.is_empty());
+      if (v.empty()) EXPECT_TRUE(P.is_empty());
       (v.empty() ? empty : nonempty)++;
       const Polytope::Ball ball = P.chebyshev_ball();
       const double s = std::max(1.0, P.scale());
@@ -101,15 +122,13 @@ TEST(Queries, EmptinessAndChebyshevAgainstVertexEnumeration) {
       // The ball is inside: aᵢ·c + r ≤ bᵢ.
       for (int i = 0; i < P.num_facets(); ++i)
         EXPECT_LE(P.A().row(i).dot(ball.center) + ball.radius, P.b()[i] + 1e-12 * s);
-      // Vertices agree with vertices_2d.
+      // Vertices agree with vertices_2d: each of its points is a line
+      // crossing within kBruteTol of P, and each crossing that is a vertex
+      // to rounding is one of its points.
       if (!v.empty()) {
-        std::vector<Vector2> unique;
-        for (const Vector2& p : v) {
-          bool dup = false;
-          for (const Vector2& q : unique) dup = dup || (p - q).norm() <= 1e-9 * s;
-          if (!dup) unique.push_back(p);
-        }
-        EXPECT_TRUE(same_vertex_sets(P.vertices_2d(), unique, 1e-9 * s));
+        const std::vector<Vector2> found = P.vertices_2d();
+        EXPECT_TRUE(covered_by(found, v, 1e-9 * s));
+        EXPECT_TRUE(covered_by(strict, found, 1e-9 * s));
       } else {
         EXPECT_TRUE(P.vertices_2d().empty());
       }
@@ -131,6 +150,13 @@ TEST(Queries, RedundancyRemovalKeepsTheVertexSet) {
       rows.push_back({base.A()(i, 0), base.A()(i, 1), base.b()[i]});
     const int extra = test::uniform_int(g, 1, 6);
     const std::vector<Vector2> verts = base.vertices_2d();
+    // Rows through a vertex computed in floating point: in exact arithmetic
+    // of the stored rows each may cut a corner 1e-12 m deep, or leave a base
+    // row redundant by as little (the seed-offset soak, offset 19: a
+    // triangle came back as a quadrilateral with a 2e-12 m edge, which is
+    // the exact answer). With such rows the count and the edges are only
+    // bounded.
+    int touching = 0;
     for (int e = 0; e < extra; ++e) {
       const int i = test::uniform_int(g, 0, base.num_facets() - 1);
       switch (test::uniform_int(g, 0, 2)) {
@@ -142,7 +168,9 @@ TEST(Queries, RedundancyRemovalKeepsTheVertexSet) {
           M << base.A()(i, 0), base.A()(i, 1), base.A()(j, 0), base.A()(j, 1);
           const Vector2 v = M.partialPivLu().solve(Vector2(base.b()[i], base.b()[j]));
           const Vector2 a = (M.row(0) + M.row(1)).transpose().normalized();
-          rows.push_back({a.x(), a.y(), a.dot(v) + (test::uniform_int(g, 0, 1) ? 1e-3 : 0.0)});
+          const bool through = test::uniform_int(g, 0, 1) == 0;
+          touching += through ? 1 : 0;
+          rows.push_back({a.x(), a.y(), a.dot(v) + (through ? 0.0 : 1e-3)});
         }
       }
     }
@@ -150,9 +178,18 @@ TEST(Queries, RedundancyRemovalKeepsTheVertexSet) {
     for (std::size_t i = rows.size(); i > 1; --i) std::swap(rows[i - 1], rows[g() % i]);
     const Polytope P = Polytope::from_halfplanes(rows);
     const Polytope R = P.without_redundant();
-    SCOPED_TRACE(P.to_string() + " -> " + R.to_string());
+    SCOPED_TRACE(test::exact_rows(P) + " -> " + test::exact_rows(R));
+    const double s = 1e-9 * P.scale();
+    const std::vector<Vector2> kept = R.vertices_2d(), all = P.vertices_2d();
+    EXPECT_TRUE(covered_by(kept, all, s) && covered_by(all, kept, s));
+    EXPECT_EQ(R.without_redundant().num_facets(), R.num_facets()) << "a kept row is redundant";
+    if (touching > 0) {
+      EXPECT_GE(R.num_facets(), static_cast<int>(verts.size()) - touching);
+      EXPECT_LE(R.num_facets(), static_cast<int>(verts.size()) + touching);
+      continue;
+    }
     EXPECT_EQ(R.num_facets(), static_cast<int>(verts.size()));
-    EXPECT_TRUE(same_vertex_sets(R.vertices_2d(), P.vertices_2d(), 1e-9 * P.scale()));
+    EXPECT_TRUE(same_vertex_sets(kept, all, s));
     // Every kept row carries an edge of positive length.
     const std::vector<Vector2> bv = brute_vertices(R);
     for (int i = 0; i < R.num_facets(); ++i) {
@@ -370,7 +407,10 @@ TEST(Queries, RegularPolygonsInEveryRowOrderAgreeWithTheLinearPrograms) {
     }
   }
   EXPECT_GT(bounded, 200);
-  EXPECT_GT(unbounded, 5);  // triangles and squares with rows left out
+  // The triangles and squares that lose one or two rows are unbounded
+  // whatever the draw; pentagons and hexagons that lose two neighbouring
+  // rows add more.
+  EXPECT_GE(unbounded, 4);
 }
 
 TEST(Queries, ClosedFormsInHigherDimensions) {
@@ -412,6 +452,28 @@ TEST(Queries, ClosedFormsInHigherDimensions) {
   EXPECT_EQ(Polytope(4).chebyshev_ball().radius, INFINITY);
   EXPECT_FALSE(Polytope(4).is_bounded());
   EXPECT_FALSE(Polytope(4).is_empty());
+}
+
+// A needle: two sides 7.2e-15 rad from opposite, capped by a third row. In
+// exact arithmetic of these rows its apex, where the two long sides cross,
+// is inside every row (the cap by 1.0), so the set is not empty; the
+// Chebyshev LP ended on the capped end with a radius of −1.5e-14, below
+// −tol, and is_empty() said empty, so project() threw (the seed-offset
+// soak of Projection.SliverWedgeIsNotEmpty, offset 4). The planar witness
+// search finds the apex.
+TEST(Queries, ANeedleThinnerThanTheToleranceIsNotEmpty) {
+  const Polytope needle = Polytope::from_halfplanes(std::vector<Eigen::Vector3d>{
+      {0.06234463253474587, -0.99805468126456254, -0.88918956965385698},
+      {-0.062344632534753031, 0.99805468126456209, 0.88918956965381835},
+      {-0.2954160274132368, 0.95536870931980067, 0.60140062877017231}});
+  EXPECT_FALSE(needle.is_empty());
+  const Polytope::Ball ball = needle.chebyshev_ball();
+  const double tol = scaled_tolerance(std::max(needle.scale(), ball.center.cwiseAbs().maxCoeff()));
+  EXPECT_GE(ball.radius, -tol);
+  EXPECT_LE(needle.max_violation(ball.center), tol);  // the radius is the center's own
+  Vector2 p;
+  ASSERT_NO_THROW(p = needle.project_2d(Vector2(-10.955530600151519, -20.08888325740503)));
+  EXPECT_LE(needle.max_violation(p), 5.0 * scaled_tolerance(std::max(needle.scale(), p.cwiseAbs().maxCoeff())));
 }
 
 TEST(Queries, EmptySetsHaveNegativeRadius) {

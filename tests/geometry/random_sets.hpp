@@ -5,19 +5,27 @@
 // every standard library.
 #include <Eigen/Dense>
 #include <cmath>
+#include <cstdio>
 #include <cstdint>
 #include <limits>
 #include <numbers>
 #include <optional>
 #include <random>
+#include <string>
 #include <vector>
 
+#include "support/test_seed.hpp"
 #include "viabot/core/error.hpp"
 #include "viabot/geometry/polytope.hpp"
 
 namespace viabot::test {
 
-using Rng = std::mt19937_64;
+/// The geometry tests' engine, seeded through test_seed()
+/// (support/test_seed.hpp).
+class Rng : public std::mt19937_64 {
+ public:
+  explicit Rng(std::uint64_t seed) : std::mt19937_64(test_support::test_seed(seed)) {}
+};
 
 /// Uniform in [0, 1).
 inline double uniform01(Rng& g) { return static_cast<double>(g() >> 11) * 0x1.0p-53; }
@@ -142,6 +150,20 @@ inline std::optional<Vector> brute_force_projection(const Polytope& P, const Vec
   };
   recurse(recurse, 0);
   return best;
+}
+
+/// A planar set's rows to the last bit, "{a0, a1, b}, …", for failure
+/// messages: pasted into std::vector<Eigen::Vector3d>{…} and
+/// Polytope::from_halfplanes, they give the same set back (to_string()
+/// rounds to six digits).
+inline std::string exact_rows(const Polytope& P) {
+  std::string out;
+  char buf[96];
+  for (int i = 0; i < P.num_facets(); ++i) {
+    std::snprintf(buf, sizeof buf, "%s{%.17g, %.17g, %.17g}", i ? ", " : "", P.A()(i, 0), P.A()(i, 1), P.b()[i]);
+    out += buf;
+  }
+  return out;
 }
 
 }  // namespace viabot::test
