@@ -128,10 +128,10 @@ constexpr int kMaxWitnessRows = 128;
 // wide, the LP can end with the sign of the radius wrong (found by the
 // seed-offset soak of Projection.SliverWedgeIsNotEmpty: radius −1.5e-14
 // claimed for a needle whose apex, the crossing of its two long sides, is
-// inside every row). A non-empty planar set that is not a strip or a
-// half-plane has a vertex, and the LP does not come this close to zero for
-// a strip's or a half-plane's ball, so the candidates cover the cases it
-// gets wrong. A crossing is found along one of its two lines, from each in
+// inside every row). A non-empty planar set other than a strip or a
+// half-plane has a vertex, so this catches the LP's error on any such set;
+// a strip or half-plane has none, and there the LP's answer stands. A
+// crossing is found along one of its two lines, from each in
 // turn: p = bᵢaᵢ + t·dᵢ with t from row j, so that p is on line i to
 // rounding and on line j to rounding times the small angle between them;
 // Cramer's rule, at a determinant of 7e-15, put that apex 2.7e-5 m outside.

@@ -113,8 +113,12 @@ TEST(Queries, EmptinessAndChebyshevAgainstVertexEnumeration) {
       // is_empty() and has crossings to the loose enumeration: the
       // Chebyshev radius below decides those.
       const std::vector<Vector2> strict = brute_vertices(P, kStrictTol);
-      if (!strict.empty()) EXPECT_FALSE(P.is_empty());
-      if (v.empty()) EXPECT_TRUE(P.is_empty());
+      if (!strict.empty()) {
+        EXPECT_FALSE(P.is_empty());
+      }
+      if (v.empty()) {
+        EXPECT_TRUE(P.is_empty());
+      }
       (v.empty() ? empty : nonempty)++;
       const Polytope::Ball ball = P.chebyshev_ball();
       const double s = std::max(1.0, P.scale());

@@ -201,6 +201,11 @@ class Polytope {
   /// Chebyshev center). A set of zero width (a segment, a point) is not
   /// empty. Decided by the Chebyshev LP: empty iff chebyshev_ball().radius
   /// < −tol, where the radius is checked against the center's own slacks.
+  /// In the plane, when that says empty, the crossings of every two facet
+  /// lines (up to 128 rows) are tried as witnesses too, each by its own
+  /// slacks: with two facets ~1e-14 rad from opposite the LP can get the
+  /// sign of a needle's radius wrong (chebyshev_ball() then returns the
+  /// witness and its radius).
   bool is_empty() const;
 
   /// The largest ball { x : ‖x − c‖ ≤ r } ⊂ P (Chebyshev center), found by a
