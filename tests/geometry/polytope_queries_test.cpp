@@ -183,9 +183,9 @@ TEST(Queries, RedundancyRemovalKeepsTheVertexSet) {
     const Polytope P = Polytope::from_halfplanes(rows);
     const Polytope R = P.without_redundant();
     SCOPED_TRACE(test::exact_rows(P) + " -> " + test::exact_rows(R));
-    const double s = 1e-9 * P.scale();
+    const double near = 1e-9 * P.scale();  // how close two points count as the same vertex
     const std::vector<Vector2> kept = R.vertices_2d(), all = P.vertices_2d();
-    EXPECT_TRUE(covered_by(kept, all, s) && covered_by(all, kept, s));
+    EXPECT_TRUE(covered_by(kept, all, near) && covered_by(all, kept, near));
     EXPECT_EQ(R.without_redundant().num_facets(), R.num_facets()) << "a kept row is redundant";
     if (touching > 0) {
       EXPECT_GE(R.num_facets(), static_cast<int>(verts.size()) - touching);
@@ -193,7 +193,7 @@ TEST(Queries, RedundancyRemovalKeepsTheVertexSet) {
       continue;
     }
     EXPECT_EQ(R.num_facets(), static_cast<int>(verts.size()));
-    EXPECT_TRUE(same_vertex_sets(kept, all, s));
+    EXPECT_TRUE(same_vertex_sets(kept, all, near));
     // Every kept row carries an edge of positive length.
     const std::vector<Vector2> bv = brute_vertices(R);
     for (int i = 0; i < R.num_facets(); ++i) {
