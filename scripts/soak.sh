@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# Runs the randomized tests over fresh cases: the unit suite once per seed
-# offset (VIABOT_TEST_SEED_OFFSET, tests/support/test_seed.hpp), so that
-# every property test draws new cases of the kinds it was written for. The
+# Runs the randomized tests over fresh cases: the unit suite and the Python
+# tests once per seed offset (VIABOT_TEST_SEED_OFFSET,
+# tests/support/test_seed.hpp and its port in tests/python/conftest.py), so
+# that every property test draws new cases of the kinds it was written for. The
 # default suite (scripts/test.sh) runs offset 0, the cases the tests were
 # checked with; this looks for the case a fixed seed never meets.
 #
@@ -44,7 +45,7 @@ fi
 status=0
 for ((k = first; k <= last; ++k)); do
   log="$build/soak-offset-$k.log"
-  if VIABOT_TEST_SEED_OFFSET="$k" ctest --test-dir "$build" -L unit -j "$test_jobs" \
+  if VIABOT_TEST_SEED_OFFSET="$k" ctest --test-dir "$build" -L '^(unit|python)$' -j "$test_jobs" \
        --output-on-failure >"$log" 2>&1; then
     echo "soak: offset $k: $(sed -n 's/.*tests failed out of \([0-9]*\).*/\1/p' "$log" | head -n1) tests passed"
   else

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "support/test_seed.hpp"
+#include "support/uniform_draws.hpp"
 #include "viabot/core/numeric.hpp"
 
 namespace viabot {
@@ -55,9 +56,10 @@ TEST(WrapAngle, MatchesRemainderToTheBitAtTheBreakpoints) {
 
 TEST(WrapAngle, MatchesRemainderToTheBitOnRandomAngles) {
   std::mt19937_64 rng(viabot::test_support::test_seed(20261217));
-  std::uniform_real_distribution<double> near(-5.0 * std::numbers::pi, 5.0 * std::numbers::pi);
-  std::uniform_real_distribution<double> far(-1e6, 1e6);
-  for (int i = 0; i < 1000000; ++i) expect_same(i % 8 == 0 ? far(rng) : near(rng));
+  for (int i = 0; i < 1000000; ++i) {
+    expect_same(i % 8 == 0 ? test_support::uniform_from(rng, -1e6, 1e6)
+                           : test_support::uniform_from(rng, -5.0 * std::numbers::pi, 5.0 * std::numbers::pi));
+  }
 }
 
 }  // namespace

@@ -16,6 +16,7 @@
 
 #include "random_sets.hpp"
 #include "support/test_seed.hpp"
+#include "support/uniform_draws.hpp"
 #include "viabot/core/error.hpp"
 #include "viabot/geometry/polytope.hpp"
 
@@ -186,22 +187,21 @@ TEST(Polytope, FromHalfplanes) {
 // After an error it is the whole plane.
 TEST(Polytope, AssignHalfplanesIsFromHalfplanesBitForBit) {
   std::mt19937_64 rng(viabot::test_support::test_seed(20261218));
-  std::uniform_real_distribution<double> unit(-1.0, 1.0), exponent(-170.0, 7.0);
-  std::uniform_int_distribution<int> count(0, 12), pick(0, 19);
+  auto unit = [&rng] { return test_support::uniform_from(rng, -1.0, 1.0); };
   auto entry = [&]() -> double {
-    switch (pick(rng)) {
+    switch (rng() % 20) {
       case 0: return 0.0;
       case 1: return -0.0;
       case 2: return std::numeric_limits<double>::quiet_NaN();
-      case 3: return std::pow(10.0, 300.0 * unit(rng));  // overflow and underflow of the plain norm
-      default: return unit(rng) * std::pow(10.0, exponent(rng) / 10.0);
+      case 3: return std::pow(10.0, 300.0 * unit());  // overflow and underflow of the plain norm
+      default: return unit() * std::pow(10.0, test_support::uniform_from(rng, -170.0, 7.0) / 10.0);
     }
   };
   Polytope reused(2);
   int failures = 0;
   for (int c = 0; c < 3000; ++c) {
-    std::vector<Eigen::Vector3d> rows(static_cast<std::size_t>(count(rng)));
-    for (auto& r : rows) r = Eigen::Vector3d(entry(), entry(), c % 3 == 0 ? entry() : unit(rng) * 10.0);
+    std::vector<Eigen::Vector3d> rows(static_cast<std::size_t>(rng() % 13));
+    for (auto& r : rows) r = Eigen::Vector3d(entry(), entry(), c % 3 == 0 ? entry() : unit() * 10.0);
     std::string expected_error, error;
     std::optional<Polytope> expected;
     try {

@@ -1,8 +1,8 @@
 #pragma once
 // Seeded random inputs and an independent brute-force projection for the
 // geometry property tests. Random doubles come from the engine's raw output
-// (53 high bits), never from std::*_distribution, so cases are the same on
-// every standard library.
+// (support/uniform_draws.hpp), never from std::*_distribution, so cases are the
+// same on every standard library.
 #include <Eigen/Dense>
 #include <cmath>
 #include <cstdio>
@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "support/test_seed.hpp"
+#include "support/uniform_draws.hpp"
 #include "viabot/core/error.hpp"
 #include "viabot/geometry/polytope.hpp"
 
@@ -28,7 +29,7 @@ class Rng : public std::mt19937_64 {
 };
 
 /// Uniform in [0, 1).
-inline double uniform01(Rng& g) { return static_cast<double>(g() >> 11) * 0x1.0p-53; }
+inline double uniform01(Rng& g) { return test_support::unit_from(g); }
 inline double uniform(Rng& g, double lo, double hi) { return lo + (hi - lo) * uniform01(g); }
 inline int uniform_int(Rng& g, int lo, int hi) {  // [lo, hi]
   return lo + static_cast<int>(g() % static_cast<std::uint64_t>(hi - lo + 1));

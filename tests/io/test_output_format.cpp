@@ -13,6 +13,7 @@
 #include <string>
 
 #include "support/test_seed.hpp"
+#include "support/uniform_draws.hpp"
 
 namespace viabot {
 namespace {
@@ -26,15 +27,15 @@ double random_double(std::mt19937_64& rng) {
       }
     }
     case 1:
-      return std::uniform_real_distribution<double>(-1000.0, 1000.0)(rng);
+      return test_support::uniform_from(rng, -1000.0, 1000.0);
     case 2:  // coordinates of a big fleet, and times
-      return std::ldexp(std::uniform_real_distribution<double>(-1.0, 1.0)(rng), static_cast<int>(rng() % 40) - 10);
+      return std::ldexp(test_support::uniform_from(rng, -1.0, 1.0), static_cast<int>(rng() % 40) - 10);
     case 3:  // integral values, which dump() writes with ".0", and ±0
       return static_cast<double>(static_cast<std::int64_t>(rng() % 2000001) - 1000000) * (rng() % 4 == 0 ? 0.0 : 1.0) *
              (rng() % 2 == 0 ? -1.0 : 1.0);
     case 4:  // around the switches between fixed and exponent forms
       return std::pow(10.0, static_cast<double>(static_cast<int>(rng() % 40) - 20)) *
-             std::uniform_real_distribution<double>(0.9, 1.1)(rng);
+             test_support::uniform_from(rng, 0.9, 1.1);
     default: {
       constexpr double kEdges[] = {std::numeric_limits<double>::max(), std::numeric_limits<double>::min(),
                                    std::numeric_limits<double>::denorm_min(), 1e15, 1e16, 1e-4, 1e-5, 0.1,

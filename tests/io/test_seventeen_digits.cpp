@@ -14,6 +14,7 @@
 #include <string>
 
 #include "support/test_seed.hpp"
+#include "support/uniform_draws.hpp"
 
 namespace viabot {
 namespace {
@@ -46,13 +47,11 @@ TEST(SeventeenDigits, AnyFiniteBitPattern) {
 // product covers (1e-39 … 1e17) and beyond both ends.
 TEST(SeventeenDigits, EveryScaleOfTheCoveredRange) {
   std::mt19937_64 rng(viabot::test_support::test_seed(18));
-  std::uniform_real_distribution<double> mantissa(1.0, 10.0);
   for (int i = 0; i < 1'000'000; ++i) {
     const int exponent = static_cast<int>(rng() % 64) - 45;  // 1e-45 … 1e18
-    expect_same(mantissa(rng) * std::pow(10.0, exponent));
+    expect_same(test_support::uniform_from(rng, 1.0, 10.0) * std::pow(10.0, exponent));
   }
-  std::uniform_real_distribution<double> coordinate(-1000.0, 1000.0);
-  for (int i = 0; i < 200'000; ++i) expect_same(coordinate(rng));
+  for (int i = 0; i < 200'000; ++i) expect_same(test_support::uniform_from(rng, -1000.0, 1000.0));
 }
 
 // m·2^−j with m odd has an exact decimal expansion ending in 5; with j = 2 and

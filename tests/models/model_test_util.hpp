@@ -1,12 +1,12 @@
 #pragma once
-// Seeded random draws for the model tests: raw mt19937_64 output converted to
-// double here (not std::uniform_real_distribution, whose results differ
-// between standard libraries).
+// Seeded random draws for the model tests, made from raw mt19937_64 output
+// (support/uniform_draws.hpp), the same on every standard library.
 #include <cstdint>
 #include <numbers>
 #include <random>
 
 #include "support/test_seed.hpp"
+#include "support/uniform_draws.hpp"
 #include "viabot/core/numeric.hpp"
 
 namespace viabot::test {
@@ -16,8 +16,8 @@ class Rng {
   /// Seeded through test_seed() (support/test_seed.hpp).
   explicit Rng(std::uint64_t seed) : engine_(test_support::test_seed(seed)) {}
   /// Uniform in [0, 1).
-  double unit() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }
-  double uniform(double lo, double hi) { return lo + (hi - lo) * unit(); }
+  double unit() { return test_support::unit_from(engine_); }
+  double uniform(double lo, double hi) { return test_support::uniform_from(engine_, lo, hi); }
   double angle() { return uniform(-std::numbers::pi, std::numbers::pi); }
   int below(int n) { return static_cast<int>(engine_() % static_cast<std::uint64_t>(n)); }
   Vector2 unit_vector() {

@@ -4,7 +4,9 @@ The module under test is the one CMake built: ctest sets PYTHONPATH to the
 build's python/ directory. Random cases come from a Python port of
 std::mt19937_64 (checked against the C++ engine in test_property.py) with
 raw outputs turned into doubles by hand, as the C++ tests do, so Python and
-C++ draw the same cases from the same seed.
+C++ draw the same cases from the same seed. Seeds go through case_seed(),
+the port of tests/support/test_seed.hpp, so that scripts/soak.sh draws fresh
+cases here too.
 """
 import os
 import pathlib
@@ -12,6 +14,49 @@ import pathlib
 import pytest
 
 SOURCE_DIR = pathlib.Path(os.environ.get("VIABOT_SOURCE_DIR", pathlib.Path(__file__).resolve().parents[2]))
+
+
+def _read_seed_offset():
+    """VIABOT_TEST_SEED_OFFSET as a whole number, 0 when unset; None when it
+    is anything else (pytest_configure then stops the run)."""
+    text = os.environ.get("VIABOT_TEST_SEED_OFFSET", "")
+    if text == "":
+        return 0
+    if not (text.isascii() and text.isdigit()) or int(text) >= 2**64:
+        return None
+    return int(text)
+
+
+SEED_OFFSET = _read_seed_offset()
+
+
+def mix_seed(base, offset):
+    """C++ test_seed()'s mix of a seed and a nonzero offset: splitmix64's
+    finalizer, so that nearby offsets give unrelated sequences."""
+    mask = (1 << 64) - 1
+    z = (base + offset * 0x9E3779B97F4A7C15) & mask
+    z = ((z ^ (z >> 30)) * 0xBF58476D1CE4E5B9) & mask
+    z = ((z ^ (z >> 27)) * 0x94D049BB133111EB) & mask
+    return z ^ (z >> 31)
+
+
+def case_seed(base):
+    """The seed a test with seed `base` uses, as C++ test_seed() gives it:
+    `base` when no offset is set, otherwise base mixed with the offset."""
+    return mix_seed(base, SEED_OFFSET) if SEED_OFFSET else base
+
+
+def pytest_configure(config):
+    # As the C++ test binaries do: a typo must not run the default cases.
+    if SEED_OFFSET is None:
+        text = os.environ["VIABOT_TEST_SEED_OFFSET"]
+        pytest.exit(f"VIABOT_TEST_SEED_OFFSET must be a whole number below 2^64 (got '{text}')", returncode=2)
+
+
+def pytest_report_header(config):
+    if SEED_OFFSET:
+        return f"randomized tests: seed offset {SEED_OFFSET}"
+    return None
 
 
 class MT19937_64:

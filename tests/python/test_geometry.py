@@ -7,6 +7,8 @@ import pytest
 import viabot
 from viabot import Polytope
 
+from conftest import case_seed
+
 
 def test_box_rows_and_membership():
     p = Polytope.box([0, 0], [2, 1])
@@ -54,7 +56,7 @@ def test_regular_polygon_vertices_match_the_formula():
 
 def test_projection_onto_a_box_is_clamping():
     p = Polytope.box([-1, -2], [1, 2])
-    rng = np.random.default_rng(7)
+    rng = np.random.default_rng(case_seed(7))
     y = rng.uniform(-5, 5, size=(200, 2))
     got = p.project_many(y)
     np.testing.assert_array_equal(got, np.clip(y, [-1, -2], [1, 2]))

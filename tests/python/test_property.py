@@ -16,9 +16,9 @@ import viabot
 from viabot import _viabot
 from viabot import Behavior, BehaviorAutomaton, Polytope, Unicycle, VelocityProfile as VP
 
-from conftest import MT19937_64
+from conftest import MT19937_64, case_seed, mix_seed
 
-SEEDS = [1, 2, 20240613]
+SEEDS = [case_seed(s) for s in (1, 2, 20240613)]
 
 
 @pytest.mark.parametrize("seed", [0, 1, 5489, 2**64 - 1])
@@ -26,6 +26,20 @@ def test_engine_port_matches_std_mt19937_64(seed):
     ours = MT19937_64(seed)
     theirs = _viabot._testing.mt19937_64(seed, 700)  # past one twist (312)
     assert [ours() for _ in range(700)] == [int(x) for x in theirs]
+
+
+# tests/support/test_seed.hpp's test_seed(base) with VIABOT_TEST_SEED_OFFSET
+# set, printed by the C++ header: the soak's offsets give Python the seeds
+# they give C++, so both still draw the same cases.
+@pytest.mark.parametrize("offset, base, mixed", [
+    (1, 0, 16294208416658607535),
+    (1, 20240613, 16358359176289191043),
+    (23, 7, 6353848000608806813),
+    (23, 2**64 - 1, 8692127510919476739),
+    (2**64 - 1, 20240613, 13355678866443769382),
+])
+def test_seed_mix_matches_the_cpp_header(offset, base, mixed):
+    assert mix_seed(base, offset) == mixed
 
 
 def hull_points(rng):

@@ -26,9 +26,8 @@ TEST(NameIndex, AgreesWithAnUnorderedMap) {
     auto name_of = [&names](int i) -> const std::string& { return names[static_cast<std::size_t>(i)]; };
     const int count = static_cast<int>(rng() % 700);
     if (trial % 3 == 0) index.reserve(static_cast<std::size_t>(count), name_of);
-    std::uniform_int_distribution<int> kind(0, 3);
     auto random_name = [&] {
-      switch (kind(rng)) {
+      switch (rng() % 4) {
         case 0: return std::string("r").append(std::to_string(rng() % 1000));
         case 1: return std::string(1, static_cast<char>('a' + rng() % 26));
         case 2:

@@ -12,12 +12,13 @@
 #include <vector>
 
 #include "support/test_seed.hpp"
+#include "support/uniform_draws.hpp"
 #include "viabot/core/error.hpp"
 
 namespace viabot {
 namespace {
 
-double unit(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
+double unit(std::mt19937_64& rng) { return test_support::unit_from(rng); }
 
 TEST(NeighborGrid, MatchesBruteForceOnRandomSets) {
   std::mt19937_64 rng(viabot::test_support::test_seed(20240605));
@@ -118,9 +119,8 @@ void expect_brute_force(const NeighborLists& lists, const std::vector<Vector2>& 
 
 TEST(NeighborLists, AreTheBruteForceInIndexOrderForAnySplitAndSkin) {
   std::mt19937_64 rng(viabot::test_support::test_seed(7));
-  std::uniform_real_distribution<double> u(-40.0, 40.0);
   std::vector<Vector2> points(300);
-  for (auto& p : points) p = Vector2(u(rng), u(rng));
+  for (auto& p : points) p = Vector2(test_support::uniform_from(rng, -40.0, 40.0), test_support::uniform_from(rng, -40.0, 40.0));
   for (const double skin : {0.0, 2.0, 15.0}) {
     for (const int parts : {1, 2, 7}) {
       NeighborLists lists;
@@ -138,15 +138,15 @@ TEST(NeighborLists, AreTheBruteForceInIndexOrderForAnySplitAndSkin) {
 // candidates reuses. The lists must still be the brute force's.
 TEST(NeighborLists, ReusedCellBlocksGiveTheBruteForce) {
   std::mt19937_64 rng(viabot::test_support::test_seed(11));
-  std::uniform_real_distribution<double> jitter(-0.5, 0.5);
+  auto jitter = [&rng] { return test_support::uniform_from(rng, -0.5, 0.5); };
   std::vector<Vector2> points;
   for (int k = 0; k < 200; ++k) {  // a ring of radius 150 m, 4.7 m apart
     const double a = 2 * std::numbers::pi * k / 200.0;
     points.emplace_back(150 * std::cos(a), 150 * std::sin(a));
   }
   for (int s = 0; s < 40; ++s) {  // squads of three
-    const Vector2 c(std::floor(jitter(rng) * 200), std::floor(jitter(rng) * 200));
-    for (int m = 0; m < 3; ++m) points.push_back(c + Vector2(jitter(rng), jitter(rng)));
+    const Vector2 c(std::floor(jitter() * 200), std::floor(jitter() * 200));
+    for (int m = 0; m < 3; ++m) points.push_back(c + Vector2(jitter(), jitter()));
   }
   for (int k = 0; k < 30; ++k) points.emplace_back(15.0 * (k % 5), 15.0 * (k / 5 % 3));  // on cell borders
   points.push_back(points.back());  // a duplicate

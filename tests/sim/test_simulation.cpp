@@ -18,6 +18,7 @@
 
 #include "fleet_scenes.hpp"
 #include "support/test_seed.hpp"
+#include "support/uniform_draws.hpp"
 #include "viabot/core/error.hpp"
 #include "viabot/models/unicycle.hpp"
 #include "viabot/sim/avoid_robots_task.hpp"
@@ -260,15 +261,14 @@ class NothingTask final : public SupervisorTask {
 // among the base's terms.
 Simulation make_swap_round_a_post(std::uint64_t seed, bool general, bool remedy = true) {
   std::mt19937_64 rng(viabot::test_support::test_seed(seed));
-  std::uniform_real_distribution<double> u(0.0, 1.0);
   SimulationOptions options;
   options.dt = 0.1;
   options.duration = 40.0;
   options.remedy.enabled = remedy;
   Simulation sim(World{}, options);
   const auto model = std::make_shared<Unicycle>(1.0, 2.0);
-  const int n = 3 + static_cast<int>(u(rng) * 8);
-  const double ring = 3.0 + 5.0 * u(rng), radius = 0.3 + 0.3 * u(rng), pass_gain = u(rng) < 0.5 ? 0.0 : 4.0;
+  const int n = 3 + static_cast<int>(test_support::unit_from(rng) * 8);
+  const double ring = 3.0 + 5.0 * test_support::unit_from(rng), radius = 0.3 + 0.3 * test_support::unit_from(rng), pass_gain = test_support::unit_from(rng) < 0.5 ? 0.0 : 4.0;
   for (int i = 0; i <= n; ++i) {
     RobotSetup setup;
     setup.name = std::string(1, 'r').append(std::to_string(i));
@@ -278,13 +278,13 @@ Simulation make_swap_round_a_post(std::uint64_t seed, bool general, bool remedy 
     if (i == n) {
       setup.start << 0.0, 0.0, 0.0;  // the post: no profile
     } else {
-      const double a = 2 * std::numbers::pi * i / n + 0.2 * u(rng);
+      const double a = 2 * std::numbers::pi * i / n + 0.2 * test_support::unit_from(rng);
       const Vector2 x = ring * Vector2(std::cos(a), std::sin(a));
       setup.start << x.x(), x.y(), a + std::numbers::pi;
-      VelocityProfile go = VelocityProfile::go_to(-x, 0.5 + 0.5 * u(rng), 1.0, 1.0);
+      VelocityProfile go = VelocityProfile::go_to(-x, 0.5 + 0.5 * test_support::unit_from(rng), 1.0, 1.0);
       if (i % 3 == 0) {
         StateVector drift(3);
-        drift << 0.2 * (u(rng) - 0.5), 0.2 * (u(rng) - 0.5), 0.0;
+        drift << 0.2 * (test_support::unit_from(rng) - 0.5), 0.2 * (test_support::unit_from(rng) - 0.5), 0.0;
         go = VelocityProfile::sum({go, VelocityProfile::constant(drift)});
       }
       setup.behavior.profile = go;
@@ -391,7 +391,7 @@ TEST(SimulationFleet, SeparationCounterMatchesBruteForce) {
     SCOPED_TRACE("robots " + std::to_string(n) + ", supervisor period " + std::to_string(c.supervisor_period) +
                  ", stopped after " + std::to_string(c.stop_after) + ", threads " + std::to_string(c.threads));
     std::mt19937_64 rng(viabot::test_support::test_seed(20261217 + n));
-    auto uniform = [&](double lo, double hi) { return lo + (hi - lo) * static_cast<double>(rng() >> 11) * 0x1.0p-53; };
+    auto uniform = [&](double lo, double hi) { return test_support::uniform_from(rng, lo, hi); };
     SimulationOptions options;
     options.dt = 0.25;
     options.duration = 10.0;
@@ -477,7 +477,7 @@ TEST(SimulationFleet, SeparationCounterMatchesBruteForce) {
 // the neighbour lists (more).
 TEST(SimulationFleet, SeparationHoldsToTheLastBitFarFromTheOrigin) {
   std::mt19937_64 rng(viabot::test_support::test_seed(20261218));
-  auto uniform = [&](double lo, double hi) { return lo + (hi - lo) * static_cast<double>(rng() >> 11) * 0x1.0p-53; };
+  auto uniform = [&](double lo, double hi) { return test_support::uniform_from(rng, lo, hi); };
   int touching = 0;
   for (int trial = 0; trial < 24; ++trial) {
     const int n = trial % 6 == 5 ? 70 + static_cast<int>(rng() % 30) : 6 + static_cast<int>(rng() % 30);

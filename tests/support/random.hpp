@@ -1,11 +1,11 @@
 #pragma once
-// Seeded random numbers for property tests. Doubles are made from the raw
-// engine output, not std::uniform_real_distribution, whose results differ
-// between standard libraries: a failing case must reproduce anywhere.
+// Seeded random numbers for property tests, made from the raw engine output
+// (support/uniform_draws.hpp): the same cases on every standard library.
 #include <cstdint>
 #include <random>
 
 #include "support/test_seed.hpp"
+#include "support/uniform_draws.hpp"
 #include "viabot/core/numeric.hpp"
 
 namespace viabot::testing {
@@ -15,8 +15,8 @@ class Random {
   /// Seeded through test_seed() (support/test_seed.hpp).
   explicit Random(std::uint64_t seed) : engine_(test_support::test_seed(seed)) {}
   /// Uniform in [0, 1), 53 random bits.
-  double unit() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }
-  double uniform(double lo, double hi) { return lo + (hi - lo) * unit(); }
+  double unit() { return test_support::unit_from(engine_); }
+  double uniform(double lo, double hi) { return test_support::uniform_from(engine_, lo, hi); }
   /// Log-uniform in [lo, hi], lo > 0.
   double log_uniform(double lo, double hi) { return lo * std::pow(hi / lo, unit()); }
   int integer(int lo, int hi) { return lo + static_cast<int>(unit() * (hi - lo + 1)); }

@@ -24,11 +24,12 @@ inline std::uint64_t read_seed_offset() {
   if (text == nullptr || *text == '\0') return 0;
   std::uint64_t value = 0;
   for (const char* c = text; *c != '\0'; ++c) {
-    if (*c < '0' || *c > '9' || value > (UINT64_MAX - 9) / 10) {
+    const auto digit = static_cast<std::uint64_t>(*c - '0');
+    if (*c < '0' || *c > '9' || value > (UINT64_MAX - digit) / 10) {
       std::fprintf(stderr, "VIABOT_TEST_SEED_OFFSET must be a whole number below 2^64 (got '%s')\n", text);
       std::exit(2);
     }
-    value = value * 10 + static_cast<std::uint64_t>(*c - '0');
+    value = value * 10 + digit;
   }
   if (value != 0) std::fprintf(stderr, "randomized tests: seed offset %llu\n", static_cast<unsigned long long>(value));
   return value;
