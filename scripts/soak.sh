@@ -2,15 +2,17 @@
 # Runs the randomized tests over fresh cases: the unit suite and the Python
 # tests once per seed offset (VIABOT_TEST_SEED_OFFSET,
 # tests/support/test_seed.hpp and its port in tests/python/conftest.py), so
-# that every property test draws new cases of the kinds it was written for. The
-# default suite (scripts/test.sh) runs offset 0, the cases the tests were
-# checked with; this looks for the case a fixed seed never meets.
+# that every property test draws new cases of the kinds it was written for.
+# The default suite (scripts/test.sh) runs offset 0, the cases the tests
+# were checked with; this looks for the case a fixed seed never meets.
 #
 # Usage: scripts/soak.sh [FIRST_OFFSET] [LAST_OFFSET]
 #   offsets FIRST … LAST (default 1 … 20), each a whole number ≥ 1
 # Environment:
 #   VIABOT_BUILD_DIR   a configured and built tree (default: build/); it is
-#                      built first if needed (cmake --build)
+#                      built first if needed (cmake --build). The sanitizer
+#                      tree of scripts/test.sh (build-asan/) soaks too, with
+#                      its stage's options (scripts/sanitizers/options.sh)
 #   VIABOT_TEST_JOBS   parallel ctest jobs (default 2)
 # Output: one line per offset, "soak: offset K: N tests passed" or the
 # failing tests with their output; a failure reproduces with
@@ -41,6 +43,11 @@ if ! cmake --build "$build" -j "$(nproc)" >"$build/soak-build.log" 2>&1; then
   echo "soak.sh: build failed (full log: $build/soak-build.log)" >&2
   exit 1
 fi
+
+# A sanitizer tree (scripts/test.sh's build-asan/) runs with the options
+# and suppressions its stage uses.
+# shellcheck source=scripts/sanitizers/options.sh
+source "$root/scripts/sanitizers/options.sh"
 
 status=0
 for ((k = first; k <= last; ++k)); do

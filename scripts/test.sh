@@ -83,7 +83,7 @@ release_tests() {
 # Tests that cannot run under ASan skip themselves (the counting allocator's
 # malloc tests: ASan replaces malloc). Suppressions, each with its reason,
 # are in scripts/sanitizers/ (LeakSanitizer: lsan.supp; all in system
-# libraries: fontconfig, Open MPI).
+# libraries: fontconfig, Open MPI), and the options with them (options.sh).
 # Switch: VIABOT_SANITIZE_STAGE=0 skips it (and the fuzz stage, which uses
 # its tree).
 asan_dir="${VIABOT_ASAN_BUILD_DIR:-$root/build-asan}"
@@ -94,10 +94,11 @@ sanitizer_tests() {
   fi
   CC=clang CXX=clang++ configure_and_build "$asan_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVIABOT_SANITIZE=ON \
     -DVIABOT_FUZZ=ON -DVIABOT_BUILD_PYTHON=OFF -DVIABOT_BUILD_BENCH=OFF
-  ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1" \
-    LSAN_OPTIONS="suppressions=$root/scripts/sanitizers/lsan.supp:print_suppressions=0" \
-    UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1:suppressions=$root/scripts/sanitizers/ubsan.supp" \
+  (
+    # shellcheck source=scripts/sanitizers/options.sh
+    source "$root/scripts/sanitizers/options.sh"
     run_ctest "$asan_dir"
+  )
 }
 
 # Stage: each fuzz target (fuzz/) from its seed corpus, by scripts/fuzz.sh,
