@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "whole_number_option.hpp"
 #include "viabot/io/html_replay.hpp"
 
 namespace viabot::cli {
@@ -20,11 +21,14 @@ Command add_replay_command(CLI::App& app) {
   sub->add_option("--title", state->title, "The page's title (default: the scenario's description)");
   sub->add_option("--max-points", state->options.max_points,
                   "Most trajectory samples embedded, all robots together (default 200000)")
+      ->transform(whole_number(INT64_MIN, INT64_MAX))
       ->group("Limits");
   sub->add_option("--max-set-vertices", state->options.max_set_vertices,
                   "Most set vertices embedded, all snapshots together (default 200000)")
+      ->transform(whole_number(INT64_MIN, INT64_MAX))
       ->group("Limits");
   sub->add_option("--max-events", state->options.max_events, "Most events embedded (default 20000)")
+      ->transform(whole_number(INT64_MIN, INT64_MAX))
       ->group("Limits");
   sub->add_flag("--force", state->force, "Also for a folder that no viabot run made");
   sub->add_flag("--quiet,-q", state->quiet, "No closing line");

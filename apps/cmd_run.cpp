@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "whole_number_option.hpp"
 #include "viabot/app/run_scenario.hpp"
 
 namespace viabot::cli {
@@ -69,7 +70,7 @@ Command add_run_command(CLI::App& app) {
                   "repeat it or give a comma list. The CSV files are always written")
       ->type_name("FORMAT[,FORMAT]");
   run->add_option("--threads", state->threads, "Step the robots on up to this many threads, at least 64 robots each (output is identical)")
-      ->check(CLI::Range(1, 1024));
+      ->transform(whole_number(1, 1024));
   state->record.add_to(*run);
   run->add_flag("--quiet,-q", state->quiet, "No progress bar and no closing line");
   state->limits.add_to(*run);

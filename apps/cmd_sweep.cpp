@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "whole_number_option.hpp"
 #include "viabot/sweep/mpi_sweep.hpp"
 
 namespace viabot::cli {
@@ -65,11 +66,15 @@ Command add_sweep_command(CLI::App& app, int* argc, char*** argv) {
   auto* sweep = app.add_subcommand("sweep", "Run a Monte-Carlo sweep of a scenario (docs/sweeps.md)");
   sweep->add_option("sweep", state->sweep, "Sweep file (YAML)");
   sweep->add_option("--out,-o", state->out, "Output folder: runs.log, runs.csv, hist_*.png, summary.json last");
-  sweep->add_option("--threads,-j", state->threads, "Worker threads (default 1)")->check(CLI::Range(1, 1024));
-  sweep->add_option("--shard-index", state->shard_index, "This shard: runs k with k mod shard-count = index");
-  sweep->add_option("--shard-count", state->shard_count, "Number of shards (default 1)");
+  sweep->add_option("--threads,-j", state->threads, "Worker threads (default 1)")
+      ->transform(whole_number(1, 1024));
+  sweep->add_option("--shard-index", state->shard_index, "This shard: runs k with k mod shard-count = index")
+      ->transform(whole_number(INT64_MIN, INT64_MAX));
+  sweep->add_option("--shard-count", state->shard_count, "Number of shards (default 1)")
+      ->transform(whole_number(INT64_MIN, INT64_MAX));
   sweep->add_option("--max-new-runs", state->max_new_runs,
-                    "Stop after this many new runs, leaving the sweep to resume later");
+                    "Stop after this many new runs, leaving the sweep to resume later")
+      ->transform(whole_number(INT64_MIN, INT64_MAX));
   sweep->add_flag("--force", state->force, "Start over in a folder that holds something else");
   sweep->add_flag("--quiet,-q", state->quiet, "No progress bar and no closing line");
   state->limits.add_to(*sweep);
@@ -87,7 +92,9 @@ Command add_sweep_command(CLI::App& app, int* argc, char*** argv) {
 
   state->replay = sweep->add_subcommand("replay", "Re-run one run of a sweep with full outputs and plot");
   state->replay->add_option("dir", state->replay_dir, "Sweep folder")->required();
-  state->replay->add_option("--run", state->replay_run, "Run index")->required();
+  state->replay->add_option("--run", state->replay_run, "Run index")
+      ->transform(whole_number(INT64_MIN, INT64_MAX))
+      ->required();
   state->replay->add_option("--out,-o", state->replay_out, "Run folder (as `viabot run --out`)")->required();
   state->replay->add_flag("--force", state->force, "Write into a non-empty folder that no viabot run made");
 

@@ -34,6 +34,24 @@ run_viabot bad_limit validate "$good" --max-samples lots
 expect_status bad_limit 2
 expect_stderr bad_limit 'max-samples'
 
+# Whole-number options take the notation their help texts use ("default
+# 5e7"), and refuse a fraction or a value out of range with what is allowed
+# (apps/whole_number_option.hpp).
+run_viabot limit_exponent validate "$good" --max-samples 5e7 --record-every 2e0
+expect_status limit_exponent 0
+run_viabot limit_fraction validate "$good" --max-samples 2.5
+expect_status limit_fraction 2
+expect_stderr limit_fraction "--max-samples: '2.5' is not a whole number; allowed: a whole number"
+# Regression: --record-every 0 was answered "not in range 0.000000 to" a
+# 309-digit number.
+run_viabot record_every_zero validate "$good" --record-every 0
+expect_status record_every_zero 2
+expect_stderr record_every_zero "--record-every: '0' is out of range; allowed: a whole number at least 1"
+run_viabot threads_fraction run "$good" --out out_threads --threads 1.5
+expect_status threads_fraction 2
+expect_stderr threads_fraction "--threads: '1.5' is not a whole number; allowed: a whole number from 1 to 1024"
+[[ -e out_threads ]] && fail "--threads 1.5: the output folder was created"
+
 for cmd in validate run; do
   run_viabot "missing_$cmd" $cmd "$work/does_not_exist.yaml" --out "$work/out_missing"
   [[ $cmd == validate ]] && run_viabot "missing_$cmd" validate "$work/does_not_exist.yaml"
