@@ -30,7 +30,8 @@ Command add_replay_command(CLI::App& app) {
   sub->add_option("--max-events", state->options.max_events, "Most events embedded (default 20000)")
       ->transform(whole_number(INT64_MIN, INT64_MAX))
       ->group("Limits");
-  sub->add_flag("--force", state->force, "Also for a folder that no viabot run made");
+  sub->add_flag("--force", state->force,
+                "Also for a folder that no viabot run made, and to replace an --out file that is not a viabot replay");
   sub->add_flag("--quiet,-q", state->quiet, "No closing line");
   sub->footer("\nOne self-contained HTML file (data, script and style inline; it loads nothing\n"
               "from anywhere): play, pause, scrub and speed; trails, headings and mode colours;\n"

@@ -1,6 +1,7 @@
 #include "viabot/io/html_replay.hpp"
 
 #include <algorithm>
+#include <fstream>
 #include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -250,6 +251,34 @@ std::string script_safe_json(const nlohmann::json& data) {
   return out;
 }
 
+// The tag every replay carries in its head (src/io/replay_assets/replay.html).
+constexpr std::string_view kGeneratorTag = R"(<meta name="generator" content="viabot replay">)";
+
+// Whether `path` is a replay viabot wrote: its generator tag among the first
+// bytes, where the template puts it.
+bool is_viabot_replay(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string head(4096, '\0');
+  in.read(head.data(), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<std::size_t>(in.gcount()));
+  return head.find(kGeneratorTag) != std::string::npos;
+}
+
+// A file the user chose as --out is replaced only if it is a replay viabot
+// wrote (or with `force`): anything else there may be the user's own.
+void refuse_to_replace_a_foreign_file(const std::filesystem::path& out, bool force) {
+  std::error_code ec;
+  const auto status = std::filesystem::status(out, ec);
+  if (!std::filesystem::exists(status)) return;
+  if (std::filesystem::is_directory(status)) {
+    throw OutputError("replay output '" + out.string() + "' is a folder; give the name of the file to write");
+  }
+  if (!force && !is_viabot_replay(out)) {
+    throw OutputError("replay output '" + out.string() + "' exists and is not a replay viabot wrote (it has no " +
+                      std::string(kGeneratorTag) + "); give another name, or --force to replace it");
+  }
+}
+
 }  // namespace
 
 void ReplayOptions::validate() const {
@@ -325,6 +354,7 @@ std::filesystem::path replay_output_directory(const std::filesystem::path& dir, 
   std::error_code ec;
   if (!std::filesystem::is_directory(parent, ec))
     throw OutputError("replay output '" + out.string() + "': folder '" + parent.string() + "' does not exist");
+  refuse_to_replace_a_foreign_file(out, force);
   const std::string html = render_html_replay(run, opts);
   AtomicFile file(parent, name, nullptr);
   file.write(html);

@@ -65,4 +65,19 @@ else
   kill -KILL "$pid"
 fi
 background_pids=""
+
+# `replay --out FILE` replaces only a replay viabot wrote: a user's file of
+# that name is refused, untouched, unless --force.
+run_viabot replay_run run "$scenario" --out "$work/tree/replayed" -q
+expect_status replay_run 0
+echo "my own page" >"$work/tree/page.html"
+run_viabot replay_foreign replay "$work/tree/replayed" --out "$work/tree/page.html" -q
+expect_status replay_foreign 2
+expect_stderr replay_foreign "page\.html' exists and is not a replay viabot wrote"
+[[ "$(cat "$work/tree/page.html")" == "my own page" ]] || fail "replay --out overwrote a user's file"
+run_viabot replay_forced replay "$work/tree/replayed" --out "$work/tree/page.html" --force -q
+expect_status replay_forced 0
+run_viabot replay_again replay "$work/tree/replayed" --out "$work/tree/page.html" -q
+expect_status replay_again 0
+grep -q 'content="viabot replay"' "$work/tree/page.html" && pass || fail "replay --out --force wrote no replay"
 finish

@@ -10,6 +10,8 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <random>
 #include <string>
@@ -334,6 +336,42 @@ TEST_F(HtmlReplayFolder, WritesElsewhereWhenAsked) {
   } catch (const OutputError& e) {
     EXPECT_CONTAINS(e.what(), "does not exist");
     EXPECT_CONTAINS(e.what(), "missing");
+  }
+}
+
+// A file of the --out name that is not a replay viabot wrote is the user's:
+// it is refused, byte for byte untouched, unless forced; a replay is simply
+// written again.
+TEST_F(HtmlReplayFolder, ReplacesOnlyAReplayItWroteUnlessForced) {
+  const auto dir = make_run("run");
+  const auto out = root_ / "notes.html";
+  {
+    std::ofstream(out) << "<html><head><title>my notes</title></head></html>\n";
+  }
+  const std::string mine = slurp(out);
+  try {
+    replay_output_directory(dir, {}, false, out);
+    FAIL() << "no error";
+  } catch (const OutputError& e) {
+    EXPECT_CONTAINS(e.what(), "notes.html");
+    EXPECT_CONTAINS(e.what(), "is not a replay viabot wrote");
+    EXPECT_CONTAINS(e.what(), "--force");
+  }
+  EXPECT_EQ(slurp(out), mine);
+  const std::string replay = render_html_replay(read_output_directory(dir), ReplayOptions{.title = "folder run"});
+  EXPECT_EQ(replay_output_directory(dir, {}, /*force=*/true, out), out);
+  EXPECT_EQ(slurp(out), replay);
+  // Now it is a replay: written again without --force.
+  { std::ofstream(out, std::ios::app) << "<!-- edited -->"; }
+  EXPECT_EQ(replay_output_directory(dir, {}, false, out), out);
+  EXPECT_EQ(slurp(out), replay);
+  // A folder of that name is not a file to write.
+  std::filesystem::create_directory(root_ / "a_folder");
+  try {
+    replay_output_directory(dir, {}, true, root_ / "a_folder");
+    FAIL() << "no error";
+  } catch (const OutputError& e) {
+    EXPECT_CONTAINS(e.what(), "is a folder");
   }
 }
 

@@ -111,7 +111,10 @@ void write_html_replay(OutputDirectory& dir, const RunOutput& run, const ReplayO
 /// sets.json) and writes the replay atomically (a hidden temporary renamed
 /// onto the name when complete). DIR must be a viabot folder
 /// (OutputDirectory::reopen) unless `force`. `out` empty: DIR/replay.html;
-/// otherwise the file `out` (its folder must exist). Returns the path written.
+/// otherwise the file `out` (its folder must exist), which may replace an
+/// existing file only if that is a replay viabot wrote (its generator tag)
+/// or with `force`: a user's file of that name is never overwritten
+/// silently (OutputError). Returns the path written.
 std::filesystem::path replay_output_directory(const std::filesystem::path& dir, const ReplayOptions& options = {},
                                               bool force = false, const std::filesystem::path& out = {});
 
