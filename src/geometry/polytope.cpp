@@ -211,6 +211,12 @@ Polytope Polytope::box(const Vector& lo, const Vector& hi) {
 
 double Polytope::max_violation(const Eigen::Ref<const Vector>& x) const {
   VIABOT_ASSERT(x.size() == dim(), "max_violation: point of the wrong dimension");
+  // A point with a NaN or an infinity is in no set, the whole space
+  // included: NaN, which every comparison (contains(), ≤ 0) answers no. The
+  // maximum below would drop a NaN row (std::max keeps its first argument)
+  // and could call such a point deep inside.
+  if (!x.allFinite()) [[unlikely]]
+    return std::numeric_limits<double>::quiet_NaN();
   const int m = static_cast<int>(num_facets());
   const double* a = coefficients_.data();
   const double* offsets = a + std::ptrdiff_t{m} * dim_;
@@ -237,6 +243,12 @@ std::vector<int> Polytope::active_facets(const Eigen::Ref<const Vector>& x, doub
   if (x.size() != dim())
     throw GeometryError("Polytope::active_facets: point has dimension " + std::to_string(x.size()) +
                         ", the set " + std::to_string(dim()));
+  // Every comparison with a NaN is false: such a point would have no active
+  // facet, and its tangent cone would be the whole space.
+  if (!x.allFinite()) {
+    throw GeometryError("Polytope::active_facets: the point " + detail::fmt_point(x.data(), x.size()) +
+                        " must be finite (no NaN or infinity)");
+  }
   std::vector<int> active;
   for (int i = 0; i < num_facets(); ++i) {
     if (b()[i] - A().row(i).dot(x) <= tol) active.push_back(i);

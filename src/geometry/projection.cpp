@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "active_basis.hpp"
+#include "format.hpp"
 #include "viabot/core/error.hpp"
 #include "viabot/geometry/polytope.hpp"
 
@@ -220,10 +221,18 @@ bool solve_projection(const Eigen::Ref<const Polytope::Matrix>& A, const Eigen::
                       " is empty; there is no point to project onto");
 }
 
-void check_point(const Polytope& P, Eigen::Index size, const char* who) {
-  if (size != P.dim())
-    throw GeometryError(std::string(who) + ": point has dimension " + std::to_string(size) +
+// A point with a NaN or an infinity has no projection: refused, rather than
+// answered with a point the active-set method made of it.
+[[noreturn]] void throw_not_finite(const char* who, const double* y, Eigen::Index size) {
+  throw GeometryError(std::string(who) + ": the point " + detail::fmt_point(y, size) +
+                      " must be finite (no NaN or infinity)");
+}
+
+void check_point(const Polytope& P, const Eigen::Ref<const Vector>& y, const char* who) {
+  if (y.size() != P.dim())
+    throw GeometryError(std::string(who) + ": point has dimension " + std::to_string(y.size()) +
                         ", the set has dimension " + std::to_string(P.dim()));
+  if (!y.allFinite()) throw_not_finite(who, y.data(), y.size());
 }
 
 // solve_projection, with a fallback for the sets where the active-set
@@ -255,6 +264,8 @@ void solve_or_fall_back(const Polytope& P, const double* y, DualState<N>& s) {
 
 Vector2 Polytope::project_2d(const Vector2& y) const {
   VIABOT_ASSERT(dim() == 2, "project_2d on a set that is not planar");
+  if (!std::isfinite(y.x()) || !std::isfinite(y.y())) [[unlikely]]
+    throw_not_finite("Polytope::project_2d", y.data(), 2);
   if (max_violation(y) <= 0.0) return y;
   DualState<2> s(2);
   solve_or_fall_back<2>(*this, y.data(), s);
@@ -262,7 +273,7 @@ Vector2 Polytope::project_2d(const Vector2& y) const {
 }
 
 Vector Polytope::project(const Eigen::Ref<const Vector>& y) const {
-  check_point(*this, y.size(), "Polytope::project");
+  check_point(*this, y, "Polytope::project");
   if (dim() == 2) return project_2d(Vector2(y[0], y[1]));
   if (max_violation(y) <= 0.0) return y;
   DualState<Eigen::Dynamic> s(dim());
@@ -272,7 +283,7 @@ Vector Polytope::project(const Eigen::Ref<const Vector>& y) const {
 }
 
 Polytope::Projection Polytope::project_with_multipliers(const Eigen::Ref<const Vector>& y) const {
-  check_point(*this, y.size(), "Polytope::project_with_multipliers");
+  check_point(*this, y, "Polytope::project_with_multipliers");
   DualState<Eigen::Dynamic> s(dim());
   const Vector yc = y;
   solve_or_fall_back<Eigen::Dynamic>(*this, yc.data(), s);
@@ -286,7 +297,7 @@ Polytope::Projection Polytope::project_with_multipliers(const Eigen::Ref<const V
 }
 
 double Polytope::distance(const Eigen::Ref<const Vector>& y) const {
-  check_point(*this, y.size(), "Polytope::distance");
+  check_point(*this, y, "Polytope::distance");
   if (dim() == 2) {
     const Vector2 p(y[0], y[1]);
     return (project_2d(p) - p).norm();

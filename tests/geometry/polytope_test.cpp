@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <cstring>
+#include <functional>
 #include <optional>
 #include <random>
 #include <set>
@@ -63,6 +64,43 @@ TEST(Polytope, DefaultIsWholePlane) {
   EXPECT_TRUE(P.contains(Vector2(7, 7), 0.0));
   EXPECT_EQ(P.scale(), 1.0);
   EXPECT_EQ(P.to_string(), "{whole R^2}");
+}
+
+// A point with a NaN or an infinity is in no set: the maximum over the rows
+// once dropped a NaN row (std::max keeps its first argument) and called a
+// NaN point inside a box, 2-D and n-D alike. The queries that must give a
+// point or a set of facets refuse it instead.
+TEST(Polytope, APointThatIsNotFiniteIsInNoSetAndHasNoProjection) {
+  const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+  const Polytope box = Polytope::box(Vector2(0, 0), Vector2(1, 1));
+  const Polytope cube = Polytope::box(Vector::Zero(3), Vector::Ones(3));
+  for (const Vector2& x : {Vector2(nan, 0.5), Vector2(0.5, nan), Vector2(inf, 0.5), Vector2(-inf, -inf)}) {
+    for (const Polytope* set : {&box, static_cast<const Polytope*>(nullptr)}) {
+      const Polytope whole;
+      const Polytope& P = set != nullptr ? *set : whole;
+      EXPECT_TRUE(std::isnan(P.max_violation(x))) << P.to_string() << " at " << x.transpose();
+      EXPECT_FALSE(P.contains(x, 1e9)) << P.to_string() << " at " << x.transpose();
+      for (const auto& query : std::vector<std::function<void()>>{
+               [&] { P.project(x); }, [&] { P.project_2d(x); }, [&] { P.distance(x); },
+               [&] { P.project_with_multipliers(x); }, [&] { P.active_facets(x, 1e-9); },
+               [&] { P.tangent_cone(x, 1e-9); }}) {
+        try {
+          query();
+          ADD_FAILURE() << "no error for " << x.transpose() << " in " << P.to_string();
+        } catch (const GeometryError& e) {
+          EXPECT_NE(std::string(e.what()).find("must be finite (no NaN or infinity)"), std::string::npos) << e.what();
+        }
+      }
+    }
+  }
+  Vector y = Vector::Constant(3, 0.5);
+  y[1] = nan;
+  EXPECT_TRUE(std::isnan(cube.max_violation(y)));
+  EXPECT_FALSE(cube.contains(y, 1e9));
+  EXPECT_THROW(cube.project(y), GeometryError);
+  // Finite points are answered as before.
+  EXPECT_EQ(box.max_violation(Vector2(0.5, 0.25)), -0.25);
+  EXPECT_EQ(box.project(Vector2(2, 0.5)), Vector2(1, 0.5));
 }
 
 TEST(Polytope, WholeSpaceOfAnyDimension) {

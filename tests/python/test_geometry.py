@@ -65,6 +65,16 @@ def test_projection_onto_a_box_is_clamping():
     assert p.distance([4, 0]) == 3.0
 
 
+def test_a_point_that_is_not_finite_is_in_no_set():
+    p = Polytope.box([0, 0], [1, 1])
+    for x in ([math.nan, 0.5], [0.5, math.inf]):
+        assert not p.contains(x)
+        assert math.isnan(p.max_violation(x))
+        with pytest.raises(viabot.GeometryError, match=r"must be finite \(no NaN or infinity\)"):
+            p.project(x)
+    assert not Polytope.whole_space(2).contains([math.nan, 0])
+
+
 def test_projection_kkt_certificate():
     p = Polytope.regular_polygon(7, 1.0)
     y = np.array([2.0, 1.5])

@@ -107,9 +107,10 @@ class Polytope {
   bool is_whole_space() const { return rows_ == 0; }
 
   /// max_i (aᵢ·x − bᵢ): positive outside (the distance past the worst
-  /// facet), ≤ 0 inside. −∞ for the whole space.
+  /// facet), ≤ 0 inside. −∞ for the whole space. NaN if x has a NaN or an
+  /// infinite coordinate: such a point is in no set.
   double max_violation(const Eigen::Ref<const Vector>& x) const;
-  /// max_violation(x) ≤ tol.
+  /// max_violation(x) ≤ tol (false for a point that is not finite).
   bool contains(const Eigen::Ref<const Vector>& x, double tol) const;
   /// other ⊆ P within tol: for every row of P, max over `other` of aᵢ·x is
   /// ≤ bᵢ + tol (one LP per row; unbounded maxima mean "not contained").
@@ -158,15 +159,17 @@ class Polytope {
   /// fail too, the result is the Chebyshev center: a point of P within
   /// is_empty()'s tolerance, not the nearest one.
   /// dim() == 2 goes through project_2d(), which allocates nothing.
+  /// Throws GeometryError if P is empty or y has a NaN or an infinity.
   Vector project(const Eigen::Ref<const Vector>& y) const;
-  /// Euclidean distance from y to P (0 inside).
+  /// Euclidean distance from y to P (0 inside). Throws as project() does.
   double distance(const Eigen::Ref<const Vector>& y) const;
 
   /// The allocation-free path of project() for dim() == 2 (the per-step
   /// path): returns y itself when y ∈ P (max_violation(y) ≤ 0), otherwise the
   /// dual active-set solution with at most two active facets. Same result as
-  /// project(). Throws GeometryError only if P is empty. The sliver fallback
-  /// (project(), "Slivers") allocates; the ordinary path does not.
+  /// project(). Throws GeometryError only if P is empty or y is not
+  /// finite. The sliver fallback (project(), "Slivers") allocates; the
+  /// ordinary path does not.
   Vector2 project_2d(const Vector2& y) const;
 
   /// The projection together with its KKT certificate:
@@ -182,8 +185,10 @@ class Polytope {
 
   /// The tangent cone T(x, P) of Def. 4, for x ∈ P: { y : aᵢ·y ≤ 0 for every
   /// facet with bᵢ − aᵢ·x ≤ tol }. The whole space at interior points.
+  /// Throws GeometryError, as active_facets() does, for x not finite.
   Polytope tangent_cone(const Eigen::Ref<const Vector>& x, double tol) const;
   /// Indices of the facets with bᵢ − aᵢ·x ≤ tol (the active set at x).
+  /// Throws GeometryError if x has a NaN or an infinity.
   std::vector<int> active_facets(const Eigen::Ref<const Vector>& x, double tol) const;
 
   /// P ∩ Q: the rows of both, sorted in a canonical (lexicographic) order and
