@@ -69,6 +69,26 @@ PathConstraint* constraint_scratch(std::size_t rows) {
   return scratch.data();
 }
 
+// reset() and step() judge only a state they can: the model's size, every
+// coordinate finite, and a finite time. A NaN compares false with every
+// facet, so a NaN position would be judged inside its set and given a
+// command; refused instead, with what was passed.
+[[noreturn]] void throw_bad_state(const RobotModel& model, const std::string& name, const char* who, double t,
+                                  const StateVector& q) {
+  std::string text = "(";
+  for (Eigen::Index k = 0; k < q.size(); ++k) text += (k == 0 ? "" : ", ") + format_value(q[k]);
+  throw BehaviorError("behavior '" + name + "': " + who + ": the state must be " +
+                      std::to_string(model.state_size()) + " finite numbers and the time finite (got q = " + text +
+                      "), t = " + format_value(t) + ")");
+}
+
+void check_state(const RobotModel& model, const std::string& name, const char* who, double t,
+                 const StateVector& q) {
+  if (q.size() == model.state_size() && q.allFinite() && std::isfinite(t)) [[likely]]
+    return;
+  throw_bad_state(model, name, who, t, q);
+}
+
 }  // namespace
 
 const char* to_string(Mode m) { return m == Mode::kViable ? "viable" : "not_viable"; }
@@ -251,6 +271,7 @@ void BehaviorAutomaton::compute_target(const Vector2& x) {
 }
 
 void BehaviorAutomaton::reset(double t, const StateVector& q) {
+  check_state(*model_, behavior_.name, "reset", t, q);
   const Vector2 x = RobotModel::position(q);
   mode_ = guard(soft_rows_, x, Mode::kNotViable);
   stabilizer_memory_ = {};
@@ -318,6 +339,7 @@ Mode BehaviorAutomaton::guard_from(double violation, double tolerance, Mode from
 }
 
 StepResult BehaviorAutomaton::step(double t, const StateVector& q) {
+  check_state(*model_, behavior_.name, "step", t, q);
   StepResult out;
   const Vector2 x = RobotModel::position(q);
   const Mode before = mode_;

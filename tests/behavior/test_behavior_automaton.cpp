@@ -3,8 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <limits>
 #include <numbers>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "support/random.hpp"
@@ -133,6 +135,48 @@ void check_sampled_data_viability(std::uint64_t seed, const Vector2& where, int 
     }
     // Never more than rounding outside, at the end either.
     EXPECT_LE(set.max_violation(RobotModel::position(q)), 1e-9);
+  }
+}
+
+// A state with a NaN or an infinity, a time that is not finite, or a state
+// of the wrong size is refused, not judged: a NaN position compares false
+// with every facet and was called inside its set (mode z0, a command to
+// hold). The refusal changes nothing: the next good step is the one a fresh
+// automaton takes.
+TEST(BehaviorAutomaton, AStateThatIsNotFiniteIsRefusedAndChangesNothing) {
+  const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+  const Unicycle model(0.2, 1.0);
+  const Behavior b = behavior_in(Polytope::regular_polygon(8, 1.0), elliptic(), "ring");
+  BehaviorAutomaton automaton(model, b, 0.1), fresh(model, b, 0.1);
+  automaton.reset(0.0, pose(0.1, 0.2, 0.3));
+  fresh.reset(0.0, pose(0.1, 0.2, 0.3));
+  StateVector too_long(4);
+  too_long << 0.1, 0.2, 0.3, 0.0;
+  const std::vector<std::pair<double, StateVector>> bad = {
+      {0.0, pose(nan, 0.2, 0.3)}, {0.0, pose(0.1, inf, 0.3)}, {0.0, pose(0.1, 0.2, nan)},
+      {nan, pose(0.1, 0.2, 0.3)}, {inf, pose(0.1, 0.2, 0.3)}, {0.0, too_long}};
+  for (const auto& [t, q] : bad) {
+    for (const bool reset : {false, true}) {
+      try {
+        if (reset) {
+          automaton.reset(t, q);
+        } else {
+          automaton.step(t, q);
+        }
+        ADD_FAILURE() << "no error for t = " << t << ", q = " << q.transpose();
+      } catch (const BehaviorError& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find("behavior 'ring': "), std::string::npos) << what;
+        EXPECT_NE(what.find("the state must be 3 finite numbers and the time finite"), std::string::npos) << what;
+      }
+    }
+  }
+  StateVector q = pose(0.1, 0.2, 0.3);
+  for (int k = 0; k < 50; ++k) {
+    const StepResult got = automaton.step(0.1 * k, q), want = fresh.step(0.1 * k, q);
+    ASSERT_EQ(got.u, want.u) << "step " << k;
+    ASSERT_EQ(got.mode, want.mode) << "step " << k;
+    q = model.advance(q, got.u, 0.1);
   }
 }
 

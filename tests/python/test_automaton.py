@@ -142,3 +142,10 @@ def test_automaton_errors():
         BehaviorAutomaton(model, Behavior("b"), 0.01).run([0, 0, 0], -1)
     with pytest.raises(viabot.InputError, match=r"BehaviorAutomaton.step: q must be a 1-D array of 3 numbers"):
         BehaviorAutomaton(model, Behavior("b"), 0.01).step(0, [0, 0])
+    # A NaN state (a sensor's glitch) is refused, never judged inside the set.
+    a = BehaviorAutomaton(model, Behavior("b", soft_set=Polytope.box([-1, -1], [1, 1])), 0.01)
+    a.reset(0.0, [0, 0, 0])
+    with pytest.raises(viabot.BehaviorError, match="the state must be 3 finite numbers and the time finite"):
+        a.step(0.0, [0, math.nan, 0])
+    with pytest.raises(viabot.BehaviorError, match="the state must be 3 finite numbers and the time finite"):
+        a.reset(math.inf, [0, 0, 0])

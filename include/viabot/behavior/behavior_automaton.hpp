@@ -132,11 +132,14 @@ class BehaviorAutomaton {
                     AutomatonOptions options = {});
 
   /// Sets the initial mode from q at time t (no event) and clears the
-  /// history. Call before the first step().
+  /// history. Call before the first step(). Throws BehaviorError unless q
+  /// has the model's state_size() coordinates, all finite, and t is finite.
   void reset(double t, const StateVector& q);
 
   /// One control step at sample time t with state q: guards, then the
-  /// command to hold over [t, t + dt].
+  /// command to hold over [t, t + dt]. Throws BehaviorError for a q or t as
+  /// reset() does (a NaN from a sensor is refused, never judged inside the
+  /// set), and changes nothing then.
   StepResult step(double t, const StateVector& q);
 
   /// The supervisor's update (Fig. 1): C jumps to (soft, hard) at time t,
