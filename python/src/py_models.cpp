@@ -4,14 +4,33 @@
 
 #include "common.hpp"
 #include "viabot/core/error.hpp"
+#include "viabot/core/format.hpp"
 #include "viabot/models/car_like.hpp"
 #include "viabot/models/unicycle.hpp"
 
 namespace viabot::python {
 namespace {
 
-StateVector state(const RobotModel& m, const Array& q, const char* what) { return to_state(q, what, m.state_size()); }
-InputVector input(const RobotModel& m, const Array& u, const char* what) { return to_input(u, what, m.input_size()); }
+// The models' C++ members take finite states, inputs and times as given
+// (their callers in the library never pass others); from Python, anything
+// else is refused here with its name rather than turned into NaNs.
+template <class V>
+V finite(V v, const char* what) {
+  if (!v.allFinite()) throw InputError(std::string(what) + " must be finite (no NaN or infinity)");
+  return v;
+}
+StateVector state(const RobotModel& m, const Array& q, const char* what) {
+  return finite(to_state(q, what, m.state_size()), what);
+}
+InputVector input(const RobotModel& m, const Array& u, const char* what) {
+  return finite(to_input(u, what, m.input_size()), what);
+}
+double held_time(double dt, const char* what) {
+  if (!(dt >= 0) || !std::isfinite(dt)) {
+    throw InputError(std::string(what) + " must be a finite number >= 0 s (got " + format_value(dt) + ")");
+  }
+  return dt;
+}
 
 std::vector<PathConstraint> constraints_of(const Array& rows) {
   const auto r = to_matrix(rows, "nearest_admissible_input: constraints", 3);
@@ -76,7 +95,8 @@ a linear functional of the position takes along it.
       .def(
           "advance",
           [](const RobotModel& r, const Array& q, const Array& u, double dt) {
-            return to_array(r.advance(state(r, q, "advance: q"), input(r, u, "advance: u"), dt));
+            return to_array(
+                r.advance(state(r, q, "advance: q"), input(r, u, "advance: u"), held_time(dt, "advance: dt")));
           },
           py::arg("q"), py::arg("u"), py::arg("dt"),
           "The state after holding u for dt >= 0 from q (exact for the unicycle and the car; theta wrapped to "
@@ -85,7 +105,8 @@ a linear functional of the position takes along it.
           "rollout",
           [](const RobotModel& r, const Array& q0, const Array& inputs, double dt) {
             StateVector q = state(r, q0, "rollout: q0");
-            const auto u = to_matrix(inputs, "rollout: inputs", r.input_size());
+            held_time(dt, "rollout: dt");
+            const auto u = finite(to_matrix(inputs, "rollout: inputs", r.input_size()), "rollout: inputs");
             Polytope::Matrix out(u.rows() + 1, r.state_size());
             out.row(0) = q.transpose();
             for (Eigen::Index k = 0; k < u.rows(); ++k) {
@@ -108,8 +129,8 @@ a linear functional of the position takes along it.
       .def(
           "path_support",
           [](const RobotModel& r, const Array& q, const Array& u, double dt, const Array& normal) {
-            return r.path_support(state(r, q, "path_support: q"), input(r, u, "path_support: u"), dt,
-                                  to_vector2(normal, "path_support: normal"));
+            return r.path_support(state(r, q, "path_support: q"), input(r, u, "path_support: u"),
+                                  held_time(dt, "path_support: dt"), to_vector2(normal, "path_support: normal"));
           },
           py::arg("q"), py::arg("u"), py::arg("dt"), py::arg("normal"),
           "max over s in [0, dt] of normal.(pos(s) - pos(0)) along the held motion (>= 0, since s = 0 is included). "
@@ -119,7 +140,8 @@ a linear functional of the position takes along it.
           [](const RobotModel& r, const Array& q, const Array& p, double dt, const Array& constraints) {
             const auto c = constraints_of(constraints);
             return r.nearest_admissible_input(state(r, q, "nearest_admissible_input: q"),
-                                              state(r, p, "nearest_admissible_input: p"), dt, c);
+                                              state(r, p, "nearest_admissible_input: p"),
+                                              held_time(dt, "nearest_admissible_input: dt"), c);
           },
           py::arg("q"), py::arg("p"), py::arg("dt"), py::arg("constraints") = py::array_t<double>(),
           "argmin ||f(q, u) - p|| over u in U such that, holding u for dt, every constraint holds (sampled-data "
@@ -134,7 +156,7 @@ a linear functional of the position takes along it.
             const InputVector u = r.stabilizing_input(state(r, q, "stabilizing_input: q"),
                                                       to_vector2(target, "stabilizing_input: target"),
                                                       to_vector2(target_velocity, "stabilizing_input: target_velocity"),
-                                                      dt, mem);
+                                                      held_time(dt, "stabilizing_input: dt"), mem);
             return py::make_tuple(to_array(u), mem.driving);
           },
           py::arg("q"), py::arg("target"), py::arg("target_velocity") = std::vector<double>{0.0, 0.0},

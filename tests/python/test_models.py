@@ -106,3 +106,15 @@ def test_model_errors():
         Unicycle().advance([0, 0, 0], [1, 2, 3], 0.1)
     with pytest.raises(viabot.InputError, match="constraint row 0 must have a finite non-zero normal"):
         Unicycle().nearest_admissible_input([0, 0, 0], [0, 0, 0], 0.1, [[0, 0, 1]])
+    # States, inputs and periods that are not finite, and negative periods,
+    # are refused by name instead of turned into NaNs.
+    with pytest.raises(viabot.InputError, match=r"advance: q must be finite \(no NaN or infinity\)"):
+        Unicycle().advance([0, 0, math.nan], [0.1, 0.1], 0.1)
+    with pytest.raises(viabot.InputError, match=r"advance: u must be finite"):
+        Unicycle().advance([0, 0, 0], [math.inf, 0.1], 0.1)
+    with pytest.raises(viabot.InputError, match=r"advance: dt must be a finite number >= 0 s \(got -0.1\)"):
+        Unicycle().advance([0, 0, 0], [0.1, 0.1], -0.1)
+    with pytest.raises(viabot.InputError, match=r"rollout: inputs must be finite"):
+        Unicycle().rollout([0, 0, 0], [[0.1, 0.0], [math.nan, 0.0]], 0.1)
+    with pytest.raises(viabot.InputError, match=r"nearest_admissible_input: dt must be a finite number >= 0 s"):
+        Unicycle().nearest_admissible_input([0, 0, 0], [0, 0, 0], math.nan)
