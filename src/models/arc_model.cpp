@@ -220,8 +220,8 @@ class Search {
 
 // Step 3b of nearest_admissible_input (arc_model.hpp): a uniform grid on
 // [lo, hi] plus the special turn rates, sorted; the best node is refined by
-// Brent's method between its neighbours. Kept out of line: its buffers are
-// only paid for when the certificate fails.
+// Brent's method between its nearest distinct neighbours. Kept out of line:
+// its buffers are only paid for when the certificate fails.
 Candidate robust_search(Search& search, double lo, double hi, double wclamp, double proj_omega,
                         std::span<const NearConstraint> near, double dt, double wstar, double W,
                         double turn_radius) {
@@ -252,17 +252,27 @@ Candidate robust_search(Search& search, double lo, double hi, double wclamp, dou
   }
   std::sort(nodes.begin(), nodes.begin() + num_nodes);
 
-  std::array<Candidate, kMaxNodes> values;
   int best_node = 0;
-  for (int k = 0; k < num_nodes; ++k) {
-    values[k] = search.eval(nodes[k]);
-    if (better(values[k], values[best_node], wstar)) best_node = k;
+  Candidate best = search.eval(nodes[0]);
+  for (int k = 1; k < num_nodes; ++k) {
+    const Candidate value = search.eval(nodes[k]);
+    if (better(value, best, wstar)) {
+      best = value;
+      best_node = k;
+    }
   }
-  Candidate best = values[best_node];
-  const double a = nodes[std::max(0, best_node - 1)];
-  const double b = nodes[std::min(num_nodes - 1, best_node + 1)];
+  // Brent runs between the nearest nodes on either side that are not the
+  // best node again: ω*, its clamp, the projection's ω and the grid's middle
+  // node often coincide (the bracket is centred on ω*), and a duplicate as
+  // the neighbour would leave one side of the best node unsearched.
+  const double gap = ArcModel::kOmegaTolerance * W;
+  int left = best_node, right = best_node;
+  while (left > 0 && nodes[left] > nodes[best_node] - gap) --left;
+  while (right < num_nodes - 1 && nodes[right] < nodes[best_node] + gap) ++right;
+  const double a = nodes[left];
+  const double b = nodes[right];
   if (b > a) {
-    const Candidate refined = search.refine(a, b, values[best_node], ArcModel::kOmegaTolerance * W);
+    const Candidate refined = search.refine(a, b, best, ArcModel::kOmegaTolerance * W);
     if (better(refined, best, wstar)) best = refined;
   }
   return best;

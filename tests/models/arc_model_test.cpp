@@ -4,7 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <numbers>
 #include <vector>
@@ -248,6 +250,44 @@ TEST_P(ArcModelProperties, NearestAdmissibleInputIsOptimalAgainstBruteForce) {
     ASSERT_LE(r.cost, brute + kSlack * (1.0 + brute));
   }
   std::printf("[ stats    ] largest (ours - brute force) %.3g\n", worst);
+}
+
+// Found by the seed-offset soak (offset 39, case 29 of the test above): the
+// robust search's bracket [ω* − R, ω* + R] is centred on ω*, so its middle
+// grid node, ω* clamped and the projection's ω were one node three times,
+// and Brent ran between the best node and its own duplicate: the side where
+// the minimum lay was never searched, and the answer cost 6.4e-7 more than
+// the minimum (0.026891555 against 0.026890695, exact h on 2·10⁶ turn rates).
+TEST(ArcModel, TheRobustSearchLooksOnBothSidesOfACoincidentBestNode) {
+  const CarLike car(0.19756243818031166, 0.44188147469257699);
+  const StateVector q = pose(0.9833928786778241, -0.24093649249425164, 0.337210152928062);
+  const StateVector p = pose(0.13038828526470142, 0.15738778169406989, -0.10449059985612655);
+  const double dt = 0.060030535101246001;
+  const std::vector<PathConstraint> constraints = {
+      {Vector2(0.18150271153682146, -0.98339044418012389), 0.00025924448473546422},
+      {Vector2(0.35938040929626691, -0.93319114945119774), 9.9326445281550324e-05}};
+  AdmissibleSearchStats stats;
+  const AdmissibleInput r = car.nearest_admissible_input(q, p, dt, constraints, &stats);
+  ASSERT_FALSE(stats.certified);  // the robust search answered
+  const Case c{q, p, dt, constraints};
+  ASSERT_TRUE(admissible(car, c, r.u[0], r.u[1]));
+  // h(ω) in closed form: the speed is v* clamped to [r|ω|, V(ω)], V from the
+  // support of the unit-speed arc, which scales with v.
+  const double vstar = p[0] * std::cos(q[2]) + p[1] * std::sin(q[2]);
+  double best = std::numeric_limits<double>::infinity();
+  const double W = car.omega_bound();
+  for (int k = 0; k <= 200000; ++k) {
+    const double w = -W + 2.0 * W * k / 200000;
+    double V = car.v_max();
+    for (const PathConstraint& pc : constraints) {
+      const double support = car.path_support(q, input(1.0, w), dt, pc.normal);
+      if (support > 0.0) V = std::min(V, pc.allowed_growth / support);
+    }
+    if (V < car.turn_radius() * std::abs(w)) continue;
+    best = std::min(best, cost_of(q, p, std::clamp(vstar, car.turn_radius() * std::abs(w), V), w));
+  }
+  EXPECT_NEAR(best, 0.0268906947, 1e-10);
+  EXPECT_LE(r.cost, best + 1e-13);
 }
 
 INSTANTIATE_TEST_SUITE_P(Models, ArcModelProperties, testing::Values(false, true),

@@ -52,8 +52,9 @@
 //     kGridIntervals + 1 uniform nodes plus ω* (clamped), the projection's ω,
 //     0 (for the car) and each constraint's tangency turn rates (where its
 //     M_i(ω) leaves 0). The best node is refined by Brent's method (parabolic
-//     steps with golden-section safeguard) on its two neighbouring nodes down
-//     to |Δω| ≤ kOmegaTolerance·W. The result is the global minimizer up to
+//     steps with golden-section safeguard) between the nearest nodes on
+//     either side of it (nodes that coincide with it, as ω* and the grid's
+//     middle node often do, are passed over) down to |Δω| ≤ kOmegaTolerance·W. The result is the global minimizer up to
 //     that tolerance whenever h has a single local minimum between
 //     neighbouring nodes; narrower dips than the grid spacing may be missed
 //     (the tests compare with a dense brute-force search).
