@@ -67,10 +67,12 @@ WholeNumberParse parse_whole_number(std::string_view text, std::int64_t& value) 
 }
 
 CLI::Validator whole_number(std::int64_t min, std::int64_t max) {
-  const std::string allowed =
-      min == INT64_MIN && max == INT64_MAX ? "a whole number, in digits (50000000) or with an exponent (5e7)"
-      : max == INT64_MAX                   ? "a whole number at least " + std::to_string(min)
-                                           : "a whole number from " + std::to_string(min) + " to " + std::to_string(max);
+  std::string allowed = "a whole number, in digits (50000000) or with an exponent (5e7)";
+  if (max != INT64_MAX) {
+    allowed = "a whole number from " + std::to_string(min) + " to " + std::to_string(max);
+  } else if (min != INT64_MIN) {
+    allowed = "a whole number at least " + std::to_string(min);
+  }
   return CLI::Validator(
       [min, max, allowed](std::string& text) -> std::string {
         std::int64_t value = 0;
