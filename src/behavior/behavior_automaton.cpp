@@ -82,11 +82,14 @@ PathConstraint* constraint_scratch(std::size_t rows) {
                       "), t = " + format_value(t) + ")");
 }
 
-void check_state(const RobotModel& model, const std::string& name, const char* who, double t,
-                 const StateVector& q) {
-  if (q.size() == model.state_size() && q.allFinite() && std::isfinite(t)) [[likely]]
-    return;
-  throw_bad_state(model, name, who, t, q);
+// x − x is 0 for every finite x and NaN for a NaN or an infinity, so one
+// sum tells whether the time and every coordinate are finite (a few
+// instructions: step() runs this for every robot at every sample).
+// The caller has checked q.size() == state_size() ≥ 3 (x, y, θ first).
+bool all_finite(double t, const StateVector& q) {
+  double zero = (t - t) + (q[0] - q[0]) + (q[1] - q[1]) + (q[2] - q[2]);
+  for (Eigen::Index k = 3; k < q.size(); ++k) zero += q[k] - q[k];
+  return zero == 0.0;
 }
 
 }  // namespace
@@ -106,7 +109,8 @@ void AutomatonOptions::validate() const {
 
 BehaviorAutomaton::BehaviorAutomaton(const RobotModel& model, Behavior behavior, double dt,
                                      AutomatonOptions options)
-    : model_(&model), behavior_(std::move(behavior)), dt_(dt), options_(options) {
+    : model_(&model), behavior_(std::move(behavior)), dt_(dt), options_(options),
+      state_size_(static_cast<std::uint8_t>(model.state_size())) {
   const std::string who = "behavior '" + behavior_.name + "'";
   if (!(dt > 0) || !std::isfinite(dt)) {
     throw BehaviorError(who + ": control period dt must be a finite number > 0 s (got " + format_value(dt) +
@@ -271,7 +275,8 @@ void BehaviorAutomaton::compute_target(const Vector2& x) {
 }
 
 void BehaviorAutomaton::reset(double t, const StateVector& q) {
-  check_state(*model_, behavior_.name, "reset", t, q);
+  if (q.size() != state_size_ || !all_finite(t, q)) [[unlikely]]
+    throw_bad_state(*model_, behavior_.name, "reset", t, q);
   const Vector2 x = RobotModel::position(q);
   mode_ = guard(soft_rows_, x, Mode::kNotViable);
   stabilizer_memory_ = {};
@@ -339,7 +344,8 @@ Mode BehaviorAutomaton::guard_from(double violation, double tolerance, Mode from
 }
 
 StepResult BehaviorAutomaton::step(double t, const StateVector& q) {
-  check_state(*model_, behavior_.name, "step", t, q);
+  if (q.size() != state_size_ || !all_finite(t, q)) [[unlikely]]
+    throw_bad_state(*model_, behavior_.name, "step", t, q);
   StepResult out;
   const Vector2 x = RobotModel::position(q);
   const Mode before = mode_;

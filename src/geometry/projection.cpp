@@ -264,7 +264,7 @@ void solve_or_fall_back(const Polytope& P, const double* y, DualState<N>& s) {
 
 Vector2 Polytope::project_2d(const Vector2& y) const {
   VIABOT_ASSERT(dim() == 2, "project_2d on a set that is not planar");
-  if (!std::isfinite(y.x()) || !std::isfinite(y.y())) [[unlikely]]
+  if (!((y.x() - y.x()) + (y.y() - y.y()) == 0.0)) [[unlikely]]  // x − x is 0 exactly for finite x
     throw_not_finite("Polytope::project_2d", y.data(), 2);
   if (max_violation(y) <= 0.0) return y;
   DualState<2> s(2);

@@ -236,6 +236,9 @@ class BehaviorAutomaton {
   bool has_previous_ = false;
   bool sets_jumped_ = false;
   Mode mode_ = Mode::kViable;
+  // model_->state_size(), kept for the check of every step()'s state (in
+  // the padding after the flags: the automaton stays 512 bytes).
+  std::uint8_t state_size_ = 0;
 };
 
 }  // namespace viabot
