@@ -105,8 +105,10 @@ TEST(AvoidRobotsEncounters, RandomCrossingsArriveWithinTwoAndAHalfTimesTheTripAl
   std::mt19937_64 rng(viabot::test_support::test_seed(20261218));
   std::vector<double> worst;  // per case, the slower robot's time over its trip alone
   for (int k = 0; k < 40; ++k) {
-    const double angle = (k % 2 == 0 ? 1.0 : -1.0) * test_support::uniform_from(rng, 20.0, 160.0) * std::numbers::pi / 180.0;
-    const double da = 4.0 + test_support::uniform_from(rng, 0.0, 3.0), db = 4.0 + test_support::uniform_from(rng, 0.0, 3.0);
+    const double degrees = test_support::uniform_from(rng, 20.0, 160.0);
+    const double angle = (k % 2 == 0 ? 1.0 : -1.0) * degrees * std::numbers::pi / 180.0;
+    const double da = 4.0 + test_support::uniform_from(rng, 0.0, 3.0);
+    const double db = 4.0 + test_support::uniform_from(rng, 0.0, 3.0);
     const std::vector<double> t = times_to_goal(crossing(angle, da, db), 80.0);
     const double ratio = std::max(t[0] / (2 * da / kSpeed + 1.5), t[1] / (2 * db / kSpeed + 1.5));
     EXPECT_LE(ratio, 2.5) << "case " << k << ": " << angle << " rad, " << da << " m and " << db << " m";

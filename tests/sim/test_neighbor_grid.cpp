@@ -120,7 +120,10 @@ void expect_brute_force(const NeighborLists& lists, const std::vector<Vector2>& 
 TEST(NeighborLists, AreTheBruteForceInIndexOrderForAnySplitAndSkin) {
   std::mt19937_64 rng(viabot::test_support::test_seed(7));
   std::vector<Vector2> points(300);
-  for (auto& p : points) p = Vector2(test_support::uniform_from(rng, -40.0, 40.0), test_support::uniform_from(rng, -40.0, 40.0));
+  for (auto& p : points) {
+    const double x = test_support::uniform_from(rng, -40.0, 40.0);
+    p = Vector2(x, test_support::uniform_from(rng, -40.0, 40.0));
+  }
   for (const double skin : {0.0, 2.0, 15.0}) {
     for (const int parts : {1, 2, 7}) {
       NeighborLists lists;

@@ -268,7 +268,9 @@ Simulation make_swap_round_a_post(std::uint64_t seed, bool general, bool remedy 
   Simulation sim(World{}, options);
   const auto model = std::make_shared<Unicycle>(1.0, 2.0);
   const int n = 3 + static_cast<int>(test_support::unit_from(rng) * 8);
-  const double ring = 3.0 + 5.0 * test_support::unit_from(rng), radius = 0.3 + 0.3 * test_support::unit_from(rng), pass_gain = test_support::unit_from(rng) < 0.5 ? 0.0 : 4.0;
+  const double ring = 3.0 + 5.0 * test_support::unit_from(rng);
+  const double radius = 0.3 + 0.3 * test_support::unit_from(rng);
+  const double pass_gain = test_support::unit_from(rng) < 0.5 ? 0.0 : 4.0;
   for (int i = 0; i <= n; ++i) {
     RobotSetup setup;
     setup.name = std::string(1, 'r').append(std::to_string(i));

@@ -54,7 +54,8 @@
 //     M_i(ω) leaves 0). The best node is refined by Brent's method (parabolic
 //     steps with golden-section safeguard) between the nearest nodes on
 //     either side of it (nodes that coincide with it, as ω* and the grid's
-//     middle node often do, are passed over) down to |Δω| ≤ kOmegaTolerance·W. The result is the global minimizer up to
+//     middle node often do, are passed over) down to
+//     |Δω| ≤ kOmegaTolerance·W. The result is the global minimizer up to
 //     that tolerance whenever h has a single local minimum between
 //     neighbouring nodes; narrower dips than the grid spacing may be missed
 //     (the tests compare with a dense brute-force search).
