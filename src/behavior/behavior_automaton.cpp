@@ -75,11 +75,9 @@ PathConstraint* constraint_scratch(std::size_t rows) {
 // command; refused instead, with what was passed.
 [[noreturn]] void throw_bad_state(const RobotModel& model, const std::string& name, const char* who, double t,
                                   const StateVector& q) {
-  std::string text = "(";
-  for (Eigen::Index k = 0; k < q.size(); ++k) text += (k == 0 ? "" : ", ") + format_value(q[k]);
   throw BehaviorError("behavior '" + name + "': " + who + ": the state must be " +
-                      std::to_string(model.state_size()) + " finite numbers and the time finite (got q = " + text +
-                      "), t = " + format_value(t) + ")");
+                      std::to_string(model.state_size()) + " finite numbers and the time finite (got q = " +
+                      format_point(q.data(), q.size()) + ", t = " + format_value(t) + ")");
 }
 
 // x − x is 0 for every finite x and NaN for a NaN or an infinity, so one

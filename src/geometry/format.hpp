@@ -12,11 +12,4 @@ inline std::string fmt(double v) {
   return buf;
 }
 
-/// "(x0, x1, …)" of the n coordinates at v.
-inline std::string fmt_point(const double* v, long n) {
-  std::string text = "(";
-  for (long k = 0; k < n; ++k) text += (k == 0 ? "" : ", ") + fmt(v[k]);
-  return text + ")";
-}
-
 }  // namespace viabot::detail

@@ -11,6 +11,7 @@
 
 #include "format.hpp"
 #include "viabot/core/error.hpp"
+#include "viabot/core/format.hpp"
 
 namespace viabot {
 namespace {
@@ -249,7 +250,7 @@ std::vector<int> Polytope::active_facets(const Eigen::Ref<const Vector>& x, doub
   // Every comparison with a NaN is false: such a point would have no active
   // facet, and its tangent cone would be the whole space.
   if (!x.allFinite()) {
-    throw GeometryError("Polytope::active_facets: the point " + detail::fmt_point(x.data(), x.size()) +
+    throw GeometryError("Polytope::active_facets: the point " + format_point(x.data(), x.size()) +
                         " must be finite (no NaN or infinity)");
   }
   std::vector<int> active;

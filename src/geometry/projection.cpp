@@ -5,8 +5,8 @@
 #include <limits>
 
 #include "active_basis.hpp"
-#include "format.hpp"
 #include "viabot/core/error.hpp"
+#include "viabot/core/format.hpp"
 #include "viabot/geometry/polytope.hpp"
 
 namespace viabot {
@@ -224,7 +224,7 @@ bool solve_projection(const Eigen::Ref<const Polytope::Matrix>& A, const Eigen::
 // A point with a NaN or an infinity has no projection: refused, rather than
 // answered with a point the active-set method made of it.
 [[noreturn]] void throw_not_finite(const char* who, const double* y, Eigen::Index size) {
-  throw GeometryError(std::string(who) + ": the point " + detail::fmt_point(y, size) +
+  throw GeometryError(std::string(who) + ": the point " + format_point(y, size) +
                       " must be finite (no NaN or infinity)");
 }
 
@@ -264,9 +264,11 @@ void solve_or_fall_back(const Polytope& P, const double* y, DualState<N>& s) {
 
 Vector2 Polytope::project_2d(const Vector2& y) const {
   VIABOT_ASSERT(dim() == 2, "project_2d on a set that is not planar");
-  if (!((y.x() - y.x()) + (y.y() - y.y()) == 0.0)) [[unlikely]]  // x − x is 0 exactly for finite x
+  const double violation = max_violation(y);
+  if (violation <= 0.0) return y;
+  // NaN exactly when y is not finite (max_violation()); the rows are.
+  if (std::isnan(violation)) [[unlikely]]
     throw_not_finite("Polytope::project_2d", y.data(), 2);
-  if (max_violation(y) <= 0.0) return y;
   DualState<2> s(2);
   solve_or_fall_back<2>(*this, y.data(), s);
   return s.x;

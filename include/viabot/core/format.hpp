@@ -12,4 +12,11 @@ inline std::string format_value(double v) {
   return buffer;
 }
 
+/// "(x0, x1, …)": the n coordinates at v, each as format_value() writes it.
+inline std::string format_point(const double* v, long n) {
+  std::string text = "(";
+  for (long k = 0; k < n; ++k) text += (k == 0 ? "" : ", ") + format_value(v[k]);
+  return text + ")";
+}
+
 }  // namespace viabot
