@@ -7,27 +7,20 @@
 #include <numeric>
 #include <vector>
 
-#include "format.hpp"
 #include "viabot/core/error.hpp"
+#include "viabot/core/format.hpp"
 #include "viabot/geometry/polytope.hpp"
 
 namespace viabot {
 namespace {
 
-std::string point_text(const Vector2& p) {
-  std::string s = "(";
-  s += detail::fmt(p.x());
-  s += ", ";
-  s += detail::fmt(p.y());
-  s += ")";
-  return s;
-}
+std::string point_text(const Vector2& p) { return format_point(p.data(), 2); }
 
 void check_coordinate(const char* who, const std::string& what, double v) {
   if (!std::isfinite(v) || std::abs(v) > kMaxCoordinate)
-    throw GeometryError(std::string(who) + ": " + what + " = " + detail::fmt(v) +
+    throw GeometryError(std::string(who) + ": " + what + " = " + format_exact(v) +
                         " must be finite with |value| <= kMaxCoordinate = " +
-                        detail::fmt(kMaxCoordinate));
+                        format_value(kMaxCoordinate));
 }
 
 double cross(const Vector2& o, const Vector2& a, const Vector2& b) {
@@ -60,13 +53,13 @@ void Polytope::assign_regular_polygon(int facets, double radius, const Vector2& 
     throw GeometryError(std::string(kWho) + ": facets = " + std::to_string(facets) +
                         "; a polygon needs at least 3 facets");
   if (!std::isfinite(radius) || radius <= 0.0)
-    throw GeometryError(std::string(kWho) + ": radius = " + detail::fmt(radius) +
+    throw GeometryError(std::string(kWho) + ": radius = " + format_value(radius) +
                         " must be finite and > 0");
   check_coordinate(kWho, "radius", radius);
   check_coordinate(kWho, "center.x", center.x());
   check_coordinate(kWho, "center.y", center.y());
   if (!std::isfinite(rotation))
-    throw GeometryError(std::string(kWho) + ": rotation = " + detail::fmt(rotation) +
+    throw GeometryError(std::string(kWho) + ": rotation = " + format_value(rotation) +
                         " must be finite");
   // Facet k joins vertex k (angle a_k) and vertex k+1: its outward normal
   // points at the mid angle a_k + π/facets, at distance r·cos(π/facets).

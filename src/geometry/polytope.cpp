@@ -9,7 +9,6 @@
 #include <limits>
 #include <numeric>
 
-#include "format.hpp"
 #include "viabot/core/error.hpp"
 #include "viabot/core/format.hpp"
 
@@ -22,8 +21,8 @@ constexpr double kZeroNormalRatio = 1e-12;
 template <class Row>
 std::string row_text(const Eigen::MatrixBase<Row>& a, double b) {
   std::string s = "a = [";
-  for (Eigen::Index k = 0; k < a.size(); ++k) s += (k ? ", " : "") + detail::fmt(a(k));
-  return s + "], b = " + detail::fmt(b);
+  for (Eigen::Index k = 0; k < a.size(); ++k) s += (k ? ", " : "") + format_value(a(k));
+  return s + "], b = " + format_value(b);
 }
 
 // Row i, a·x ≤ b, validated and normalized into out[0 … n) and out_b, as
@@ -56,8 +55,8 @@ void normalize_row(const Eigen::MatrixBase<Row>& a, double b, int i, double* out
   out_b = b * row_scale / norm + 0.0;
   if (std::abs(out_b) > kMaxCoordinate)
     throw GeometryError("Polytope: row " + std::to_string(i) + " (" + row_text(a, b) + ") lies at distance " +
-                        detail::fmt(std::abs(out_b)) + " from the origin, beyond kMaxCoordinate = " +
-                        detail::fmt(kMaxCoordinate));
+                        format_exact(std::abs(out_b)) + " from the origin, beyond kMaxCoordinate = " +
+                        format_value(kMaxCoordinate));
 }
 
 // normalize_row() for a planar row, the per-step case (a supervisor
@@ -190,12 +189,12 @@ Polytope Polytope::box(const Vector& lo, const Vector& hi) {
     for (const auto& [name, v] : {std::pair{"lo", lo[k]}, std::pair{"hi", hi[k]}}) {
       if (!std::isfinite(v) || std::abs(v) > kMaxCoordinate)
         throw GeometryError(std::string("Polytope::box: ") + name + "[" + std::to_string(k) +
-                            "] = " + detail::fmt(v) + " must be finite with |value| <= " +
-                            detail::fmt(kMaxCoordinate));
+                            "] = " + format_exact(v) + " must be finite with |value| <= " +
+                            format_value(kMaxCoordinate));
     }
     if (lo[k] > hi[k])
-      throw GeometryError("Polytope::box: lo[" + std::to_string(k) + "] = " + detail::fmt(lo[k]) +
-                          " > hi[" + std::to_string(k) + "] = " + detail::fmt(hi[k]) +
+      throw GeometryError("Polytope::box: lo[" + std::to_string(k) + "] = " + format_exact(lo[k]) +
+                          " > hi[" + std::to_string(k) + "] = " + format_exact(hi[k]) +
                           "; need lo <= hi componentwise");
   }
   // Rows (e_k, hi_k), (−e_k, −lo_k) for k = 0, 1, …
@@ -346,9 +345,9 @@ std::string Polytope::to_string() const {
       } else {
         s += v < 0 ? " - " : " + ";
       }
-      s += (mag == 1.0 ? "" : detail::fmt(mag) + " ") + name(k);
+      s += (mag == 1.0 ? "" : format_value(mag) + " ") + name(k);
     }
-    s += " <= " + detail::fmt(b()[i]);
+    s += " <= " + format_value(b()[i]);
   }
   return s + "}";
 }

@@ -5,3 +5,5 @@ target_include_directories(core_heading_trig_test PRIVATE ${PROJECT_SOURCE_DIR}/
 target_link_libraries(core_heading_trig_test PRIVATE Threads::Threads)
 # numeric.hpp needs Eigen, which the geometry layer brings.
 viabot_add_test(core_wrap_angle_test SOURCES wrap_angle_test.cpp LAYERS geometry)
+viabot_add_test(core_format_test SOURCES format_test.cpp)
+target_include_directories(core_format_test PRIVATE ${PROJECT_SOURCE_DIR}/include)
