@@ -272,7 +272,10 @@ BuiltScenario build_scenario(const ScenarioSpec& spec) {
   }
 
   // The drawing box: everything bounded in the scene, grown by its larger
-  // side on every side (records.hpp's convention).
+  // side on every side (records.hpp's convention), within the coordinate
+  // range: a scene that reaches towards ±kMaxCoordinate would otherwise get
+  // a box that no set may have, and its first unbounded set would stop the
+  // run.
   Box2 box;
   bool any = false;
   for (const auto& r : spec.robots) grow(box, any, Vector2(r.start[0], r.start[1]));
@@ -292,7 +295,9 @@ BuiltScenario build_scenario(const ScenarioSpec& spec) {
     for (const auto& p : t.path) grow(box, any, p.p);
   }
   const double side = std::max({box.x_max - box.x_min, box.y_max - box.y_min, 1.0});
-  built.drawing_box = {box.x_min - side, box.y_min - side, box.x_max + side, box.y_max + side};
+  const auto within = [](double c) { return std::clamp(c, -kMaxCoordinate, kMaxCoordinate); };
+  built.drawing_box = {within(box.x_min - side), within(box.y_min - side), within(box.x_max + side),
+                       within(box.y_max + side)};
   return built;
 }
 

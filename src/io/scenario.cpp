@@ -1235,6 +1235,16 @@ ScenarioSpec Loader::load(const YamlNode* root) {
   if (spec.duration < spec.dt) {
     fail(duration_node, "duration must be >= dt = " + format_number(spec.dt) + " s (got " + duration_node.scalar + ")");
   }
+  // A whole number of samples, as the simulator requires (a ratio within
+  // rounding of a whole number, 60 / 0.01 = 6000.000000000001, is one).
+  const double samples_ratio = spec.duration / spec.dt;
+  const double whole_samples = std::round(samples_ratio);
+  if (std::abs(samples_ratio - whole_samples) > 1e-9 * whole_samples) {
+    const double below = std::floor(samples_ratio) * spec.dt, above = std::ceil(samples_ratio) * spec.dt;
+    fail(duration_node, "duration must be a whole multiple of dt = " + format_number(spec.dt) + " s (got " +
+                            duration_node.scalar + "); allowed: " + format_number(below) + " or " +
+                            format_number(above) + " s, for example");
+  }
   if (auto* s = top.get("seed")) {
     if (s->kind == NodeKind::kScalar && !s->quoted && !s->scalar.empty() &&
         std::all_of(s->scalar.begin(), s->scalar.end(), [](char c) { return c >= '0' && c <= '9'; })) {
@@ -1262,12 +1272,8 @@ ScenarioSpec Loader::load(const YamlNode* root) {
     fail(robots, "robots has " + std::to_string(robot_count) + " robots, more than limits.max_robots = " +
                      std::to_string(limits_.max_robots) + "; raise limits.max_robots (or the command-line limit)");
   }
-  // Samples, before anything else is built.
-  // steps = ceil(duration / dt), except that a ratio within rounding of a
-  // whole number (60 / 0.01 = 6000.000000000001) is that number.
-  const double ratio = spec.duration / spec.dt;
-  const double nearest = std::round(ratio);
-  const auto steps = static_cast<std::int64_t>(std::abs(ratio - nearest) <= 1e-9 * nearest ? nearest : std::ceil(ratio));
+  // Samples, before anything else is built: duration / dt steps.
+  const auto steps = static_cast<std::int64_t>(whole_samples);
   spec.samples_per_robot = steps + 1;
   const double robot_samples = static_cast<double>(robot_count) * static_cast<double>(spec.samples_per_robot);
   if (robot_samples > static_cast<double>(limits_.max_samples)) {

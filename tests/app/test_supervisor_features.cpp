@@ -68,6 +68,35 @@ robots:
   EXPECT_EQ(sim.robot_model(3).type_name(), "car");
 }
 
+// The drawing box is the scene grown by its larger side, within the
+// coordinate range: a scene reaching towards ±kMaxCoordinate gets a box
+// that a set may have (Polytope::box refuses anything beyond), and a scene
+// well inside it gets the plain grown box.
+TEST(ScenarioBuilder, TheDrawingBoxStaysWithinTheCoordinateRange) {
+  const char* kTemplate = R"(
+dt: 0.1
+duration: 1
+robots:
+  - {name: a, model: {type: unicycle, v_max: 0.5, w_max: 1.0}, start: [X0, 0, 0], behavior: {profile: forward}}
+  - {name: b, model: {type: unicycle, v_max: 0.5, w_max: 1.0}, start: [X1, 2, 0], behavior: {profile: forward}}
+)";
+  const auto box_of = [&](const std::string& x0, const std::string& x1) {
+    std::string text = kTemplate;
+    text.replace(text.find("X0"), 2, x0);
+    text.replace(text.find("X1"), 2, x1);
+    return build_scenario(io::parse_scenario(text, "edge.yaml")).drawing_box;
+  };
+  const Box2 inside = box_of("-1", "3");  // 4 m by 2 m, grown by 4 m
+  EXPECT_EQ(inside, (Box2{-5.0, -4.0, 7.0, 6.0}));
+  const Box2 edge = box_of("999999.5", "999000");  // 999.5 m wide, at the range's east edge
+  EXPECT_EQ(edge, (Box2{999000.0 - 999.5, -999.5, 1e6, 2.0 + 999.5}));
+  const Box2 whole = box_of("-1e6", "1e6");
+  EXPECT_EQ(whole, (Box2{-1e6, -1e6, 1e6, 1e6}));
+  for (const Box2& b : {inside, edge, whole}) {
+    EXPECT_NO_THROW(Polytope::box(Vector2(b.x_min, b.y_min), Vector2(b.x_max, b.y_max)));
+  }
+}
+
 // A robot on the border of a box, heading straight out, with a pure forward
 // profile: only the trivial trajectory is viable (DESIGN point 5).
 const char* kStuck = R"(

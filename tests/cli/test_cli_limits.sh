@@ -86,4 +86,32 @@ expect_status rows_none_validate 0
 # Nonsense limit values are refused as such.
 run_viabot limit_negative validate "$work/facets.yaml" --max-samples -5
 expect_status limit_negative 2
+# The coordinate range's edge: robots that start near ±1e6 m with no set of
+# their own (the whole plane, drawn clipped to a box) run, and the drawing
+# box stays within the range (it used to reach past it, and the run stopped
+# at its first set with a refusal that printed 1e+06 as beyond 1e+06).
+cat >"$work/edge.yaml" <<YAML
+dt: 0.1
+duration: 1
+robots:
+  - {name: east, model: {type: unicycle, v_max: 0.5, w_max: 1}, start: [999999.5, 0, 0], behavior: {profile: forward}}
+  - {name: west, model: {type: unicycle, v_max: 0.5, w_max: 1}, start: [-999999.5, 0, 3.14159], behavior: {profile: forward}}
+YAML
+run_viabot edge run "$work/edge.yaml" --out "$work/out_edge" -q
+expect_status edge 0
+[[ -f "$work/out_edge/summary.json" ]] || fail "the run at the coordinate range's edge did not complete"
+clips="$(grep -o '"clip":\[[^]]*\]' "$work/out_edge/sets.json" | sort -u)"
+[[ "$clips" == '"clip":[-1000000.0,-1000000.0,1000000.0,1000000.0]' ]] ||
+  fail "the drawing box is not the scene's grown box within the range: $clips"
+
+# A duration that is not a whole number of samples: refused where it is
+# written, by validate and run alike, with durations that would do.
+sed -e 's/^duration: 1$/duration: 1.05/' "$work/edge.yaml" >"$work/fraction.yaml"
+run_viabot fraction run "$work/fraction.yaml" --out "$work/out_fraction" -q
+expect_status fraction 2
+expect_stderr fraction 'fraction.yaml:2:11: duration must be a whole multiple of dt = 0.1 s \(got 1.05\); allowed: 1 or 1.1 s'
+[[ -e "$work/out_fraction" ]] && fail "a refused run created its output folder"
+run_viabot fraction_validate validate "$work/fraction.yaml"
+expect_status fraction_validate 2
+cmp -s "$work/fraction.err" "$work/fraction_validate.err" || fail "validate and run disagree on the duration"
 finish

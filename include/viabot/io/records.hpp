@@ -77,7 +77,8 @@ struct Box2 {
 /// C ∩ `clip` and `unbounded` is true; `clip` is the box it was clipped to.
 /// The simulator picks the box; the convention is the scenario's content
 /// (starts, sets, obstacles, waypoints) grown by its larger side on every side,
-/// so that the clipping edges lie outside any sensible view. Edges of the
+/// so that the clipping edges lie outside any sensible view, and kept within
+/// |c| <= kMaxCoordinate. Edges of the
 /// polygon that lie on `clip` are not facets of C, and plots do not stroke them.
 /// For a bounded set `clip` is ignored (written as zeros).
 struct SetSnapshot {
