@@ -378,7 +378,9 @@ empty, or its bounded soft set is thinner than model.min_reachable_radius(dt).
             return r;
           },
           py::arg("t"), py::arg("q"),
-          "One control step at sample time t with state q: guards, then the command to hold over [t, t + dt].")
+          "One control step at sample time t with state q: guards, then the command to hold over [t, t + dt].\n"
+          "Steps come every dt: a t that is not one period after the previous step's raises BehaviorError\n"
+          "(after a gap, call reset(t, q) first).")
       .def(
           "run",
           [](BehaviorAutomaton& a, const Array& q0, std::int64_t steps, double t0, bool reset) {

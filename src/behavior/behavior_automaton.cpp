@@ -80,6 +80,22 @@ PathConstraint* constraint_scratch(std::size_t rows) {
                       format_point(q.data(), q.size()) + ", t = " + format_value(t) + ")");
 }
 
+// Whether t is the sample after `previous`: t − previous is dt up to the
+// rounding of the two times (k·dt and (k − 1)·dt, or a sum of dt's, differ
+// from dt by an ulp of t at most).
+bool one_period_after(double previous, double t, double dt) {
+  const double tolerance = 1e-9 * dt + 4.0 * kEps * std::max(std::abs(t), std::abs(previous));
+  return std::abs((t - previous) - dt) <= tolerance;
+}
+
+[[noreturn]] void throw_off_schedule(const std::string& name, double previous, double t, double dt) {
+  throw BehaviorError("behavior '" + name + "': step: the step at t = " + format_exact(t) +
+                      " s is not one control period after the previous one at t = " + format_exact(previous) +
+                      " s (dt = " + format_exact(dt) +
+                      " s): the command of a step is held for dt, so steps come every dt; after a gap, call "
+                      "reset(t, q) first");
+}
+
 // x − x is 0 for every finite x and NaN for a NaN or an infinity, so one
 // sum tells whether the time and every coordinate are finite (a few
 // instructions: step() runs this for every robot at every sample).
@@ -344,6 +360,8 @@ Mode BehaviorAutomaton::guard_from(double violation, double tolerance, Mode from
 StepResult BehaviorAutomaton::step(double t, const StateVector& q) {
   if (q.size() != state_size_ || !all_finite(t, q)) [[unlikely]]
     throw_bad_state(*model_, behavior_.name, "step", t, q);
+  if (has_previous_ && !one_period_after(previous_t_, t, dt_)) [[unlikely]]
+    throw_off_schedule(behavior_.name, previous_t_, t, dt_);
   StepResult out;
   const Vector2 x = RobotModel::position(q);
   const Mode before = mode_;

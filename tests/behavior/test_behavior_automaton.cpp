@@ -180,6 +180,56 @@ TEST(BehaviorAutomaton, AStateThatIsNotFiniteIsRefusedAndChangesNothing) {
   }
 }
 
+// A step's command is held for dt, so steps come every dt: a step at the
+// same time, earlier, or after a gap is refused (by name, with the times)
+// and changes nothing; reset() starts the schedule again at any time. The
+// schedule's tolerance covers the rounding of k·dt and of summed periods.
+TEST(BehaviorAutomaton, StepsComeEveryControlPeriod) {
+  const Unicycle model(0.2, 1.0);
+  const Behavior b = behavior_in(Polytope::regular_polygon(8, 1.0), elliptic(), "ring");
+  BehaviorAutomaton automaton(model, b, 0.1), fresh(model, b, 0.1);
+  StateVector q = pose(0.1, 0.2, 0.3);
+  automaton.reset(0.0, q);
+  fresh.reset(0.0, q);
+  StepResult got = automaton.step(0.0, q), want = fresh.step(0.0, q);
+  q = model.advance(q, got.u, 0.1);
+  for (const double t : {0.0, -0.1, 0.05, 0.2, 0.1 + 1e-6, 1e7, 0.1 * (1 - 1e-8)}) {
+    try {
+      automaton.step(t, q);
+      ADD_FAILURE() << "no error for a step at t = " << t << " after one at 0 with dt = 0.1";
+    } catch (const BehaviorError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find("behavior 'ring': step: the step at t = "), std::string::npos) << what;
+      EXPECT_NE(what.find(" s is not one control period after the previous one at t = 0 s (dt = 0.1 s)"),
+                std::string::npos)
+          << what;
+      EXPECT_NE(what.find("reset(t, q)"), std::string::npos) << what;
+    }
+  }
+  for (int k = 1; k < 50; ++k) {
+    got = automaton.step(0.1 * k, q);
+    want = fresh.step(0.1 * k, q);
+    ASSERT_EQ(got.u, want.u) << "step " << k;
+    ASSERT_EQ(got.mode, want.mode) << "step " << k;
+    q = model.advance(q, got.u, 0.1);
+  }
+  // After a gap, reset() and go on from there.
+  automaton.reset(100.0, q);
+  EXPECT_NO_THROW(automaton.step(100.0, q));
+  EXPECT_NO_THROW(automaton.step(100.1, q));
+  // Times as a caller makes them: k·dt, or dt added up, far from t = 0 too.
+  for (const double start : {0.0, 1e6}) {
+    BehaviorAutomaton product(model, b, 0.01), sum(model, b, 0.01);
+    product.reset(start, q);
+    sum.reset(start, q);
+    double t = start;
+    for (int k = 0; k < 20000; ++k, t += 0.01) {
+      ASSERT_NO_THROW(product.step(start + 0.01 * k, q)) << "k = " << k;
+      ASSERT_NO_THROW(sum.step(t, q)) << "k = " << k;
+    }
+  }
+}
+
 TEST(SampledDataViability, RandomPolygonsNearTheOrigin) {
   long intervals = 0;
   check_sampled_data_viability(1001, Vector2(0, 0), 1400, 50, intervals);
@@ -495,9 +545,11 @@ TEST(TimeWindow, OutsideItsWindowTheRobotStops) {
   const StepResult before = automaton.step(0.5, q);
   EXPECT_TRUE(before.has(StepStatus::kOutsideWindow));
   EXPECT_EQ(model.velocity(q, before.u).norm(), 0.0);
+  automaton.reset(1.5, q);  // steps come every dt; these three are far apart
   const StepResult during = automaton.step(1.5, q);
   EXPECT_FALSE(during.has(StepStatus::kOutsideWindow));
   EXPECT_GT(during.u[0], 0.0);
+  automaton.reset(2.5, q);
   EXPECT_TRUE(automaton.step(2.5, q).has(StepStatus::kOutsideWindow));
 }
 

@@ -149,3 +149,13 @@ def test_automaton_errors():
         a.step(0.0, [0, math.nan, 0])
     with pytest.raises(viabot.BehaviorError, match="the state must be 3 finite numbers and the time finite"):
         a.reset(math.inf, [0, 0, 0])
+    # Steps come every dt: a repeated, earlier or late time is refused with
+    # both times; reset() starts the schedule again.
+    a.step(0.0, [0, 0, 0])
+    for t in (0.0, -0.01, 0.02):
+        with pytest.raises(viabot.BehaviorError, match="is not one control period after the previous one at t = 0 s"):
+            a.step(t, [0, 0, 0])
+    a.step(0.01, [0, 0, 0])
+    a.reset(5.0, [0, 0, 0])
+    a.step(5.0, [0, 0, 0])
+    a.step(5.01, [0, 0, 0])

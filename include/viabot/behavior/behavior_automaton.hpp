@@ -139,7 +139,11 @@ class BehaviorAutomaton {
   /// One control step at sample time t with state q: guards, then the
   /// command to hold over [t, t + dt]. Throws BehaviorError for a q or t as
   /// reset() does (a NaN from a sensor is refused, never judged inside the
-  /// set), and changes nothing then.
+  /// set), and for a t that is not one period dt after the previous step's
+  /// (up to the rounding of k·dt or of summed periods): the guards and the
+  /// located crossing times read the interval between two steps as the
+  /// previous command held for dt. After a gap, call reset(t, q). Changes
+  /// nothing when it throws.
   StepResult step(double t, const StateVector& q);
 
   /// The supervisor's update (Fig. 1): C jumps to (soft, hard) at time t,
