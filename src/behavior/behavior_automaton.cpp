@@ -82,10 +82,9 @@ PathConstraint* constraint_scratch(std::size_t rows) {
 
 // Whether t is the sample after `previous`: t − previous is dt up to the
 // rounding of the two times (k·dt and (k − 1)·dt, or a sum of dt's, differ
-// from dt by an ulp of t at most).
+// from dt by an ulp of t at most; |previous| ≤ |t| + dt).
 bool one_period_after(double previous, double t, double dt) {
-  const double tolerance = 1e-9 * dt + 4.0 * kEps * std::max(std::abs(t), std::abs(previous));
-  return std::abs((t - previous) - dt) <= tolerance;
+  return std::abs((t - previous) - dt) <= 1e-9 * dt + 4.0 * kEps * std::abs(t);
 }
 
 [[noreturn]] void throw_off_schedule(const std::string& name, double previous, double t, double dt) {
