@@ -774,6 +774,7 @@ struct Simulation::Impl {
 
 Simulation::Simulation(World world, SimulationOptions options) : impl_(std::make_unique<Impl>()) {
   options.validate();
+  world.validate();
   impl_->world_ = std::move(world);
   impl_->options_ = options;
 }
@@ -796,6 +797,10 @@ int Simulation::add_robot(RobotSetup setup) {
   if (!setup.model) throw InputError(who + ": no robot model");
   if (setup.start.size() != setup.model->state_size() || !setup.start.allFinite()) {
     throw InputError(who + ": start must be " + std::to_string(setup.model->state_size()) + " finite numbers");
+  }
+  if (!(RobotModel::position(setup.start).cwiseAbs().maxCoeff() <= kMaxCoordinate)) {
+    throw InputError(who + ": start position " + format_point(setup.start.data(), 2) +
+                     " must lie within [-1e6, 1e6] m in x and y (kMaxCoordinate), as scenario files must");
   }
   Impl::Robot r;
   r.stats.name = setup.name;

@@ -20,6 +20,31 @@ ConvexObstacle ConvexObstacle::from_points(const std::vector<Vector2>& points, d
   return o;
 }
 
+void World::validate() const {
+  const auto check_safety = [](const std::string& who, double d) {
+    if (!(d >= 0) || !std::isfinite(d)) {
+      throw InputError(who + ": safety distance must be a finite number >= 0 m (got " + format_value(d) + ")");
+    }
+  };
+  for (std::size_t i = 0; i < point_obstacles.size(); ++i) {
+    const DiskObstacle& o = point_obstacles[i];
+    const std::string who = "point obstacle " + std::to_string(i);
+    if (!(o.center.cwiseAbs().maxCoeff() <= kMaxCoordinate)) {  // NaN fails too
+      throw InputError(who + ": centre " + format_point(o.center.data(), 2) +
+                       " must be finite, each coordinate within [-1e6, 1e6] m (kMaxCoordinate)");
+    }
+    check_safety(who, o.safety_distance);
+  }
+  for (std::size_t i = 0; i < polygon_obstacles.size(); ++i) {
+    const ConvexObstacle& o = polygon_obstacles[i];
+    const std::string who = "polygon obstacle " + std::to_string(i);
+    if (o.shape.dim() != 2 || !o.shape.is_bounded() || o.shape.is_empty()) {
+      throw InputError(who + ": its shape must be a bounded, non-empty polygon (ConvexObstacle::from_points)");
+    }
+    check_safety(who, o.safety_distance);
+  }
+}
+
 double distance_to(const ConvexObstacle& o, const Vector2& x, Vector2* nearest) {
   // Nearest point of the polygon's boundary edges (or x itself inside).
   if (o.shape.max_violation(x) <= 0.0) {

@@ -131,6 +131,13 @@ def test_simulation_with_python_profile_obstacles_and_a_follower():
 def test_simulation_option_errors():
     with pytest.raises(viabot.InputError, match="dt"):
         viabot.Simulation(dt=-1.0)
+    # Obstacles and starts are held to the coordinate range, as in files.
+    with pytest.raises(viabot.InputError, match=r"point obstacle 0: centre \(nan, 0\) must be finite"):
+        viabot.Simulation(point_obstacles=[(math.nan, 0.0, 0.1)])
+    with pytest.raises(viabot.InputError, match="point obstacle 0: safety distance must be a finite number >= 0"):
+        viabot.Simulation(point_obstacles=[(0.0, 0.0, -0.1)])
+    with pytest.raises(viabot.InputError, match=r"start position \(1e\+07, 0\) must lie within \[-1e6, 1e6\]"):
+        viabot.Simulation().add_robot("x", Unicycle(), [1e7, 0, 0], Behavior("b"))
 
 
 def _head_on(avoid_robots):

@@ -543,5 +543,75 @@ TEST(SimulationFleet, RefusesBadExecutionOptions) {
   }
 }
 
+// What the loader refuses in a scenario file, the Simulation refuses from
+// code: obstacles whose centre is not finite or beyond the coordinate
+// range, or whose safety distance is negative or not finite, a polygon
+// obstacle without a bounded shape, and a start beyond the range (a NaN
+// obstacle used to reach a robot's avoidance task as a geometry error about
+// a row). The range's own edge is accepted.
+TEST(SimulationFleet, RefusesAWorldOrAStartOutsideTheCoordinateRange) {
+  const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+  SimulationOptions options;
+  options.dt = 0.1;
+  options.duration = 1.0;
+  const auto refusal = [&](const World& world) -> std::string {
+    try {
+      Simulation sim(world, options);
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "no error";
+  };
+  const auto with_disk = [](Vector2 c, double d) {
+    World w;
+    w.point_obstacles.push_back({Vector2(0, 0), 0.1});
+    w.point_obstacles.push_back({c, d});
+    return w;
+  };
+  EXPECT_EQ(refusal(with_disk(Vector2(nan, 0), 0.1)),
+            "point obstacle 1: centre (nan, 0) must be finite, each coordinate within [-1e6, 1e6] m (kMaxCoordinate)");
+  EXPECT_EQ(refusal(with_disk(Vector2(0, 1000000.5), 0.1)),
+            "point obstacle 1: centre (0, 1000000.5) must be finite, each coordinate within [-1e6, 1e6] m "
+            "(kMaxCoordinate)");
+  EXPECT_EQ(refusal(with_disk(Vector2(0, -inf), 0.1)).substr(0, 29), "point obstacle 1: centre (0, ");
+  EXPECT_EQ(refusal(with_disk(Vector2(1, 1), -0.5)),
+            "point obstacle 1: safety distance must be a finite number >= 0 m (got -0.5)");
+  EXPECT_EQ(refusal(with_disk(Vector2(1, 1), nan)),
+            "point obstacle 1: safety distance must be a finite number >= 0 m (got nan)");
+  EXPECT_EQ(refusal(with_disk(Vector2(1e6, -1e6), 0.0)), "no error");
+  World polygon;
+  polygon.polygon_obstacles.push_back(ConvexObstacle::from_points({Vector2(0, 0), Vector2(1, 0), Vector2(0, 1)}, 0.1));
+  EXPECT_EQ(refusal(polygon), "no error");
+  polygon.polygon_obstacles.push_back(ConvexObstacle{});  // the whole plane
+  EXPECT_EQ(refusal(polygon),
+            "polygon obstacle 1: its shape must be a bounded, non-empty polygon (ConvexObstacle::from_points)");
+  polygon.polygon_obstacles.back() = polygon.polygon_obstacles.front();
+  polygon.polygon_obstacles.back().safety_distance = inf;  // from_points() refuses it too
+  EXPECT_EQ(refusal(polygon), "polygon obstacle 1: safety distance must be a finite number >= 0 m (got inf)");
+
+  Simulation sim(World{}, options);
+  const auto model = std::make_shared<Unicycle>(0.5, 1.0);
+  const auto add = [&](const std::string& name, double x, double y) -> std::string {
+    RobotSetup setup;
+    setup.name = name;
+    setup.model = model;
+    setup.start = StateVector(3);
+    setup.start << x, y, 0.0;
+    try {
+      sim.add_robot(std::move(setup));
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "no error";
+  };
+  EXPECT_EQ(add("east", 1e6, 0), "no error");
+  EXPECT_EQ(add("south", 0, -1e6), "no error");
+  EXPECT_EQ(add("beyond", 1000000.5, 0),
+            "robot 'beyond': start position (1000000.5, 0) must lie within [-1e6, 1e6] m in x and y "
+            "(kMaxCoordinate), as scenario files must");
+  EXPECT_EQ(add("far", 0, -2e7).substr(0, 38), "robot 'far': start position (0, -2e+07");
+  EXPECT_EQ(sim.robot_count(), 2);
+}
+
 }  // namespace
 }  // namespace viabot

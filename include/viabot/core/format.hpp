@@ -28,10 +28,12 @@ inline std::string format_exact(double v) {
   return std::string(buffer, static_cast<std::size_t>(end - buffer));
 }
 
-/// "(x0, x1, …)": the n coordinates at v, each as format_value() writes it.
+/// "(x0, x1, …)": the n coordinates at v, each as format_exact() writes it
+/// (points appear in refusals: a start or a state the caller must be able
+/// to find in their own numbers).
 inline std::string format_point(const double* v, long n) {
   std::string text = "(";
-  for (long k = 0; k < n; ++k) text += (k == 0 ? "" : ", ") + format_value(v[k]);
+  for (long k = 0; k < n; ++k) text += (k == 0 ? "" : ", ") + format_exact(v[k]);
   return text + ")";
 }
 

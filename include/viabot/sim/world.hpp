@@ -71,6 +71,11 @@ struct World {
   std::vector<ConvexObstacle> polygon_obstacles;
   std::vector<Intruder> intruders;
   int intruder_index(const std::string& name) const;
+  /// Throws InputError naming the first obstacle whose centre is not
+  /// finite or lies beyond ±kMaxCoordinate, whose safety distance is not a
+  /// finite number ≥ 0, or (a polygon) whose shape is not a bounded,
+  /// non-empty planar set. The Simulation checks its world with it.
+  void validate() const;
 };
 
 }  // namespace viabot
