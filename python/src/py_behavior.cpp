@@ -437,7 +437,8 @@ empty, or its bounded soft set is thinner than model.min_reachable_radius(dt).
           py::arg("q0"), py::arg("steps"), py::arg("t0") = 0.0, py::arg("reset") = true,
           R"doc(Runs `steps` control steps in C++ (no Python per step): at t_k = t0 + k*dt,
 r = step(t_k, q_k), then q_{k+1} = model.advance(q_k, r.u, dt). With reset
-(default) reset(t0, q0) is called first. Returns a dict of arrays:
+(default) reset(t0, q0) is called first; without it, t0 must be one period
+after the automaton's last step (steps come every dt). Returns a dict of arrays:
 t (steps+1,), q (steps+1, n), u (steps, m), mode (steps,) int8 (0 viable,
 1 not viable), status (steps,) uint32 StepStatus bits, event_time,
 soft_violation, hard_violation (steps,). Same numbers as the equivalent
