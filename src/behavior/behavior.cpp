@@ -54,24 +54,27 @@ std::vector<std::size_t> smallest_infeasible_subset(std::span<const Behavior> al
 
 }  // namespace
 
+void TimeWindow::validate(const std::string& who) const {
+  if (std::isnan(t0) || std::isnan(t1) || t0 == std::numeric_limits<double>::infinity() ||
+      t1 == -std::numeric_limits<double>::infinity()) {
+    std::ostringstream msg;
+    msg << who << ": time window [" << t0 << ", " << t1 << "] is invalid; allowed: t0 finite or -inf, t1 finite or +inf";
+    throw BehaviorError(msg.str());
+  }
+  if (is_empty()) {
+    std::ostringstream msg;
+    msg << who << ": time window [" << t0 << ", " << t1 << "] is empty; t0 <= t1 is required";
+    throw BehaviorError(msg.str());
+  }
+}
+
 void Behavior::validate() const {
   const std::string who = "behavior '" + name + "'";
   if (soft_set.dim() != 2 || hard_set.dim() != 2) {
     throw BehaviorError(who + ": its sets must be planar (dimension 2), got dimensions " +
                         std::to_string(soft_set.dim()) + " and " + std::to_string(hard_set.dim()));
   }
-  if (std::isnan(window.t0) || std::isnan(window.t1) || window.t0 == std::numeric_limits<double>::infinity() ||
-      window.t1 == -std::numeric_limits<double>::infinity()) {
-    std::ostringstream msg;
-    msg << who << ": time window [" << window.t0 << ", " << window.t1
-        << "] is invalid; allowed: t0 finite or -inf, t1 finite or +inf";
-    throw BehaviorError(msg.str());
-  }
-  if (window.is_empty()) {
-    std::ostringstream msg;
-    msg << who << ": time window [" << window.t0 << ", " << window.t1 << "] is empty; t0 <= t1 is required";
-    throw BehaviorError(msg.str());
-  }
+  window.validate(who);
 }
 
 Behavior identity_behavior(std::string name) {

@@ -95,6 +95,19 @@ bool one_period_after(double previous, double t, double dt) {
                       "reset(t, q) first");
 }
 
+[[noreturn]] void throw_bad_update(const std::string& name, int soft_dim, int hard_dim, double t,
+                                   const Vector2& set_velocity) {
+  std::string what = "behavior '" + name + "': update_sets: ";
+  if (soft_dim != 2 || hard_dim != 2) {
+    what += "the sets must be planar (dimension 2), got dimensions " + std::to_string(soft_dim) + " and " +
+            std::to_string(hard_dim);
+  } else {
+    what += "the time and the sets' velocity must be finite (got t = " + format_exact(t) + ", velocity " +
+            format_point(set_velocity.data(), 2) + ")";
+  }
+  throw BehaviorError(what);
+}
+
 // x − x is 0 for every finite x and NaN for a NaN or an infinity, so one
 // sum tells whether the time and every coordinate are finite (a few
 // instructions: step() runs this for every robot at every sample).
@@ -174,7 +187,8 @@ void BehaviorAutomaton::load_rows(const Polytope& soft, const Polytope& hard) {
 
 std::uint32_t BehaviorAutomaton::update_sets(const Polytope& soft, const Polytope& hard, double t,
                                              const Vector2& set_velocity, const Vector2* witness) {
-  VIABOT_ASSERT(soft.dim() == 2 && hard.dim() == 2, "behavior sets are planar");
+  if (soft.dim() != 2 || hard.dim() != 2 || !std::isfinite(t) || !set_velocity.allFinite()) [[unlikely]]
+    throw_bad_update(behavior_.name, soft.dim(), hard.dim(), t, set_velocity);
   previous_soft_rows_.swap(soft_rows_);
   load_rows(soft, hard);
   behavior_.soft_set = soft;
@@ -243,7 +257,10 @@ void BehaviorAutomaton::update_profile(VelocityProfile&& profile) { behavior_.pr
 
 void BehaviorAutomaton::update_profile(const VelocityProfile& profile) { behavior_.profile = profile; }
 
-void BehaviorAutomaton::update_window(TimeWindow window) { behavior_.window = window; }
+void BehaviorAutomaton::update_window(TimeWindow window) {
+  window.validate("behavior '" + behavior_.name + "': update_window");
+  behavior_.window = window;
+}
 
 double BehaviorAutomaton::tolerance_at(const Vector2& x) const {
   return scaled_tolerance(std::max(set_scale_, std::max(std::abs(x.x()), std::abs(x.y()))));

@@ -138,6 +138,40 @@ void check_sampled_data_viability(std::uint64_t seed, const Vector2& where, int 
   }
 }
 
+// Two automata of one behavior, reset alike at t = 0: after a refusal the
+// tested one must step as the fresh one does (a refusal changes nothing).
+struct RingTwins {
+  Unicycle model{0.2, 1.0};
+  Behavior behavior = behavior_in(Polytope::regular_polygon(8, 1.0), elliptic(), "ring");
+  BehaviorAutomaton tested{model, behavior, 0.1}, fresh{model, behavior, 0.1};
+  StateVector q = pose(0.1, 0.2, 0.3);
+  RingTwins() {
+    tested.reset(0.0, q);
+    fresh.reset(0.0, q);
+  }
+  // Steps k = first … first + count − 1 of both, at t = 0.1·k, moving q.
+  void expect_steps_alike(int first, int count) {
+    for (int k = first; k < first + count; ++k) {
+      const StepResult got = tested.step(0.1 * k, q), want = fresh.step(0.1 * k, q);
+      ASSERT_EQ(got.u, want.u) << "step " << k;
+      ASSERT_EQ(got.mode, want.mode) << "step " << k;
+      ASSERT_EQ(got.status, want.status) << "step " << k;
+      q = model.advance(q, got.u, 0.1);
+    }
+  }
+};
+
+// What a call throws as a BehaviorError, or "no error".
+template <class Call>
+std::string behavior_refusal(Call&& call) {
+  try {
+    call();
+  } catch (const BehaviorError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
 // A state with a NaN or an infinity, a time that is not finite, or a state
 // of the wrong size is refused, not judged: a NaN position compares false
 // with every facet and was called inside its set (mode z0, a command to
@@ -145,11 +179,7 @@ void check_sampled_data_viability(std::uint64_t seed, const Vector2& where, int 
 // automaton takes.
 TEST(BehaviorAutomaton, AStateThatIsNotFiniteIsRefusedAndChangesNothing) {
   const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
-  const Unicycle model(0.2, 1.0);
-  const Behavior b = behavior_in(Polytope::regular_polygon(8, 1.0), elliptic(), "ring");
-  BehaviorAutomaton automaton(model, b, 0.1), fresh(model, b, 0.1);
-  automaton.reset(0.0, pose(0.1, 0.2, 0.3));
-  fresh.reset(0.0, pose(0.1, 0.2, 0.3));
+  RingTwins twins;
   StateVector too_long(4);
   too_long << 0.1, 0.2, 0.3, 0.0;
   const std::vector<std::pair<double, StateVector>> bad = {
@@ -157,27 +187,18 @@ TEST(BehaviorAutomaton, AStateThatIsNotFiniteIsRefusedAndChangesNothing) {
       {nan, pose(0.1, 0.2, 0.3)}, {inf, pose(0.1, 0.2, 0.3)}, {0.0, too_long}};
   for (const auto& [t, q] : bad) {
     for (const bool reset : {false, true}) {
-      try {
+      const std::string what = behavior_refusal([&] {
         if (reset) {
-          automaton.reset(t, q);
+          twins.tested.reset(t, q);
         } else {
-          automaton.step(t, q);
+          twins.tested.step(t, q);
         }
-        ADD_FAILURE() << "no error for t = " << t << ", q = " << q.transpose();
-      } catch (const BehaviorError& e) {
-        const std::string what = e.what();
-        EXPECT_NE(what.find("behavior 'ring': "), std::string::npos) << what;
-        EXPECT_NE(what.find("the state must be 3 finite numbers and the time finite"), std::string::npos) << what;
-      }
+      });
+      EXPECT_EQ(what.rfind("behavior 'ring': ", 0), 0u) << what;
+      EXPECT_NE(what.find("the state must be 3 finite numbers and the time finite"), std::string::npos) << what;
     }
   }
-  StateVector q = pose(0.1, 0.2, 0.3);
-  for (int k = 0; k < 50; ++k) {
-    const StepResult got = automaton.step(0.1 * k, q), want = fresh.step(0.1 * k, q);
-    ASSERT_EQ(got.u, want.u) << "step " << k;
-    ASSERT_EQ(got.mode, want.mode) << "step " << k;
-    q = model.advance(q, got.u, 0.1);
-  }
+  twins.expect_steps_alike(0, 50);
 }
 
 // A step's command is held for dt, so steps come every dt: a step at the
@@ -185,49 +206,65 @@ TEST(BehaviorAutomaton, AStateThatIsNotFiniteIsRefusedAndChangesNothing) {
 // and changes nothing; reset() starts the schedule again at any time. The
 // schedule's tolerance covers the rounding of k·dt and of summed periods.
 TEST(BehaviorAutomaton, StepsComeEveryControlPeriod) {
-  const Unicycle model(0.2, 1.0);
-  const Behavior b = behavior_in(Polytope::regular_polygon(8, 1.0), elliptic(), "ring");
-  BehaviorAutomaton automaton(model, b, 0.1), fresh(model, b, 0.1);
-  StateVector q = pose(0.1, 0.2, 0.3);
-  automaton.reset(0.0, q);
-  fresh.reset(0.0, q);
-  StepResult got = automaton.step(0.0, q), want = fresh.step(0.0, q);
-  q = model.advance(q, got.u, 0.1);
+  RingTwins twins;
+  twins.expect_steps_alike(0, 1);
   for (const double t : {0.0, -0.1, 0.05, 0.2, 0.1 + 1e-6, 1e7, 0.1 * (1 - 1e-8)}) {
-    try {
-      automaton.step(t, q);
-      ADD_FAILURE() << "no error for a step at t = " << t << " after one at 0 with dt = 0.1";
-    } catch (const BehaviorError& e) {
-      const std::string what = e.what();
-      EXPECT_NE(what.find("behavior 'ring': step: the step at t = "), std::string::npos) << what;
-      EXPECT_NE(what.find(" s is not one control period after the previous one at t = 0 s (dt = 0.1 s)"),
-                std::string::npos)
-          << what;
-      EXPECT_NE(what.find("reset(t, q)"), std::string::npos) << what;
-    }
+    const std::string what = behavior_refusal([&] { twins.tested.step(t, twins.q); });
+    EXPECT_EQ(what.rfind("behavior 'ring': step: the step at t = ", 0), 0u) << "t = " << t << ": " << what;
+    EXPECT_NE(what.find(" s is not one control period after the previous one at t = 0 s (dt = 0.1 s)"),
+              std::string::npos)
+        << what;
+    EXPECT_NE(what.find("reset(t, q)"), std::string::npos) << what;
   }
-  for (int k = 1; k < 50; ++k) {
-    got = automaton.step(0.1 * k, q);
-    want = fresh.step(0.1 * k, q);
-    ASSERT_EQ(got.u, want.u) << "step " << k;
-    ASSERT_EQ(got.mode, want.mode) << "step " << k;
-    q = model.advance(q, got.u, 0.1);
-  }
+  twins.expect_steps_alike(1, 49);
   // After a gap, reset() and go on from there.
-  automaton.reset(100.0, q);
-  EXPECT_NO_THROW(automaton.step(100.0, q));
-  EXPECT_NO_THROW(automaton.step(100.1, q));
+  twins.tested.reset(100.0, twins.q);
+  EXPECT_NO_THROW(twins.tested.step(100.0, twins.q));
+  EXPECT_NO_THROW(twins.tested.step(100.1, twins.q));
   // Times as a caller makes them: k·dt, or dt added up, far from t = 0 too.
   for (const double start : {0.0, 1e6}) {
-    BehaviorAutomaton product(model, b, 0.01), sum(model, b, 0.01);
-    product.reset(start, q);
-    sum.reset(start, q);
+    BehaviorAutomaton product(twins.model, twins.behavior, 0.01), sum(twins.model, twins.behavior, 0.01);
+    product.reset(start, twins.q);
+    sum.reset(start, twins.q);
     double t = start;
     for (int k = 0; k < 20000; ++k, t += 0.01) {
-      ASSERT_NO_THROW(product.step(start + 0.01 * k, q)) << "k = " << k;
-      ASSERT_NO_THROW(sum.step(t, q)) << "k = " << k;
+      ASSERT_NO_THROW(product.step(start + 0.01 * k, twins.q)) << "k = " << k;
+      ASSERT_NO_THROW(sum.step(t, twins.q)) << "k = " << k;
     }
   }
+}
+
+// The supervisor's updates refuse what the constructor would: a set that
+// is not planar (it used to stop the process on an internal assertion), a
+// time or a set velocity that is not finite (a NaN jump time would have
+// become an event's time), a window that is invalid or empty. Each refusal
+// names the behavior and leaves the automaton as it was.
+TEST(BehaviorAutomaton, AnUpdateItCannotUseIsRefusedAndChangesNothing) {
+  const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+  RingTwins twins;
+  BehaviorAutomaton& automaton = twins.tested;
+  const Polytope square = Polytope::box(Vector2(-2, -2), Vector2(2, 2));
+  const Polytope cube = Polytope::box(Vector::Zero(3), Vector::Ones(3));
+  EXPECT_EQ(behavior_refusal([&] { automaton.update_sets(cube, Polytope(2), 0.0); }),
+            "behavior 'ring': update_sets: the sets must be planar (dimension 2), got dimensions 3 and 2");
+  EXPECT_EQ(behavior_refusal([&] { automaton.update_sets(square, cube, 0.0); }),
+            "behavior 'ring': update_sets: the sets must be planar (dimension 2), got dimensions 2 and 3");
+  EXPECT_EQ(behavior_refusal([&] { automaton.update_sets(square, Polytope(2), nan); }),
+            "behavior 'ring': update_sets: the time and the sets' velocity must be finite (got t = nan, velocity "
+            "(0, 0))");
+  EXPECT_EQ(behavior_refusal([&] { automaton.update_sets(square, Polytope(2), 0.0, Vector2(0.5, -inf)); }),
+            "behavior 'ring': update_sets: the time and the sets' velocity must be finite (got t = 0, velocity "
+            "(0.5, -inf))");
+  EXPECT_EQ(behavior_refusal([&] { automaton.update_window({nan, 1.0}); }),
+            "behavior 'ring': update_window: time window [nan, 1] is invalid; allowed: t0 finite or -inf, t1 finite "
+            "or +inf");
+  EXPECT_EQ(behavior_refusal([&] { automaton.update_window({2.0, 1.0}); }),
+            "behavior 'ring': update_window: time window [2, 1] is empty; t0 <= t1 is required");
+  EXPECT_EQ(automaton.behavior().soft_set, twins.behavior.soft_set);
+  EXPECT_EQ(automaton.behavior().window, twins.behavior.window);
+  twins.expect_steps_alike(0, 30);
+  EXPECT_EQ(behavior_refusal([&] { automaton.update_window({3.0, inf}); }), "no error");
+  EXPECT_EQ(behavior_refusal([&] { automaton.update_sets(square, Polytope(2), 3.0, Vector2(0.1, 0)); }), "no error");
 }
 
 TEST(SampledDataViability, RandomPolygonsNearTheOrigin) {

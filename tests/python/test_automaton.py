@@ -159,3 +159,8 @@ def test_automaton_errors():
     a.reset(5.0, [0, 0, 0])
     a.step(5.0, [0, 0, 0])
     a.step(5.01, [0, 0, 0])
+    # An update the automaton cannot use is refused, not an abort.
+    with pytest.raises(viabot.BehaviorError, match="update_sets: the sets must be planar"):
+        a.update_sets(Polytope.box([0, 0, 0], [1, 1, 1]), Polytope(2), 5.02)
+    with pytest.raises(viabot.BehaviorError, match="update_window: time window"):
+        a.update_window((math.nan, 1.0))

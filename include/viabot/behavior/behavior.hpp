@@ -49,6 +49,9 @@ struct TimeWindow {
   TimeWindow intersect(const TimeWindow& other) const {
     return {std::max(t0, other.t0), std::min(t1, other.t1)};
   }
+  /// Throws BehaviorError, the message starting with `who`, unless t0 is
+  /// finite or −∞, t1 is finite or +∞, and t0 ≤ t1.
+  void validate(const std::string& who) const;
   bool operator==(const TimeWindow&) const = default;
 };
 

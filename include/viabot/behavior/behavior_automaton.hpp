@@ -150,7 +150,8 @@ class BehaviorAutomaton {
   /// and the sets move at `set_velocity` [m/s] (the z1 feed-forward). The
   /// mode is re-evaluated at the next step(); a switch it causes reports t.
   /// Returns the StepStatus bits kEmptySet / kThinSet that apply to the new
-  /// sets.
+  /// sets. Throws BehaviorError, and changes nothing, for a set that is not
+  /// planar, a t that is not finite or a set_velocity that is not.
   ///
   /// `witness`, when given, is a point the caller expects to lie in the new
   /// sets (a supervisor passes the robot's position: robot avoidance keeps
@@ -181,7 +182,8 @@ class BehaviorAutomaton {
   /// update_profile(), a change takes effect at the next step(): the
   /// automaton keeps nothing derived from the profile.
   VelocityProfile& profile_in_force() { return behavior_.profile; }
-  /// Replaces the time window.
+  /// Replaces the time window. Throws BehaviorError, and changes nothing,
+  /// for a window the constructor would refuse (TimeWindow::validate).
   void update_window(TimeWindow window);
 
   Mode mode() const { return mode_; }
