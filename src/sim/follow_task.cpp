@@ -38,6 +38,9 @@ FollowTask::FollowTask(int leader, Vector2 offset, Polytope slot_set, double del
     throw InputError("follow: delay must be a finite number >= 0 s (got " + format_value(delay) + ")");
   }
   if (!offset.allFinite()) throw InputError("follow: offset must be finite");
+  if (!(heading_gain >= 0) || !std::isfinite(heading_gain)) {
+    throw InputError("follow: heading_gain must be a finite number >= 0 1/s (got " + format_value(heading_gain) + ")");
+  }
   if (!slot_set_.is_bounded() || slot_set_.is_empty()) {
     throw InputError("follow: the slot set must be a bounded, non-empty polygon");
   }

@@ -49,6 +49,11 @@ InterceptTask::InterceptTask(int intruder, Vector2 slot, double radius, int face
     throw InputError("intercept: radius must be a finite number > 0 m (got " + format_value(radius) + ")");
   }
   if (facets < 3) throw InputError("intercept: facets must be >= 3 (got " + std::to_string(facets) + ")");
+  if (!slot.allFinite()) throw InputError("intercept: the slot offset must be finite");
+  if (!(heading_gain >= 0) || !std::isfinite(heading_gain)) {
+    throw InputError("intercept: heading_gain must be a finite number >= 0 1/s (got " + format_value(heading_gain) +
+                     ")");
+  }
   if (!(sensing.period > 0) || !std::isfinite(sensing.period)) {
     throw InputError("intercept: sensing period must be a finite number > 0 s (got " +
                      format_value(sensing.period) + ")");

@@ -13,6 +13,12 @@ PatrolTask::PatrolTask(PatrolRoute route) : route_(std::move(route)) {
                      ")");
   }
   for (std::size_t i = 0; i < route_.waypoints.size(); ++i) {
+    if (!(route_.waypoints[i].cwiseAbs().maxCoeff() <= kMaxCoordinate)) {  // NaN fails too
+      throw InputError("patrol: waypoint " + std::to_string(i) + " " + format_point(route_.waypoints[i].data(), 2) +
+                       " must be finite, each coordinate within [-1e6, 1e6] m (kMaxCoordinate)");
+    }
+  }
+  for (std::size_t i = 0; i < route_.waypoints.size(); ++i) {
     const std::size_t j = (i + 1) % route_.waypoints.size();
     if (!route_.closed && j == 0) break;
     if ((route_.waypoints[i] - route_.waypoints[j]).norm() == 0.0) {
@@ -25,6 +31,10 @@ PatrolTask::PatrolTask(PatrolRoute route) : route_(std::move(route)) {
   }
   if (!(route_.speed > 0) || !std::isfinite(route_.speed)) {
     throw InputError("patrol: speed must be a finite number > 0 m/s (got " + format_value(route_.speed) + ")");
+  }
+  if (!(route_.heading_gain > 0) || !std::isfinite(route_.heading_gain)) {
+    throw InputError("patrol: heading_gain must be a finite number > 0 1/s (got " +
+                     format_value(route_.heading_gain) + ")");
   }
   if (route_.tolerance == 0.0) route_.tolerance = 0.25 * route_.width;
   if (!(route_.tolerance > 0) || !(route_.tolerance <= 0.5 * route_.width)) {

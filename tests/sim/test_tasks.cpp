@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <limits>
 #include <numbers>
 
 #include "support/random.hpp"
@@ -184,6 +185,52 @@ TEST(Patrol, OpenRoutesGoThereAndBack) {
   for (int leg = 0; leg < 4; ++leg) EXPECT_EQ(task.leg_target(leg), targets[leg]);
   route.tolerance = 0.15;  // > W/2
   EXPECT_THROW(PatrolTask{route}, InputError);
+}
+
+// The tasks refuse, when they are made, what their profiles would refuse
+// at the first supervisor instant of a run (there the message named
+// neither the robot nor the task): a waypoint or slot that is not finite or
+// lies beyond the range, a heading gain that is not finite or not positive.
+TEST(Tasks, ParametersTheirProfilesWouldRefuseAreRefusedWhenTheTaskIsMade) {
+  const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+  const auto refusal = [](auto&& make) -> std::string {
+    try {
+      make();
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "no error";
+  };
+  PatrolRoute route;
+  route.waypoints = {Vector2(0, 0), Vector2(1, 0), Vector2(1, 1)};
+  route.width = 0.2;
+  route.speed = 0.1;
+  EXPECT_EQ(refusal([&] { PatrolTask{route}; }), "no error");
+  route.waypoints[1] = Vector2(nan, 0);
+  EXPECT_EQ(refusal([&] { PatrolTask{route}; }),
+            "patrol: waypoint 1 (nan, 0) must be finite, each coordinate within [-1e6, 1e6] m (kMaxCoordinate)");
+  route.waypoints[1] = Vector2(1, 1000000.5);
+  EXPECT_EQ(refusal([&] { PatrolTask{route}; }),
+            "patrol: waypoint 1 (1, 1000000.5) must be finite, each coordinate within [-1e6, 1e6] m "
+            "(kMaxCoordinate)");
+  route.waypoints[1] = Vector2(1, 0);
+  for (const double gain : {nan, inf, 0.0, -1.0}) {
+    route.heading_gain = gain;
+    EXPECT_EQ(refusal([&] { PatrolTask{route}; }).substr(0, 52), "patrol: heading_gain must be a finite number > 0 1/s")
+        << gain;
+  }
+  const Polytope slot = Polytope::box(Vector2(-0.1, -0.1), Vector2(0.1, 0.1));
+  EXPECT_EQ(refusal([&] { FollowTask(0, Vector2(0.5, 0), slot, 0.0, 0.0); }), "no error");
+  EXPECT_EQ(refusal([&] { FollowTask(0, Vector2(0.5, 0), slot, 0.0, -0.5); }),
+            "follow: heading_gain must be a finite number >= 0 1/s (got -0.5)");
+  EXPECT_EQ(refusal([&] { FollowTask(0, Vector2(0.5, 0), slot, 0.0, nan); }),
+            "follow: heading_gain must be a finite number >= 0 1/s (got nan)");
+  SensingModel sensing;
+  EXPECT_EQ(refusal([&] { InterceptTask(0, Vector2(0.3, 0), 0.05, 8, sensing, 0.0); }), "no error");
+  EXPECT_EQ(refusal([&] { InterceptTask(0, Vector2(inf, 0), 0.05, 8, sensing); }),
+            "intercept: the slot offset must be finite");
+  EXPECT_EQ(refusal([&] { InterceptTask(0, Vector2(0.3, 0), 0.05, 8, sensing, inf); }),
+            "intercept: heading_gain must be a finite number >= 0 1/s (got inf)");
 }
 
 TEST(Interception, EstimatesAreACounterBasedFunctionOfSeedIntruderAndTime) {

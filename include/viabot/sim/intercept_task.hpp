@@ -41,7 +41,9 @@ SensedIntruder estimate_intruder(const IntruderPath& path, const SensingModel& s
 
 class InterceptTask final : public SupervisorTask {
  public:
-  /// intruder: index in World::intruders. radius > 0 [m]; facets ≥ 3.
+  /// intruder: index in World::intruders; slot: a finite offset [m];
+  /// radius > 0 [m]; facets ≥ 3; heading_gain ≥ 0 [1/s] of the track
+  /// profile. Throws InputError otherwise.
   InterceptTask(int intruder, Vector2 slot, double radius, int facets, SensingModel sensing,
                 double heading_gain = 1.0);
 

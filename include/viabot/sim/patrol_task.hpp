@@ -21,12 +21,12 @@
 namespace viabot {
 
 struct PatrolRoute {
-  std::vector<Vector2> waypoints;  // at least 2, consecutive ones distinct
+  std::vector<Vector2> waypoints;  // at least 2, consecutive ones distinct, within ±kMaxCoordinate
   bool closed = true;
   double width = 0.0;      // W [m] > 0
   double speed = 0.0;      // [m/s] > 0
   double tolerance = 0.0;  // [m], 0 < tolerance ≤ W/2; 0 means W/4
-  double heading_gain = 1.0;
+  double heading_gain = 1.0;  // [1/s] > 0, of the go_to profile
 };
 
 class PatrolTask final : public SupervisorTask {
