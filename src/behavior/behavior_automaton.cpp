@@ -404,65 +404,77 @@ StepResult BehaviorAutomaton::step(double t, const StateVector& q) {
   const Mode after_motion =
       sets_jumped_ ? guard(previous_soft_rows_, x, before) : guard_from(out.soft_violation, tolerance, before);
   const Mode after_jump = sets_jumped_ ? guard_from(out.soft_violation, tolerance, after_motion) : after_motion;
-  mode_ = after_jump;
-  if (mode_ != before) {
-    out.status |= mode_ == Mode::kViable ? StepStatus::kEnteredSet : StepStatus::kLeftSet;
-    if (sets_jumped_ && after_jump != after_motion) {
-      out.event_time = jump_time_;
-    } else if (has_previous_ && mode_ == Mode::kViable) {
-      out.event_time = locate_crossing(motion_rows);
-    } else {
-      out.event_time = t;
+  // A profile that throws (a user's function, or the NaN it returned)
+  // leaves the automaton as it was: what the step changed before it was
+  // evaluated is put back (target_ is a cache of the set's centre, valid
+  // either way).
+  const bool jumped = sets_jumped_, target_was_valid = target_valid_;
+  try {
+    mode_ = after_jump;
+    if (mode_ != before) {
+      out.status |= mode_ == Mode::kViable ? StepStatus::kEnteredSet : StepStatus::kLeftSet;
+      if (sets_jumped_ && after_jump != after_motion) {
+        out.event_time = jump_time_;
+      } else if (has_previous_ && mode_ == Mode::kViable) {
+        out.event_time = locate_crossing(motion_rows);
+      } else {
+        out.event_time = t;
+      }
+      if (mode_ == Mode::kNotViable) target_valid_ = target_valid_ && soft_bounded_;
     }
-    if (mode_ == Mode::kNotViable) target_valid_ = target_valid_ && soft_bounded_;
-  }
-  sets_jumped_ = false;
+    sets_jumped_ = false;
 
-  if (!behavior_.window.contains(t)) {
-    out.status |= StepStatus::kOutsideWindow;
-    out.u = model_->stop_input(q);
-  } else if (viable_set_empty_) {
-    out.status |= StepStatus::kEmptySet;
-    if (hard_set_empty_) {
+    if (!behavior_.window.contains(t)) {
+      out.status |= StepStatus::kOutsideWindow;
       out.u = model_->stop_input(q);
-    } else {
-      out.u = model_->nearest_admissible_input(q, behavior_.profile.evaluate(t, q), dt_, hard_constraints).u;
-    }
-  } else if (mode_ == Mode::kViable) {
-    const StateVector p = behavior_.profile.evaluate(t, q);
-    // No facet within reach (most steps): the projection itself, which
-    // nearest_admissible_input() would return too, without its set-up.
-    out.u = all_constraints.empty() ? model_->project_velocity(q, p)
-                                    : model_->nearest_admissible_input(q, p, dt_, all_constraints).u;
-    // DESIGN point 5: at rest in z0 while the profile asks for motion. The
-    // robot's own speed first: it is cheaper, and almost always decides.
-    if (model_->speed(q, out.u) <= options_.rest_speed && p.norm() > options_.rest_speed) {
-      rest_time_ += dt_;
-      if (rest_time_ >= options_.stuck_time * (1.0 - 1e-12) && !stuck_reported_) {
-        stuck_reported_ = true;
-        out.status |= StepStatus::kStuck;
+    } else if (viable_set_empty_) {
+      out.status |= StepStatus::kEmptySet;
+      if (hard_set_empty_) {
+        out.u = model_->stop_input(q);
+      } else {
+        out.u = model_->nearest_admissible_input(q, behavior_.profile.evaluate(t, q), dt_, hard_constraints).u;
+      }
+    } else if (mode_ == Mode::kViable) {
+      const StateVector p = behavior_.profile.evaluate(t, q);
+      // No facet within reach (most steps): the projection itself, which
+      // nearest_admissible_input() would return too, without its set-up.
+      out.u = all_constraints.empty() ? model_->project_velocity(q, p)
+                                      : model_->nearest_admissible_input(q, p, dt_, all_constraints).u;
+      // DESIGN point 5: at rest in z0 while the profile asks for motion. The
+      // robot's own speed first: it is cheaper, and almost always decides.
+      if (model_->speed(q, out.u) <= options_.rest_speed && p.norm() > options_.rest_speed) {
+        rest_time_ += dt_;
+        if (rest_time_ >= options_.stuck_time * (1.0 - 1e-12) && !stuck_reported_) {
+          stuck_reported_ = true;
+          out.status |= StepStatus::kStuck;
+        }
+      } else {
+        rest_time_ = 0.0;
+        stuck_reported_ = false;
       }
     } else {
+      if (!target_valid_) compute_target(x);
+      const InputVector u_stab = model_->stabilizing_input(q, target_, set_velocity_, dt_, stabilizer_memory_);
+      out.u = hard_constraints.empty()
+                  ? u_stab
+                  : model_->nearest_admissible_input(q, model_->velocity(q, u_stab), dt_, hard_constraints).u;
       rest_time_ = 0.0;
       stuck_reported_ = false;
     }
-  } else {
-    if (!target_valid_) compute_target(x);
-    const InputVector u_stab = model_->stabilizing_input(q, target_, set_velocity_, dt_, stabilizer_memory_);
-    out.u = hard_constraints.empty()
-                ? u_stab
-                : model_->nearest_admissible_input(q, model_->velocity(q, u_stab), dt_, hard_constraints).u;
-    rest_time_ = 0.0;
-    stuck_reported_ = false;
-  }
-  if (mode_ == Mode::kViable) stabilizer_memory_ = {};
-  out.mode = mode_;
+    if (mode_ == Mode::kViable) stabilizer_memory_ = {};
+    out.mode = mode_;
 
-  has_previous_ = true;
-  previous_t_ = t;
-  previous_q_ = q;
-  previous_u_ = out.u;
-  return out;
+    has_previous_ = true;
+    previous_t_ = t;
+    previous_q_ = q;
+    previous_u_ = out.u;
+    return out;
+  } catch (...) {
+    mode_ = before;
+    sets_jumped_ = jumped;
+    target_valid_ = target_was_valid;
+    throw;
+  }
 }
 
 }  // namespace viabot

@@ -20,6 +20,27 @@ void require_finite(double value, const char* what) {
   }
 }
 
+// A user's function returned what no profile may: another size than the
+// state's, or a NaN or an infinity (which would have become the command).
+[[noreturn]] void throw_bad_callable_value(const std::string& name, double t, const StateVector& v, int n) {
+  std::string what = "velocity profile '" + name + "' returned " + format_point(v.data(), v.size()) + " at t = " +
+                     format_value(t) + " s; ";
+  what += v.size() != n ? "it must return " + std::to_string(n) + " numbers, one per state coordinate"
+                        : std::string("every entry must be finite");
+  throw BehaviorError(what);
+}
+
+// p += weight · f(t, q) for a callable term. Out of line: the checks and
+// the std::function call would otherwise make evaluate() save registers on
+// every call, for the built-in terms too (7 instructions per robot-step).
+[[gnu::noinline]] void add_callable(const VelocityProfile::Term& term, double t, const StateVector& q, StateVector& p) {
+  const int n = static_cast<int>(q.size());
+  const StateVector v = term.callable->function(t, q);
+  if (v.size() != n || !v.allFinite()) [[unlikely]]
+    throw_bad_callable_value(term.callable->name, t, v, n);
+  for (int i = 0; i < n; ++i) p[i] += term.weight * v[i];
+}
+
 // Lexicographic order of the parameters of two terms of the same kind. Two
 // terms that compare equal are interchangeable, so their relative order does
 // not affect the sum.
@@ -304,11 +325,9 @@ StateVector VelocityProfile::evaluate(double t, const StateVector& q) const {
         p[2] += term.weight * turn;
         break;
       }
-      case Kind::kCallable: {
-        const StateVector v = term.callable->function(t, q);
-        for (int i = 0; i < n && i < v.size(); ++i) p[i] += term.weight * v[i];
+      case Kind::kCallable:
+        add_callable(term, t, q, p);
         break;
-      }
     }
   }
   return p;

@@ -58,6 +58,29 @@ bool inside_hull(std::span<const Vector2> points, const Vector2& p, Polytope& hu
   }
 }
 
+// Rethrows the exception in flight, of the same viabot type, with the robot
+// and the instant in front of its message: an error inside a run (a moving
+// set pushed beyond the coordinate range, a user's profile that returned a
+// NaN) then says where it happened. Other exceptions pass unchanged.
+[[noreturn]] void rethrow_for_robot(const std::string& robot, double t, const char* phase) {
+  const auto context = [&](const std::exception& e) {
+    return "robot '" + robot + "' at t = " + format_value(t) + " s (" + phase + "): " + e.what();
+  };
+  try {
+    throw;
+  } catch (const GeometryError& e) {
+    throw GeometryError(context(e));
+  } catch (const ModelError& e) {
+    throw ModelError(context(e));
+  } catch (const BehaviorError& e) {
+    throw BehaviorError(context(e));
+  } catch (const InputError& e) {
+    throw InputError(context(e));
+  } catch (const Error& e) {
+    throw Error(context(e));
+  }
+}
+
 // What one block of robots reports, in the order it reports it. Direct mode forwards
 // to the observer at once (one thread); buffered mode keeps the calls until
 // flush(), which replays them in order.
@@ -1030,19 +1053,29 @@ RunStats Simulation::run(RunObserver& observer) {
     if (fill_lists) s.lists_.fill(begin, end, c);
     if (!supervise_now) return;
     Impl::BlockView& view = s.views_[static_cast<std::size_t>(c)];
-    for (std::size_t i = begin; i < end; ++i) {
-      if (i + 2 < end) s.prefetch_automaton_and_task(i + 2);
-      s.supervise_robot(i, t, record_now, view, *view.sink);
+    std::size_t i = begin;
+    try {
+      for (; i < end; ++i) {
+        if (i + 2 < end) s.prefetch_automaton_and_task(i + 2);
+        s.supervise_robot(i, t, record_now, view, *view.sink);
+      }
+    } catch (const Error&) {
+      rethrow_for_robot(s.robots_[i].stats.name, t, "supervisor");
     }
   };
   const std::function<void(int)> step_job = [&](int c) {
     Sink& sink = s.sinks_[static_cast<std::size_t>(c)];
     bool kept = uses_lists;
-    for (std::size_t i = s.block_begin(c), end = s.block_begin(c + 1); i < end; ++i) {
-      if (i + 2 < end) s.prefetch_automaton(i + 2);
-      if (i + 1 < end) s.prefetch_profile(i + 1);
-      s.step_robot(i, t, interval, record_now, sink);
-      kept = kept && s.lists_.keeps(i, s.positions_[i]);
+    std::size_t i = s.block_begin(c);
+    try {
+      for (const std::size_t end = s.block_begin(c + 1); i < end; ++i) {
+        if (i + 2 < end) s.prefetch_automaton(i + 2);
+        if (i + 1 < end) s.prefetch_profile(i + 1);
+        s.step_robot(i, t, interval, record_now, sink);
+        kept = kept && s.lists_.keeps(i, s.positions_[i]);
+      }
+    } catch (const Error&) {
+      rethrow_for_robot(s.robots_[i].stats.name, t, "step");
     }
     s.block_kept_[static_cast<std::size_t>(c)] = kept;
   };

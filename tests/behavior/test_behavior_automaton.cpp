@@ -142,10 +142,13 @@ void check_sampled_data_viability(std::uint64_t seed, const Vector2& where, int 
 // tested one must step as the fresh one does (a refusal changes nothing).
 struct RingTwins {
   Unicycle model{0.2, 1.0};
-  Behavior behavior = behavior_in(Polytope::regular_polygon(8, 1.0), elliptic(), "ring");
-  BehaviorAutomaton tested{model, behavior, 0.1}, fresh{model, behavior, 0.1};
+  Behavior behavior;
+  BehaviorAutomaton tested, fresh;
   StateVector q = pose(0.1, 0.2, 0.3);
-  RingTwins() {
+  explicit RingTwins(VelocityProfile profile = elliptic())
+      : behavior(behavior_in(Polytope::regular_polygon(8, 1.0), std::move(profile), "ring")),
+        tested(model, behavior, 0.1),
+        fresh(model, behavior, 0.1) {
     tested.reset(0.0, q);
     fresh.reset(0.0, q);
   }
@@ -199,6 +202,58 @@ TEST(BehaviorAutomaton, AStateThatIsNotFiniteIsRefusedAndChangesNothing) {
     }
   }
   twins.expect_steps_alike(0, 50);
+}
+
+// A user's profile that returns a NaN, an infinity or the wrong number of
+// entries is refused by name (the NaN used to become the command), and a
+// step whose profile throws leaves the automaton as it was: the set jump
+// it was about to report is reported by the next step, as by a twin that
+// never met the fault.
+TEST(BehaviorAutomaton, AProfileThatFailsIsRefusedAndTheStepChangesNothing) {
+  auto fault = std::make_shared<int>(0);  // 0: none; 1: a NaN; 2: two entries; 3: a throw of its own
+  RingTwins twins(VelocityProfile::callable("wobble", [fault](double t, const StateVector& q) {
+    if (*fault == 3) throw std::runtime_error("the user's own failure");
+    StateVector p(*fault == 2 ? 2 : 3);
+    p << 0.1 * std::cos(t), 0.1 * std::sin(t), 0.5;
+    if (*fault == 2) p.conservativeResize(2);
+    if (*fault == 1) p[1] = std::numeric_limits<double>::quiet_NaN();
+    (void)q;
+    return p;
+  }));
+  // The set jumps away (both leave it), then back: the step at t = 0.6 s
+  // enters by the jump, in z0, where the profile is evaluated.
+  twins.expect_steps_alike(0, 5);
+  const Polytope away = Polytope::regular_polygon(8, 1.0, Vector2(5.0, 0.0));
+  twins.tested.update_sets(away, Polytope(2), 0.5);
+  twins.fresh.update_sets(away, Polytope(2), 0.5);
+  twins.expect_steps_alike(5, 1);
+  twins.tested.update_sets(twins.behavior.soft_set, Polytope(2), 0.6);
+  twins.fresh.update_sets(twins.behavior.soft_set, Polytope(2), 0.6);
+  for (const int kind : {1, 2, 3}) {
+    *fault = kind;
+    try {
+      twins.tested.step(0.6, twins.q);
+      ADD_FAILURE() << "no error for fault " << kind;
+    } catch (const BehaviorError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(kind, 3) << what;
+      EXPECT_EQ(what.rfind("velocity profile 'wobble' returned (", 0), 0u) << what;
+      EXPECT_NE(what.find(kind == 1 ? "; every entry must be finite" : "; it must return 3 numbers"),
+                std::string::npos)
+          << what;
+    } catch (const std::runtime_error& e) {
+      EXPECT_EQ(kind, 3) << e.what();
+    }
+  }
+  *fault = 0;
+  const StepResult got = twins.tested.step(0.6, twins.q), want = twins.fresh.step(0.6, twins.q);
+  EXPECT_TRUE(want.has(StepStatus::kEnteredSet));
+  EXPECT_EQ(want.event_time, 0.6);
+  EXPECT_EQ(got.status, want.status);
+  EXPECT_EQ(got.event_time, want.event_time);
+  EXPECT_EQ(got.u, want.u);
+  twins.q = twins.model.advance(twins.q, got.u, 0.1);
+  twins.expect_steps_alike(7, 40);
 }
 
 // A step's command is held for dt, so steps come every dt: a step at the

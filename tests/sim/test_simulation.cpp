@@ -613,5 +613,45 @@ TEST(SimulationFleet, RefusesAWorldOrAStartOutsideTheCoordinateRange) {
   EXPECT_EQ(sim.robot_count(), 2);
 }
 
+// An error inside a run says which robot, when and in which phase, the
+// same on any number of threads (the lowest failing block's robot): here a
+// user's profile of robot r100 that returns a NaN from t = 0.3 s on, and
+// r140's that fails too, later in the same instant's order.
+TEST(SimulationFleet, AnErrorInsideARunNamesTheRobotAndTheInstant) {
+  for (const int threads : {1, 2, 3}) {
+    SimulationOptions options;
+    options.dt = 0.1;
+    options.duration = 1.0;
+    Simulation sim(World{}, options);
+    const auto model = std::make_shared<Unicycle>(0.5, 1.0);
+    for (int i = 0; i < 200; ++i) {
+      RobotSetup setup;
+      setup.name = std::to_string(i).insert(0, 1, 'r');  // "r" + …: GCC 12 warns falsely (-Wrestrict)
+      setup.model = model;
+      setup.start = StateVector(3);
+      setup.start << 3.0 * i, 0.0, 0.0;
+      const bool faulty = i == 100 || i == 140;
+      setup.behavior.name = "drive";
+      setup.behavior.profile = VelocityProfile::callable("drift", [faulty](double t, const StateVector&) {
+        StateVector p(3);
+        p << 0.1, (faulty && t > 0.25) ? std::numeric_limits<double>::quiet_NaN() : 0.0, 0.0;
+        return p;
+      });
+      sim.add_robot(std::move(setup));
+    }
+    sim.set_execution({threads, 1, true, 1});
+    RunObserver ignore;
+    try {
+      sim.run(ignore);
+      ADD_FAILURE() << "no error on " << threads << " threads";
+    } catch (const BehaviorError& e) {
+      EXPECT_EQ(std::string(e.what()),
+                "robot 'r100' at t = 0.3 s (step): velocity profile 'drift' returned (0.1, nan, 0) at t = 0.3 s; "
+                "every entry must be finite")
+          << threads << " threads";
+    }
+  }
+}
+
 }  // namespace
 }  // namespace viabot

@@ -83,7 +83,9 @@ class VelocityProfile {
   /// [rad/s], steering the heading along the velocity with gain k ≥ 0.
   static VelocityProfile track(const Vector2& velocity, double turn_rate, double heading_gain = 1.0);
   /// A user function. `name` must be non-empty; it orders the term in sums,
-  /// and two callables with the same name in one sum are refused.
+  /// and two callables with the same name in one sum are refused. It must
+  /// return q.size() finite numbers: evaluate() throws BehaviorError,
+  /// naming it, for anything else.
   static VelocityProfile callable(std::string name, Function f);
 
   /// Σ profiles, flattened and canonically ordered.
