@@ -356,6 +356,15 @@ SweepFolderContents read_sweep_folder(const fs::path& dir) {
 
 nlohmann::json merge_sweeps(std::span<const fs::path> dirs, const fs::path& out, bool force) {
   if (dirs.empty()) throw InputError("sweep merge: give at least one sweep folder");
+  for (std::size_t i = 0; i < dirs.size(); ++i) {
+    for (std::size_t j = 0; j < i; ++j) {
+      std::error_code ec;
+      if (fs::equivalent(dirs[i], dirs[j], ec)) {
+        throw InputError("sweep merge: " + dirs[i].string() + " and " + dirs[j].string() +
+                         " are the same folder; give each shard's folder once");
+      }
+    }
+  }
   std::optional<SweepSpec> spec;
   std::map<std::int64_t, RunRecord> all;
   for (const auto& dir : dirs) {

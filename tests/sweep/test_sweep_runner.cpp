@@ -137,6 +137,17 @@ TEST_F(SweepRunner, MergeRefusesMissingRunsAndOtherSweeps) {
   run_sweep(load_sweep_file(root_ / "other.yaml"), root_ / "s3", o);
   const std::vector<fs::path> four = {root_ / "s0", root_ / "s1", root_ / "s2", root_ / "s3"};
   EXPECT_THROW(merge_sweeps(four, root_ / "m", false), InputError);
+  // One folder given twice, under two spellings, is named as such (it read
+  // as runs missing).
+  const std::vector<fs::path> twice = {root_ / "s0", root_ / "s1", root_ / "s2", root_ / "." / "s1"};
+  try {
+    merge_sweeps(twice, root_ / "m", false);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "sweep merge: " + (root_ / "." / "s1").string() + " and " +
+                                         (root_ / "s1").string() + " are the same folder; give each shard's folder once");
+  }
+  EXPECT_FALSE(fs::exists(root_ / "m"));
 }
 
 TEST_F(SweepRunner, FragileSweepRecordsFailuresPerRunAndCountsThem) {
