@@ -89,6 +89,7 @@ Command add_sweep_command(CLI::App& app, int* argc, char*** argv) {
   state->merge->add_option("dirs", state->merge_dirs, "Shard folders")->required();
   state->merge->add_option("--out,-o", state->merge_out, "Merged folder")->required();
   state->merge->add_flag("--force", state->force, "Start over in a folder that holds something else");
+  state->merge->add_flag("--quiet,-q", state->quiet, "No closing line");
 
   state->replay = sweep->add_subcommand("replay", "Re-run one run of a sweep with full outputs and plot");
   state->replay->add_option("dir", state->replay_dir, "Sweep folder")->required();
@@ -97,14 +98,17 @@ Command add_sweep_command(CLI::App& app, int* argc, char*** argv) {
       ->required();
   state->replay->add_option("--out,-o", state->replay_out, "Run folder (as `viabot run --out`)")->required();
   state->replay->add_flag("--force", state->force, "Write into a non-empty folder that no viabot run made");
+  state->replay->add_flag("--quiet,-q", state->quiet, "No closing line");
 
   return {sweep, [state, argc, argv] {
             if (state->merge->parsed()) {
               std::vector<std::filesystem::path> dirs(state->merge_dirs.begin(), state->merge_dirs.end());
               const auto summary = sweep::merge_sweeps(dirs, state->merge_out, state->force);
-              std::printf("viabot: merged %zu folder(s), %lld runs -> %s\n", dirs.size(),
-                          static_cast<long long>(summary.at("runs_in_folder").get<std::int64_t>()),
-                          state->merge_out.c_str());
+              if (!state->quiet) {
+                std::printf("viabot: merged %zu folder(s), %lld runs -> %s\n", dirs.size(),
+                            static_cast<long long>(summary.at("runs_in_folder").get<std::int64_t>()),
+                            state->merge_out.c_str());
+              }
               return 0;
             }
             if (state->replay->parsed()) {
@@ -113,8 +117,11 @@ Command add_sweep_command(CLI::App& app, int* argc, char*** argv) {
               request.plot = true;
               request.force = state->force;
               const auto result = sweep::replay_run(state->replay_dir, state->replay_run, request);
-              std::printf("viabot: replayed run %lld (%lld steps) -> %s\n", static_cast<long long>(state->replay_run),
-                          static_cast<long long>(result.stats.steps), state->replay_out.c_str());
+              if (!state->quiet) {
+                std::printf("viabot: replayed run %lld (%lld steps) -> %s\n",
+                            static_cast<long long>(state->replay_run), static_cast<long long>(result.stats.steps),
+                            state->replay_out.c_str());
+              }
               return 0;
             }
             if (state->sweep.empty() || state->out.empty()) {

@@ -36,7 +36,8 @@ if [[ "$mode" == local ]]; then
   for i in 0 1 2 3; do
     "$viabot" sweep "$work/sweep.yaml" --out "$work/shard$i" --shard-index "$i" --shard-count 4 -q
   done
-  "$viabot" sweep merge "$work"/shard{0,1,2,3} --out "$work/merged" >/dev/null
+  out="$("$viabot" sweep merge "$work"/shard{0,1,2,3} --out "$work/merged" -q)"
+  [[ -z "$out" ]] || { echo "sweep merge -q printed: $out" >&2; exit 1; }
   same "$work/ref" "$work/merged"
   # Interrupted after 6 runs, resumed: 10 more runs, the same bytes.
   "$viabot" sweep "$work/sweep.yaml" --out "$work/resume" --max-new-runs 6 -q
@@ -44,7 +45,8 @@ if [[ "$mode" == local ]]; then
   out="$("$viabot" sweep "$work/sweep.yaml" --out "$work/resume" --threads 2)"
   [[ "$out" == *"16 of 16 runs done (6 reused, 10 run now)"* ]] || { echo "unexpected: $out" >&2; exit 1; }
   same "$work/ref" "$work/resume"
-  "$viabot" sweep replay "$work/ref" --run 3 --out "$work/replay" >/dev/null
+  out="$("$viabot" sweep replay "$work/ref" --run 3 --out "$work/replay")"
+  [[ "$out" == "viabot: replayed run 3 ("*") -> $work/replay" ]] || { echo "unexpected: $out" >&2; exit 1; }
   [[ -s "$work/replay/trajectory.csv" && -s "$work/replay/plot.png" && -s "$work/replay/summary.json" ]]
   # Invalid input is exit status 2.
   status=0
