@@ -15,6 +15,7 @@ set(VIABOT_IO_SCENARIO_SOURCES
 # Outputs and plots.
 set(VIABOT_IO_OUTPUT_SOURCES
   atomic_file.cpp
+  folder_lock.cpp
   output_format.cpp
   output_reader.cpp
   output_writer.cpp

@@ -7,6 +7,7 @@
 #include <system_error>
 
 #include "atomic_file.hpp"
+#include "folder_lock.hpp"
 #include "output_format.hpp"
 
 namespace viabot {
@@ -197,7 +198,9 @@ void SetsWriter::close(const SceneOverlay& scene) {
 struct OutputDirectory::State {
   fs::path dir;
   AtomicFile::OpenCounter open = std::make_shared<int>(0);
+  std::shared_ptr<const FolderLock> lock;  // held while this process writes the folder
 };
+
 
 OutputDirectory::OutputDirectory(std::shared_ptr<State> state) : state_(std::move(state)) {}
 OutputDirectory::OutputDirectory(OutputDirectory&&) noexcept = default;
@@ -222,7 +225,9 @@ OutputDirectory OutputDirectory::create(const fs::path& dir, bool force) {
   if (!exists) {
     fs::create_directories(dir, ec);
     if (ec) io_failure("cannot create output directory", dir, ec);
+    state->lock = FolderLock::acquire(dir);
   } else {
+    state->lock = FolderLock::acquire(dir);
     const bool marked = fs::exists(dir / kMarkerName, ec);
     bool empty = true;
     for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
@@ -262,6 +267,7 @@ OutputDirectory OutputDirectory::reopen(const fs::path& dir, bool force) {
                       std::string(kMarkerName) + " marker); use --force to write into it anyway");
   auto state = std::make_shared<State>();
   state->dir = dir;
+  state->lock = FolderLock::acquire(dir);
   return OutputDirectory(std::move(state));
 }
 

@@ -1,7 +1,8 @@
 # A run killed midway (SIGKILL, then SIGTERM) leaves nothing that looks
 # complete (issue 4 §5): no summary.json, no output under its final name,
 # at most hidden temporaries; and the next run into the folder succeeds and
-# removes those temporaries.
+# removes those temporaries. While it runs, no other process may write its
+# folder; its lock dies with it.
 source "$(dirname "$0")/lib.sh"
 long_scenario "$work/long.yaml"
 long_scenario "$work/short.yaml" 1
@@ -23,6 +24,17 @@ for sig in KILL TERM; do
     fail "SIG$sig: the run wrote no 64 KiB of trajectory within 120 s"
     continue
   fi
+  # A second run, or a plot, into the folder being written is refused
+  # (exit 2), and the first run's temporaries are left alone (a second run
+  # used to delete them and write its own files among the first one's).
+  before="$(ls -A "$out" | LC_ALL=C sort)"
+  run_viabot "second_$sig" run "$work/short.yaml" --out "$out" -q
+  expect_status "second_$sig" 2
+  expect_stderr "second_$sig" "output directory '.*out_$sig' is being written by another viabot process"
+  run_viabot "plot_$sig" plot "$out"
+  expect_status "plot_$sig" 2
+  [[ "$(ls -A "$out" | LC_ALL=C sort)" == "$before" ]] || fail "SIG$sig: a refused run changed the folder being written"
+  kill -0 "$pid" 2>/dev/null || fail "SIG$sig: the first run stopped when a second was refused"
   kill -"$sig" "$pid"
   rc=0
   wait "$pid" || rc=$?

@@ -30,6 +30,12 @@
 //  6. write_summary() writes summary.json with "completed": true. Call it
 //     last, after every other writer is closed (checked: writing the summary
 //     while a file is still open is a bug and aborts).
+//  7. One process writes a folder at a time: create() and reopen() take an
+//     flock() on the folder, held while an OutputDirectory of this process
+//     on it lives (shared among them: a run reopens its folder for its plot)
+//     and released by the kernel when the process ends. Another process's
+//     create() or reopen() is refused with OutputError before it changes
+//     anything. A file system without flock() is not guarded.
 //
 // File formats (UTF-8, '\n' line ends; CSV numbers printed as %.17g, JSON
 // numbers in nlohmann_json's form that reads back to the same double (its
