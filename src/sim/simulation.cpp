@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <exception>
+#include <typeinfo>
 #include <functional>
 #include <sstream>
 
@@ -58,26 +59,23 @@ bool inside_hull(std::span<const Vector2> points, const Vector2& p, Polytope& hu
   }
 }
 
-// Rethrows the exception in flight, of the same viabot type, with the robot
-// and the instant in front of its message: an error inside a run (a moving
-// set pushed beyond the coordinate range, a user's profile that returned a
-// NaN) then says where it happened. Other exceptions pass unchanged.
+// Rethrows the exception in flight with the robot and the instant in front
+// of its message, when it is one of the computing layers' (geometry, model,
+// behavior, input): an error inside a run (a moving set pushed beyond the
+// coordinate range, a user's profile that returned a NaN) then says where
+// it happened. It keeps its type. Anything else, such as an observer's
+// output error (a full disk), passes unchanged.
 [[noreturn]] void rethrow_for_robot(const std::string& robot, double t, const char* phase) {
-  const auto context = [&](const std::exception& e) {
-    return "robot '" + robot + "' at t = " + format_value(t) + " s (" + phase + "): " + e.what();
-  };
   try {
     throw;
-  } catch (const GeometryError& e) {
-    throw GeometryError(context(e));
-  } catch (const ModelError& e) {
-    throw ModelError(context(e));
-  } catch (const BehaviorError& e) {
-    throw BehaviorError(context(e));
-  } catch (const InputError& e) {
-    throw InputError(context(e));
   } catch (const Error& e) {
-    throw Error(context(e));
+    const std::string text = "robot '" + robot + "' at t = " + format_value(t) + " s (" + phase + "): " + e.what();
+    const std::type_info& type = typeid(e);
+    if (type == typeid(GeometryError)) throw GeometryError(text);
+    if (type == typeid(ModelError)) throw ModelError(text);
+    if (type == typeid(BehaviorError)) throw BehaviorError(text);
+    if (type == typeid(InputError)) throw InputError(text);
+    throw;
   }
 }
 
