@@ -188,7 +188,9 @@ TEST(BehaviorAutomaton, AStateThatIsNotFiniteIsRefusedAndChangesNothing) {
   const std::vector<std::pair<double, StateVector>> bad = {
       {0.0, pose(nan, 0.2, 0.3)}, {0.0, pose(0.1, inf, 0.3)}, {0.0, pose(0.1, 0.2, nan)},
       {nan, pose(0.1, 0.2, 0.3)}, {inf, pose(0.1, 0.2, 0.3)}, {0.0, too_long}};
-  for (const auto& [t, q] : bad) {
+  for (const auto& entry : bad) {
+    const double t = entry.first;  // not a structured binding: clang 14 cannot capture one
+    const StateVector& q = entry.second;
     for (const bool reset : {false, true}) {
       const std::string what = behavior_refusal([&] {
         if (reset) {
