@@ -1235,11 +1235,11 @@ ScenarioSpec Loader::load(const YamlNode* root) {
   if (spec.duration < spec.dt) {
     fail(duration_node, "duration must be >= dt = " + format_number(spec.dt) + " s (got " + duration_node.scalar + ")");
   }
-  // A whole number of samples, as the simulator requires (a ratio within
-  // rounding of a whole number, 60 / 0.01 = 6000.000000000001, is one).
+  // A whole number of samples, by the simulator's own rule (a ratio within
+  // 1e-9 of a whole number, 60 / 0.01 = 6000.000000000001, is one).
   const double samples_ratio = spec.duration / spec.dt;
   const double whole_samples = std::round(samples_ratio);
-  if (std::abs(samples_ratio - whole_samples) > 1e-9 * whole_samples) {
+  if (std::abs(samples_ratio - whole_samples) > 1e-9 * std::max(1.0, samples_ratio)) {
     const double below = std::floor(samples_ratio) * spec.dt, above = std::ceil(samples_ratio) * spec.dt;
     fail(duration_node, "duration must be a whole multiple of dt = " + format_number(spec.dt) + " s (got " +
                             duration_node.scalar + "); allowed: " + format_number(below) + " or " +

@@ -1,6 +1,8 @@
 viabot_add_test(test_ready_scenarios SOURCES test_ready_scenarios.cpp LAYERS geometry models behavior sim io app)
 target_compile_definitions(test_ready_scenarios PRIVATE VIABOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 viabot_add_test(test_supervisor_features SOURCES test_supervisor_features.cpp LAYERS geometry models behavior sim io app)
+viabot_add_test(test_loader_agrees_with_simulator SOURCES test_loader_agrees_with_simulator.cpp
+                LAYERS geometry models behavior sim io)
 viabot_add_test(test_whole_number_option SOURCES test_whole_number_option.cpp LAYERS cli_options)
 
 # The fleet benchmark scenarios are generated: the committed files must be
