@@ -7,6 +7,7 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -161,6 +162,58 @@ std::string shortest(double v) {
   char buf[64];
   const auto res = std::to_chars(buf, buf + sizeof buf, v);
   return std::string(buf, res.ptr);
+}
+
+// The lines of the scenario's nodes that every run replaces: the fixed and
+// swept values that it writes, and its seed. (Read through a const tree: a
+// YAML::Clone has no marks, and a mutable operator[] adds the keys it asks.)
+std::set<int> replaced_lines(const SweepSpec& spec, const YAML::Node& root) {
+  std::vector<const std::vector<KeyStep>*> paths;
+  for (const auto& f : spec.fixed) paths.push_back(&f.steps);
+  for (const auto& p : spec.parameters) paths.push_back(&p.steps);
+  const std::vector<KeyStep> seed{KeyStep{"seed", -1}};
+  paths.push_back(&seed);
+  std::set<int> lines;
+  for (const auto* steps : paths) {
+    std::optional<YAML::Node> node = root;
+    for (const auto& s : *steps) {
+      const YAML::Node& at = *node;
+      if (s.index < 0 && at.IsMap() && at[s.key]) {
+        node.emplace(at[s.key]);
+      } else if (s.index >= 0 && at.IsSequence() && static_cast<std::size_t>(s.index) < at.size()) {
+        node.emplace(at[static_cast<std::size_t>(s.index)]);
+      } else {
+        node.reset();
+        break;
+      }
+    }
+    if (node && !node->Mark().is_null()) lines.insert(node->Mark().line + 1);
+  }
+  return lines;
+}
+
+// A scenario that fails to load as written, at a line that no run changes,
+// and fails in run 0 with the same message, fails for a reason that no draw
+// touches: every run would fail so. That is the user's error, not a finding
+// of the sweep, and it is refused here, at the scenario's own line (a run's
+// message points into its emitted text), before any output is written.
+void refuse_a_scenario_that_no_run_can_load(const SweepSpec& spec, const std::filesystem::path& scenario_path) {
+  io::LoadOptions options = spec.load_options;
+  if (options.base_directory.empty()) options.base_directory = spec.scenario_directory;
+  const std::string name = scenario_path.lexically_normal().string();
+  try {
+    (void)io::parse_scenario(spec.scenario_text, name, options);
+    return;
+  } catch (const io::ScenarioError& as_written) {
+    if (replaced_lines(spec, YAML::Load(spec.scenario_text)).count(as_written.line()) != 0) return;
+    try {
+      (void)run_scenario_spec(spec, 0);
+    } catch (const io::ScenarioError& in_run) {
+      if (in_run.message() != as_written.message()) return;
+      throw SweepError(std::string(as_written.what()) + " (in the scenario of " + spec.sweep_name +
+                       ", where no fixed or drawn value changes it: every run would fail)");
+    }
+  }
 }
 
 }  // namespace
@@ -337,8 +390,10 @@ SweepSpec load_sweep_file(const std::filesystem::path& path, const io::LoadOptio
   }
   auto dir = scenario.parent_path();
   if (dir.empty()) dir = ".";
-  return parse_sweep(sweep_text, path.filename().string(), scenario_text, scenario.filename().string(),
-                     std::filesystem::absolute(dir).lexically_normal(), options);
+  auto spec = parse_sweep(sweep_text, path.filename().string(), scenario_text, scenario.filename().string(),
+                          std::filesystem::absolute(dir).lexically_normal(), options);
+  refuse_a_scenario_that_no_run_can_load(spec, scenario);
+  return spec;
 }
 
 std::uint64_t run_seed(std::uint64_t base_seed, std::int64_t run) {

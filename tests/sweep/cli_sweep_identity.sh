@@ -52,6 +52,17 @@ if [[ "$mode" == local ]]; then
   status=0
   "$viabot" sweep "$work/sweep.yaml" --out "$work/bad" --shard-index 5 --shard-count 2 -q 2>/dev/null || status=$?
   [[ $status == 2 ]] || { echo "bad shard: exit $status, expected 2" >&2; exit 1; }
+  # A scenario that no run can load (an unknown behavior, on a line that no
+  # value of the sweep replaces) is refused at its own line, before any
+  # folder is made: exit 2, not a sweep of failed runs.
+  sed 's/behavior: elliptic$/behavior: eliptic/' "$scenarios/paper/fig4_elliptic.yaml" >"$work/misspelt.yaml"
+  line="$(grep -n 'behavior: eliptic' "$work/misspelt.yaml" | cut -d: -f1)"
+  sed "s|^scenario: .*|scenario: misspelt.yaml|" "$work/sweep.yaml" >"$work/misspelt_sweep.yaml"
+  status=0
+  err="$("$viabot" sweep "$work/misspelt_sweep.yaml" --out "$work/misspelt" -q 2>&1)" || status=$?
+  [[ $status == 2 ]] || { echo "misspelt scenario: exit $status, expected 2 ($err)" >&2; exit 1; }
+  [[ "$err" == *"misspelt.yaml:$line:"*"every run would fail"* ]] || { echo "unexpected: $err" >&2; exit 1; }
+  [[ ! -e "$work/misspelt" ]] || { echo "misspelt scenario: the folder was made" >&2; exit 1; }
   echo "local: threads, shards merged, resume and replay agree"
   exit 0
 fi

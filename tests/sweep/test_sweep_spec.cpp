@@ -165,6 +165,59 @@ TEST(SweepSpec, ErrorsNameTheFileLineAndWhatIsAllowed) {
             "s.yaml:5:3: parameters: duplicate key 'dt'");
 }
 
+// A scenario edited from Fig. 4's, and a sweep of it, in a folder of their
+// own; what loading the sweep throws ("no error" when it loads).
+std::string load_error(const std::string& name, const std::string& from, const std::string& to,
+                       const std::string& sweep_body) {
+  const auto dir = testing::fresh_dir(name);
+  std::string scenario = slurp(fig4_path());
+  const auto at = scenario.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  scenario.replace(at, from.size(), to);
+  testing::write_text(dir / "scenario.yaml", scenario);
+  testing::write_text(dir / "sweep.yaml", "scenario: scenario.yaml\nruns: 8\nbase_seed: 3\n" + sweep_body);
+  try {
+    load_sweep_file(dir / "sweep.yaml");
+  } catch (const SweepError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(SweepSpec, AScenarioThatNoRunCanLoadIsRefusedAtItsOwnLine) {
+  const std::string starts = "parameters:\n  robots[0].start[0]: {uniform: [-0.8, 0.8]}\n";
+  // An unknown behavior, on a line no value replaces: every run would fail.
+  const auto misspelt = load_error("misspelt", "behavior: elliptic", "behavior: eliptic", starts);
+  EXPECT_NE(misspelt.find("scenario.yaml:24:15: "), std::string::npos) << misspelt;
+  EXPECT_NE(misspelt.find("eliptic"), std::string::npos) << misspelt;
+  EXPECT_NE(misspelt.find("every run would fail"), std::string::npos) << misspelt;
+  // Invalid as written, but at a value that every run replaces: a drawn one,
+  // a fixed one, the seed. Those sweeps load (their runs may still fail).
+  EXPECT_EQ(load_error("swept", "radius: 0.3", "radius: -0.3",
+                       "parameters:\n  sets.arena.polygon.radius: {uniform: [0.2, 0.4]}\n"),
+            "no error");
+  EXPECT_EQ(load_error("fixed", "duration: 40", "duration: 40.005", "fixed:\n  duration: 2\n" + starts),
+            "no error");
+  EXPECT_EQ(load_error("seed", "seed: 1", "seed: -1", starts), "no error");
+  // Run 0 (grid cell 0) keeps the file's invalid value, and fails as the
+  // file does; the other cells run.
+  EXPECT_EQ(load_error("grid", "w_max: 1.0", "w_max: -1",
+                       "repeats: 4\nparameters:\n  robots[0].model.w_max: {grid: [-1, 1]}\n"),
+            "no error");
+  // Invalid as written, and valid once a value elsewhere is drawn: the
+  // error does not depend on the draws only where run 0 repeats it.
+  EXPECT_EQ(load_error("elsewhere", "duration: 40", "duration: 40.005",
+                       "parameters:\n  dt: {choice: [0.005]}\n"),
+            "no error");
+  EXPECT_EQ(load_error("differently", "duration: 40", "duration: 40.005",
+                       "parameters:\n  dt: {choice: [0.03, 0.005]}\n"),
+            "no error");  // run 0 draws dt = 0.03: it fails, but not as the file does
+  // The check itself: with the sweep writing the misspelt line, it loads.
+  EXPECT_EQ(load_error("repaired", "behavior: elliptic", "behavior: eliptic",
+                       "fixed:\n  robots[0].behavior: elliptic\n"),
+            "no error");
+}
+
 TEST(SweepSpec, IdentityChangesWithEitherText) {
   const auto a = parse(testing::small_sweep(4));
   const auto b = parse(testing::small_sweep(5));
