@@ -749,6 +749,20 @@ struct Simulation::Impl {
     }
     snap.q = r.q;
     positions_[i] = RobotModel::position(r.q);  // the next step's grid
+    // Sets, scenario files and the tolerances of the guarantees are built
+    // for coordinates within ±kMaxCoordinate; a robot with a task would
+    // already fail there building a set, one without any would drive on.
+    // The micrometre past the edge is rounding: a motion that ends on the
+    // edge (from 999999.5 m at 0.5 m/s for 1 s) comes to 1e6 + 5e-10 m.
+    if (!(positions_[i].cwiseAbs().maxCoeff() <= kMaxCoordinate + 1e-6)) [[unlikely]] {
+      refuse_position_out_of_range(t + options_.dt, positions_[i]);
+    }
+  }
+  // The error path, cold and out of line.
+  [[noreturn, gnu::cold, gnu::noinline]] static void refuse_position_out_of_range(double t, const Vector2& x) {
+    throw ModelError("the step to t = " + format_value(t) + " s takes it to " + format_point(x.data(), 2) +
+                     ", outside the coordinate range [-1e6, 1e6] m in x and y (kMaxCoordinate) that sets, "
+                     "scenario files and the guarantees' tolerances are built for");
   }
 
   // Minimum distance of robot i to the others over the interval, on the

@@ -89,7 +89,8 @@ expect_status limit_negative 2
 # The coordinate range's edge: robots that start near ±1e6 m with no set of
 # their own (the whole plane, drawn clipped to a box) run, and the drawing
 # box stays within the range (it used to reach past it, and the run stopped
-# at its first set with a refusal that printed 1e+06 as beyond 1e+06).
+# at its first set with a refusal that printed 1e+06 as beyond 1e+06). They
+# end on the edge, 5e-10 m past it by rounding, which the run allows.
 cat >"$work/edge.yaml" <<YAML
 dt: 0.1
 duration: 1

@@ -653,5 +653,58 @@ TEST(SimulationFleet, AnErrorInsideARunNamesTheRobotAndTheInstant) {
   }
 }
 
+// A robot that drives out of the coordinate range stops the run with an
+// error naming it, the instant and where it went, on any number of threads,
+// as a robot with a task does when its set would be built out there: here
+// robots without sets, which nothing else would stop. Driving up to the
+// range's edge is not an error (test_cli_limits.sh ends a run on it, past
+// it by rounding).
+TEST(SimulationFleet, ARobotThatDrivesOutOfTheCoordinateRangeStopsTheRun) {
+  const auto fleet = [](int threads, bool with_r70) {
+    SimulationOptions options;
+    options.dt = 0.1;
+    options.duration = 2.0;
+    auto sim = std::make_unique<Simulation>(World{}, options);
+    const auto model = std::make_shared<Unicycle>(0.5, 1.0);
+    for (int i = 0; i < 100; ++i) {
+      if (i == 70 && !with_r70) continue;
+      RobotSetup setup;
+      setup.name = std::to_string(i).insert(0, 1, 'r');  // "r" + …: GCC 12 warns falsely (-Wrestrict)
+      setup.model = model;
+      setup.start = StateVector(3);
+      // r70 crosses x = 1e6 in its sixth step; r30 ends 0.1 m short of it.
+      const double gap = i == 70 ? 0.27 : i == 30 ? 0.6 : 10.0;
+      setup.start << kMaxCoordinate - gap, 5.0 * i, 0.0;
+      setup.behavior.name = "drive";
+      const double speed = i == 30 ? 0.25 : 0.5;
+      setup.behavior.profile = VelocityProfile::callable("east", [speed](double, const StateVector&) {
+        StateVector p(3);
+        p << speed, 0.0, 0.0;
+        return p;
+      });
+      sim->add_robot(std::move(setup));
+    }
+    sim->set_execution({threads, 1, true, 1});
+    return sim;
+  };
+  for (const int threads : {1, 2}) {
+    RunObserver ignore;
+    try {
+      fleet(threads, true)->run(ignore);
+      ADD_FAILURE() << "no error on " << threads << " threads";
+    } catch (const ModelError& e) {
+      const std::string what = e.what();
+      EXPECT_EQ(what.substr(0, 71), "robot 'r70' at t = 0.5 s (step): the step to t = 0.6 s takes it to (100")
+          << threads << " threads";
+      EXPECT_NE(what.find(", outside the coordinate range [-1e6, 1e6] m in x and y (kMaxCoordinate)"),
+                std::string::npos)
+          << what;
+    }
+    const RunStats stats = fleet(threads, false)->run(ignore);
+    EXPECT_EQ(stats.robots.size(), 99u);
+    EXPECT_NEAR(stats.robots[30].path_length, 0.5, 1e-9);
+  }
+}
+
 }  // namespace
 }  // namespace viabot
