@@ -70,14 +70,28 @@ PathConstraint* constraint_scratch(std::size_t rows) {
 }
 
 // reset() and step() judge only a state they can: the model's size, every
-// coordinate finite, and a finite time. A NaN compares false with every
-// facet, so a NaN position would be judged inside its set and given a
-// command; refused instead, with what was passed.
+// coordinate finite, a position within the coordinate range, and a finite
+// time. A NaN compares false with every facet, so a NaN position would be
+// judged inside its set and given a command; beyond the range the
+// tolerances, scaled to coordinates within it, no longer cover the rounding
+// (a robot 1e12 m out left its set by 4e-5 m in z0). Refused instead, with
+// what was passed.
 [[noreturn]] void throw_bad_state(const RobotModel& model, const std::string& name, const char* who, double t,
                                   const StateVector& q) {
+  const std::string got = "(got q = " + format_point(q.data(), q.size()) + ", t = " + format_value(t) + ")";
+  const bool finite = q.size() == model.state_size() && std::isfinite(t) && q.allFinite();
+  if (finite) {
+    throw BehaviorError("behavior '" + name + "': " + who + ": the position must lie within [-1e6, 1e6] m in x and " +
+                        "y (kMaxCoordinate), the range that sets and the guarantees' tolerances are built for " + got);
+  }
   throw BehaviorError("behavior '" + name + "': " + who + ": the state must be " +
-                      std::to_string(model.state_size()) + " finite numbers and the time finite (got q = " +
-                      format_point(q.data(), q.size()) + ", t = " + format_value(t) + ")");
+                      std::to_string(model.state_size()) + " finite numbers and the time finite " + got);
+}
+
+[[noreturn]] void throw_not_reset(const std::string& name, double t) {
+  throw BehaviorError("behavior '" + name + "': step: at t = " + format_exact(t) +
+                      " s, before any reset(t, q): reset() sets the initial mode from the robot's state, which the "
+                      "first step's guards start from");
 }
 
 // Whether t is the sample after `previous`: t − previous is dt up to the
@@ -110,12 +124,38 @@ bool one_period_after(double previous, double t, double dt) {
 
 // x − x is 0 for every finite x and NaN for a NaN or an infinity, so one
 // sum tells whether the time and every coordinate are finite (a few
-// instructions: step() runs this for every robot at every sample).
+// instructions: step() runs this for every robot at every sample); the
+// position's range is one more comparison.
 // The caller has checked q.size() == state_size() ≥ 3 (x, y, θ first).
-bool all_finite(double t, const StateVector& q) {
+bool state_in_domain(double t, const StateVector& q) {
   double zero = (t - t) + (q[0] - q[0]) + (q[1] - q[1]) + (q[2] - q[2]);
   for (Eigen::Index k = 3; k < q.size(); ++k) zero += q[k] - q[k];
+  return zero == 0.0 && std::max(std::abs(q[0]), std::abs(q[1])) <= kMaxCoordinate + kPositionRounding;
+}
+
+// The command a step returns is finite whatever went into it: a profile
+// whose terms overflow (weights near the largest double) evaluates to
+// infinities, and the projection of those is NaN.
+bool command_finite(const InputVector& u) {
+  if (u.size() == 2) return (u[0] - u[0]) + (u[1] - u[1]) == 0.0;  // (v, ω): the loop cost 20 instructions
+  double zero = 0.0;
+  for (Eigen::Index k = 0; k < u.size(); ++k) zero += u[k] - u[k];
   return zero == 0.0;
+}
+
+[[noreturn, gnu::cold]] void throw_bad_command(const Behavior& behavior, double t, const StateVector& q,
+                                               const InputVector& u) {
+  std::string profile;
+  try {
+    const StateVector p = behavior.profile.evaluate(t, q);
+    profile = format_point(p.data(), p.size());
+  } catch (const Error& e) {
+    profile = std::string("an error (") + e.what() + ")";
+  }
+  throw BehaviorError("behavior '" + behavior.name + "': step at t = " + format_exact(t) +
+                      " s: the command is not finite (u = " + format_point(u.data(), u.size()) +
+                      "); its profile gives " + profile + " at q = " + format_point(q.data(), q.size()) +
+                      ": a profile's terms must add up to finite numbers");
 }
 
 }  // namespace
@@ -305,7 +345,7 @@ void BehaviorAutomaton::compute_target(const Vector2& x) {
 }
 
 void BehaviorAutomaton::reset(double t, const StateVector& q) {
-  if (q.size() != state_size_ || !all_finite(t, q)) [[unlikely]]
+  if (q.size() != state_size_ || !state_in_domain(t, q)) [[unlikely]]
     throw_bad_state(*model_, behavior_.name, "reset", t, q);
   const Vector2 x = RobotModel::position(q);
   mode_ = guard(soft_rows_, x, Mode::kNotViable);
@@ -313,6 +353,7 @@ void BehaviorAutomaton::reset(double t, const StateVector& q) {
   rest_time_ = 0.0;
   stuck_reported_ = false;
   has_previous_ = false;
+  was_reset_ = true;
   sets_jumped_ = false;
   previous_t_ = t;
   target_valid_ = target_valid_ && soft_bounded_;
@@ -374,10 +415,14 @@ Mode BehaviorAutomaton::guard_from(double violation, double tolerance, Mode from
 }
 
 StepResult BehaviorAutomaton::step(double t, const StateVector& q) {
-  if (q.size() != state_size_ || !all_finite(t, q)) [[unlikely]]
+  if (q.size() != state_size_ || !state_in_domain(t, q)) [[unlikely]]
     throw_bad_state(*model_, behavior_.name, "step", t, q);
-  if (has_previous_ && !one_period_after(previous_t_, t, dt_)) [[unlikely]]
-    throw_off_schedule(behavior_.name, previous_t_, t, dt_);
+  if (has_previous_) {
+    if (!one_period_after(previous_t_, t, dt_)) [[unlikely]]
+      throw_off_schedule(behavior_.name, previous_t_, t, dt_);
+  } else if (!was_reset_) [[unlikely]] {
+    throw_not_reset(behavior_.name, t);
+  }
   StepResult out;
   const Vector2 x = RobotModel::position(q);
   const Mode before = mode_;
@@ -433,6 +478,8 @@ StepResult BehaviorAutomaton::step(double t, const StateVector& q) {
         out.u = model_->stop_input(q);
       } else {
         out.u = model_->nearest_admissible_input(q, behavior_.profile.evaluate(t, q), dt_, hard_constraints).u;
+        if (!command_finite(out.u)) [[unlikely]]
+          throw_bad_command(behavior_, t, q, out.u);
       }
     } else if (mode_ == Mode::kViable) {
       const StateVector p = behavior_.profile.evaluate(t, q);
@@ -440,6 +487,8 @@ StepResult BehaviorAutomaton::step(double t, const StateVector& q) {
       // nearest_admissible_input() would return too, without its set-up.
       out.u = all_constraints.empty() ? model_->project_velocity(q, p)
                                       : model_->nearest_admissible_input(q, p, dt_, all_constraints).u;
+      if (!command_finite(out.u)) [[unlikely]]
+        throw_bad_command(behavior_, t, q, out.u);
       // DESIGN point 5: at rest in z0 while the profile asks for motion. The
       // robot's own speed first: it is cheaper, and almost always decides.
       if (model_->speed(q, out.u) <= options_.rest_speed && p.norm() > options_.rest_speed) {
@@ -454,10 +503,15 @@ StepResult BehaviorAutomaton::step(double t, const StateVector& q) {
       }
     } else {
       if (!target_valid_) compute_target(x);
+      const StabilizerMemory memory_before = stabilizer_memory_;
       const InputVector u_stab = model_->stabilizing_input(q, target_, set_velocity_, dt_, stabilizer_memory_);
       out.u = hard_constraints.empty()
                   ? u_stab
                   : model_->nearest_admissible_input(q, model_->velocity(q, u_stab), dt_, hard_constraints).u;
+      if (!command_finite(out.u)) [[unlikely]] {
+        stabilizer_memory_ = memory_before;
+        throw_bad_command(behavior_, t, q, out.u);
+      }
       rest_time_ = 0.0;
       stuck_reported_ = false;
     }

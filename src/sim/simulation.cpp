@@ -21,6 +21,7 @@ namespace viabot {
 namespace {
 
 constexpr int kSubSamples = 4;  // instants checked inside every interval
+constexpr double kMaxSamples = 1e15;  // below 2^53: counts and k·dt stay exact
 constexpr int kPathPoints = kSubSamples + 1;  // the sample and the sub-samples
 constexpr std::size_t kBruteForceRobots = 64;  // up to this many, every pair is checked
 // Robots per block when several threads share a step: small enough that the
@@ -232,6 +233,13 @@ void SimulationOptions::validate() const {
   };
   positive(dt, "dt", "s");
   positive(duration, "duration", "s");
+  // The samples are counted in 64-bit integers and their times computed as
+  // k·dt: past 2^53 samples neither is exact (at 1e19 the count overflowed
+  // into a negative number of steps of a "completed" run).
+  if (!(duration / dt <= kMaxSamples)) {
+    throw InputError("simulation: duration / dt = " + format_value(duration / dt) + " samples (duration " +
+                     format_value(duration) + " s, dt " + format_value(dt) + " s); allowed: at most 1e15");
+  }
   if (!is_multiple(duration, dt)) {
     throw InputError("simulation: duration " + format_value(duration) + " s must be a multiple of dt " +
                      format_value(dt) + " s");
@@ -749,20 +757,6 @@ struct Simulation::Impl {
     }
     snap.q = r.q;
     positions_[i] = RobotModel::position(r.q);  // the next step's grid
-    // Sets, scenario files and the tolerances of the guarantees are built
-    // for coordinates within ±kMaxCoordinate; a robot with a task would
-    // already fail there building a set, one without any would drive on.
-    // The micrometre past the edge is rounding: a motion that ends on the
-    // edge (from 999999.5 m at 0.5 m/s for 1 s) comes to 1e6 + 5e-10 m.
-    if (!(positions_[i].cwiseAbs().maxCoeff() <= kMaxCoordinate + 1e-6)) [[unlikely]] {
-      refuse_position_out_of_range(t + options_.dt, positions_[i]);
-    }
-  }
-  // The error path, cold and out of line.
-  [[noreturn, gnu::cold, gnu::noinline]] static void refuse_position_out_of_range(double t, const Vector2& x) {
-    throw ModelError("the step to t = " + format_value(t) + " s takes it to " + format_point(x.data(), 2) +
-                     ", outside the coordinate range [-1e6, 1e6] m in x and y (kMaxCoordinate) that sets, "
-                     "scenario files and the guarantees' tolerances are built for");
   }
 
   // Minimum distance of robot i to the others over the interval, on the

@@ -206,6 +206,62 @@ TEST(BehaviorAutomaton, AStateThatIsNotFiniteIsRefusedAndChangesNothing) {
   twins.expect_steps_alike(0, 50);
 }
 
+// A position beyond the coordinate range is refused as a NaN is: the
+// tolerances are scaled to coordinates within it, and a robot 1e12 m out
+// left its set by 4e-5 m in z0. The edge itself, and the rounding of a
+// motion that ends on it, are accepted. A step before any reset() is
+// refused too (its guards had no initial mode to start from, and reported
+// a robot that was never in its set as leaving it).
+TEST(BehaviorAutomaton, APositionBeyondTheRangeOrAStepBeforeResetIsRefused) {
+  RingTwins twins;
+  for (const StateVector& q : {pose(1e6 + 1e-5, 0.0, 0.0), pose(0.0, -1e12, 0.0), pose(1e300, 1e300, 0.0)}) {
+    for (const bool reset : {false, true}) {
+      const std::string what = behavior_refusal([&] {
+        if (reset) {
+          twins.tested.reset(0.0, q);
+        } else {
+          twins.tested.step(0.0, q);
+        }
+      });
+      EXPECT_EQ(what.rfind(reset ? "behavior 'ring': reset: the position must lie within [-1e6, 1e6] m in x and y"
+                                 : "behavior 'ring': step: the position must lie within [-1e6, 1e6] m in x and y",
+                           0),
+                0u)
+          << what;
+    }
+  }
+  twins.expect_steps_alike(0, 20);
+  BehaviorAutomaton edge(twins.model, twins.behavior, 0.1);
+  EXPECT_NO_THROW(edge.reset(0.0, pose(1e6 + 5e-10, -1e6, 0.0)));
+  EXPECT_NO_THROW(edge.step(0.0, pose(1e6 + 5e-10, -1e6, 0.0)));
+
+  BehaviorAutomaton never_reset(twins.model, twins.behavior, 0.1), reset_first(twins.model, twins.behavior, 0.1);
+  EXPECT_EQ(behavior_refusal([&] { never_reset.step(0.0, twins.q); }),
+            "behavior 'ring': step: at t = 0 s, before any reset(t, q): reset() sets the initial mode from the "
+            "robot's state, which the first step's guards start from");
+  never_reset.reset(0.0, twins.q);
+  reset_first.reset(0.0, twins.q);
+  EXPECT_EQ(never_reset.step(0.0, twins.q).u, reset_first.step(0.0, twins.q).u);
+}
+
+// Terms that each are finite can add up to an infinity (weights near the
+// largest double), whose projection is NaN: the step refuses to return that
+// command, naming the profile's value, and changes nothing (it used to
+// return u = (nan, nan) in mode viable).
+TEST(BehaviorAutomaton, ACommandThatIsNotFiniteIsRefusedAndChangesNothing) {
+  RingTwins twins;
+  twins.expect_steps_alike(0, 5);
+  // (inf, -inf, 0): v = p_x cos θ + p_y sin θ is inf − inf.
+  const VelocityProfile huge = VelocityProfile::constant(pose(1e308, -1e308, 0.0));
+  const VelocityProfile overflowing = VelocityProfile::sum({huge, huge.scaled(0.9)});
+  twins.tested.update_profile(overflowing);
+  const std::string what = behavior_refusal([&] { twins.tested.step(0.5, twins.q); });
+  EXPECT_EQ(what.rfind("behavior 'ring': step at t = 0.5 s: the command is not finite (u = (", 0), 0u) << what;
+  EXPECT_NE(what.find("); its profile gives (inf, -inf, 0) at q = ("), std::string::npos) << what;
+  twins.tested.update_profile(twins.behavior.profile);
+  twins.expect_steps_alike(5, 40);
+}
+
 // A user's profile that returns a NaN, an infinity or the wrong number of
 // entries is refused by name (the NaN used to become the command), and a
 // step whose profile throws leaves the automaton as it was: the set jump

@@ -224,6 +224,17 @@ TEST(VelocityProfile, RefusesBadArgumentsWithMessages) {
   }
   EXPECT_THROW(VelocityProfile::callable("", [](double, const StateVector& q) { return q; }), BehaviorError);
   EXPECT_THROW(VelocityProfile::forward().scaled(INFINITY), BehaviorError);
+  // Finite factors whose product is not (the weight became inf, and the
+  // command NaN).
+  try {
+    (void)VelocityProfile::forward().scaled(1e308).scaled(10.0);
+    FAIL();
+  } catch (const BehaviorError& e) {
+    EXPECT_STREQ(e.what(),
+                 "velocity profile '1e+308*forward': scaled by 10, a term's weight overflows (1e+308 * 10); "
+                 "allowed: weights whose products are finite");
+  }
+  EXPECT_NO_THROW((void)VelocityProfile::forward().scaled(1e308).scaled(1.5));
 }
 
 TEST(VelocityProfile, AssignSumWithConstantMatchesTheSum) {

@@ -541,6 +541,19 @@ TEST(SimulationFleet, RefusesBadExecutionOptions) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("min_robots_per_thread must be an integer >= 1 (got 0)"), std::string::npos);
   }
+  // More samples than the counter and k·dt keep exact (at 1e19 the count
+  // overflowed: a "completed" run of -9.2e18 steps); 1e15 itself is allowed.
+  SimulationOptions options;
+  options.dt = 1.0;
+  options.duration = 1e19;
+  try {
+    Simulation too_long(World{}, options);
+    FAIL() << "no throw";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "simulation: duration / dt = 1e+19 samples (duration 1e+19 s, dt 1 s); allowed: at most 1e15");
+  }
+  options.duration = 1e15;
+  EXPECT_NO_THROW(Simulation(World{}, options));
 }
 
 // What the loader refuses in a scenario file, the Simulation refuses from
@@ -653,10 +666,11 @@ TEST(SimulationFleet, AnErrorInsideARunNamesTheRobotAndTheInstant) {
   }
 }
 
-// A robot that drives out of the coordinate range stops the run with an
-// error naming it, the instant and where it went, on any number of threads,
-// as a robot with a task does when its set would be built out there: here
-// robots without sets, which nothing else would stop. Driving up to the
+// A robot that drives out of the coordinate range stops the run at its next
+// step (BehaviorAutomaton::step refuses the state) with an error naming it,
+// the instant and where it went, on any number of threads, as a robot with
+// a task does when its set would be built out there: here robots without
+// sets, which nothing else would stop. Driving up to the
 // range's edge is not an error (test_cli_limits.sh ends a run on it, past
 // it by rounding).
 TEST(SimulationFleet, ARobotThatDrivesOutOfTheCoordinateRangeStopsTheRun) {
@@ -692,13 +706,14 @@ TEST(SimulationFleet, ARobotThatDrivesOutOfTheCoordinateRangeStopsTheRun) {
     try {
       fleet(threads, true)->run(ignore);
       ADD_FAILURE() << "no error on " << threads << " threads";
-    } catch (const ModelError& e) {
+    } catch (const BehaviorError& e) {
       const std::string what = e.what();
-      EXPECT_EQ(what.substr(0, 71), "robot 'r70' at t = 0.5 s (step): the step to t = 0.6 s takes it to (100")
-          << threads << " threads";
-      EXPECT_NE(what.find(", outside the coordinate range [-1e6, 1e6] m in x and y (kMaxCoordinate)"),
-                std::string::npos)
-          << what;
+      EXPECT_EQ(what.rfind("robot 'r70' at t = 0.6 s (step): behavior 'drive': step: the position must lie within "
+                           "[-1e6, 1e6] m in x and y",
+                           0),
+                0u)
+          << threads << " threads: " << what;
+      EXPECT_NE(what.find("(got q = (1000000.03"), std::string::npos) << what;
     }
     const RunStats stats = fleet(threads, false)->run(ignore);
     EXPECT_EQ(stats.robots.size(), 99u);

@@ -133,7 +133,9 @@ class BehaviorAutomaton {
 
   /// Sets the initial mode from q at time t (no event) and clears the
   /// history. Call before the first step(). Throws BehaviorError unless q
-  /// has the model's state_size() coordinates, all finite, and t is finite.
+  /// has the model's state_size() coordinates, all finite, its position
+  /// within ±(kMaxCoordinate + kPositionRounding) in x and y, and t is
+  /// finite.
   void reset(double t, const StateVector& q);
 
   /// One control step at sample time t with state q: guards, then the
@@ -142,8 +144,10 @@ class BehaviorAutomaton {
   /// set), and for a t that is not one period dt after the previous step's
   /// (up to the rounding of k·dt or of summed periods): the guards and the
   /// located crossing times read the interval between two steps as the
-  /// previous command held for dt. After a gap, call reset(t, q). Changes
-  /// nothing when it throws.
+  /// previous command held for dt. After a gap, call reset(t, q). Throws
+  /// too for a step before any reset(), and for a command that would not
+  /// be finite (a profile whose terms overflow). Changes nothing when it
+  /// throws.
   StepResult step(double t, const StateVector& q);
 
   /// The supervisor's update (Fig. 1): C jumps to (soft, hard) at time t,
@@ -240,6 +244,7 @@ class BehaviorAutomaton {
   bool target_valid_ = false;
   bool stuck_reported_ = false;
   bool has_previous_ = false;
+  bool was_reset_ = false;  // step() before any reset() is refused
   bool sets_jumped_ = false;
   Mode mode_ = Mode::kViable;
   // model_->state_size(), kept for the check of every step()'s state (in

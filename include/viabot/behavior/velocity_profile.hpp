@@ -26,8 +26,9 @@
 // not associative, and the order of addition is thereby fixed. The identity
 // of the sum is the zero profile (no terms).
 //
-// evaluate() allocates nothing and does not throw (a callable must not
-// throw either; see callable()). Every term is Lipschitz in (t, q), as Eq. (5)
+// evaluate() allocates nothing. It throws only for a callable's failure: a
+// BehaviorError for a value no profile may have (see callable()), or what
+// the user's function threw. Every term is Lipschitz in (t, q), as Eq. (5)
 // requires, except goto at its goal, where the heading term is 0 by
 // definition.
 #include <functional>
@@ -129,7 +130,10 @@ class VelocityProfile {
   /// term for term: a supervisor can then keep a robot's base profile in
   /// the one buffer that also holds base + c.
   void remove_term(std::size_t index);
-  /// k·p, k finite.
+  /// k·p, k finite. Throws BehaviorError when a term's weight would
+  /// overflow (its product with k is not finite). Terms whose weights are
+  /// finite can still add up to an infinity; the automaton refuses the
+  /// command that comes of it (BehaviorAutomaton::step).
   VelocityProfile scaled(double k) const;
 
   /// p(t, q) as an n-vector, n = q.size() ≥ 3 (the pose comes first).

@@ -26,6 +26,10 @@ inline constexpr double kEps = std::numeric_limits<double>::epsilon();
 /// Beyond it the scaled tolerances below stop being meaningful (1e6 m gives a
 /// tolerance of ~1.4e-8 m); scenarios and sets outside are refused.
 inline constexpr double kMaxCoordinate = 1e6;
+/// A robot's position may pass kMaxCoordinate by this much, the rounding of
+/// a motion that ends on the range's edge (999999.5 m + 0.5 m/s · 1 s comes
+/// to 1e6 + 5e-10 m); beyond it the automaton refuses the state.
+inline constexpr double kPositionRounding = 1e-6;
 
 /// Multiplier k of the scaled tolerance k·ε·scale.
 inline constexpr double kToleranceFactor = 64.0;
