@@ -12,6 +12,7 @@
 #include <unordered_map>
 #include <unordered_set>
 
+#include "viabot/core/format.hpp"
 #include "yaml_tree.hpp"
 
 namespace viabot::io {
@@ -987,19 +988,36 @@ ModelSpec Loader::parse_model(const YamlNode& n, const std::string& path) const 
   }
   if (!type) fail(n, path + " is missing the required key 'type'; allowed types: unicycle, car");
   const std::string t = type->kind == NodeKind::kScalar ? type->scalar : std::string();
+  // What the models refuse beyond each parameter's own range (src/models):
+  // a bound below the smallest normal double, and a bound on |omega| made of
+  // two parameters that under- or overflows. Refused here, at the file's
+  // line, as the model would refuse it later without one.
+  const auto model_bound = [&](const YamlNode& at, const std::string& what, double value, double hi,
+                               const char* unit) {
+    if (!(value >= std::numeric_limits<double>::min() && value <= hi)) {
+      fail(at, path + ": " + what + " = " + format_exact(value) + " " + unit + " is not allowed; allowed: [" +
+                   format_exact(std::numeric_limits<double>::min()) + ", " + format_number(hi) + "] " + unit +
+                   " (the models' bound, which must not under- or overflow)");
+    }
+  };
   if (t == "unicycle") {
     MapView m(*this, n, path, {"type", "v_max", "w_max", "w_scale"});
     UnicycleModelSpec u;
     u.v_max = number(m.require("v_max"), m.path("v_max"), Range::positive(kMaxSpeed, "m/s"));
+    model_bound(m.require("v_max"), "v_max", u.v_max, kMaxSpeed, "m/s");
     u.w_max = number(m.require("w_max"), m.path("w_max"), Range::positive(kMaxRate, "rad/s"));
-    if (auto* w = m.get("w_scale")) u.w_scale = number(*w, m.path("w_scale"), Range::positive(1.0, ""));
+    const YamlNode* w = m.get("w_scale");
+    if (w) u.w_scale = number(*w, m.path("w_scale"), Range::positive(1.0, ""));
+    model_bound(w ? *w : m.require("w_max"), "w_scale * w_max", u.w_scale * u.w_max, kMaxRate, "rad/s");
     return u;
   }
   if (t == "car") {
     MapView m(*this, n, path, {"type", "v_max", "r_min"});
     CarModelSpec c;
     c.v_max = number(m.require("v_max"), m.path("v_max"), Range::positive(kMaxSpeed, "m/s"));
+    model_bound(m.require("v_max"), "v_max", c.v_max, kMaxSpeed, "m/s");
     c.r_min = number(m.require("r_min"), m.path("r_min"), Range::positive(kMaxCoordinate, "m"));
+    model_bound(m.require("r_min"), "v_max / r_min", c.v_max / c.r_min, kMaxCoordinate, "rad/s");
     return c;
   }
   fail(*type, path + ".type must be one of unicycle, car (got " + describe(*type) + ")" +

@@ -15,11 +15,12 @@ const CarLike::Parameters& validated(const CarLike::Parameters& p) {
   constexpr double kInf = std::numeric_limits<double>::infinity();
   // Subnormal speeds and turn-rate bounds are refused, as for the unicycle.
   constexpr double kTiny = std::numeric_limits<double>::min();
-  detail::check_parameter("car", "v_max", p.v_max, kTiny, kInf, false, "a finite speed > 0 [m/s]");
+  // U's bounds lie within the coordinate range, as the unicycle's.
+  detail::check_parameter("car", "v_max", p.v_max, kTiny, kMaxCoordinate, true, "a speed in (0, 1e6] [m/s]");
   detail::check_parameter("car", "r_min", p.r_min, 0.0, kInf, false, "a finite turning radius > 0 [m]");
   // The turn-rate bound v_max / r_min may overflow or underflow.
-  detail::check_parameter("car", "v_max/r_min", p.v_max / p.r_min, kTiny, kInf, false,
-                          "a finite positive bound on |omega| [rad/s] (the quotient over- or underflowed)");
+  detail::check_parameter("car", "v_max/r_min", p.v_max / p.r_min, kTiny, kMaxCoordinate, true,
+                          "a bound on |omega| in (0, 1e6] [rad/s] (a quotient that did not over- or underflow)");
   return p;
 }
 

@@ -17,12 +17,16 @@ const Unicycle::Parameters& validated(const Unicycle::Parameters& p) {
   // are refused: U's facets could not be computed exactly from them (found by
   // fuzz_automaton_step).
   constexpr double kTiny = std::numeric_limits<double>::min();
-  detail::check_parameter("unicycle", "v_max", p.v_max, kTiny, kInf, false, "a finite speed > 0 [m/s]");
+  // The input box U's bounds are offsets of its facets, which lie within
+  // the coordinate range (kMaxCoordinate); beyond it Polytope refused the
+  // box with a message about its rows.
+  detail::check_parameter("unicycle", "v_max", p.v_max, kTiny, kMaxCoordinate, true,
+                          "a speed in (0, 1e6] [m/s]");
   detail::check_parameter("unicycle", "w_max", p.w_max, 0.0, kInf, false, "a finite turn rate > 0 [rad/s]");
   detail::check_parameter("unicycle", "w_scale", p.w_scale, 0.0, 1.0, true, "in (0, 1]");
   // Both positive, yet their product may underflow to 0 (found by fuzzing).
-  detail::check_parameter("unicycle", "w_scale*w_max", p.w_scale * p.w_max, kTiny, kInf, false,
-                          "a positive bound on |omega| (the product underflowed)");
+  detail::check_parameter("unicycle", "w_scale*w_max", p.w_scale * p.w_max, kTiny, kMaxCoordinate, true,
+                          "a bound on |omega| in (0, 1e6] [rad/s] (a positive product that did not underflow)");
   detail::check_parameter("unicycle", "align_off", p.align_off, 0.0, std::numbers::pi, false,
                           "an angle in (0, pi) [rad]");
   detail::check_parameter("unicycle", "align_on", p.align_on, 0.0, p.align_off, false,

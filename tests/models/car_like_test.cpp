@@ -77,11 +77,14 @@ TEST(CarLike, ParameterErrors) {
     }
     return "no error";
   };
-  EXPECT_EQ(message(0.0, 1.0), "car: parameter v_max = 0 is not allowed; it must be a finite speed > 0 [m/s]");
+  EXPECT_EQ(message(0.0, 1.0), "car: parameter v_max = 0 is not allowed; it must be a speed in (0, 1e6] [m/s]");
   EXPECT_EQ(message(1.0, -2.0), "car: parameter r_min = -2 is not allowed; it must be a finite turning radius > 0 [m]");
   EXPECT_EQ(message(1.0, INFINITY), "car: parameter r_min = inf is not allowed; it must be a finite turning radius > 0 [m]");
-  EXPECT_EQ(message(1e300, 1e-300), "car: parameter v_max/r_min = inf is not allowed; it must be a finite positive "
-                                    "bound on |omega| [rad/s] (the quotient over- or underflowed)");
+  EXPECT_EQ(message(1e300, 1e-300),
+            "car: parameter v_max = 1.0000000000000001e+300 is not allowed; it must be a speed in (0, 1e6] [m/s]");
+  EXPECT_EQ(message(1000, 1e-306), "car: parameter v_max/r_min = inf is not allowed; it must be a bound on |omega| "
+                                   "in (0, 1e6] [rad/s] (a quotient that did not over- or underflow)");
+  EXPECT_EQ(message(1000, 1e-3), "no error");  // 1e6 rad/s, the bound itself
 }
 
 TEST(CarLike, StabilizerReachesStaticTargets) {

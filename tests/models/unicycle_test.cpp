@@ -141,7 +141,7 @@ TEST(Unicycle, ParameterErrors) {
   };
   Unicycle::Parameters p;
   p.v_max = -1;
-  EXPECT_EQ(message(p), "unicycle: parameter v_max = -1 is not allowed; it must be a finite speed > 0 [m/s]");
+  EXPECT_EQ(message(p), "unicycle: parameter v_max = -1 is not allowed; it must be a speed in (0, 1e6] [m/s]");
   p = {};
   p.w_max = 0;
   EXPECT_EQ(message(p), "unicycle: parameter w_max = 0 is not allowed; it must be a finite turn rate > 0 [rad/s]");
@@ -156,14 +156,27 @@ TEST(Unicycle, ParameterErrors) {
   EXPECT_EQ(message(p), "unicycle: parameter align_on = 1.2 is not allowed; it must be an angle in (0, align_off) [rad]");
   p = {};
   p.v_max = std::nan("");
-  EXPECT_EQ(message(p), "unicycle: parameter v_max = nan is not allowed; it must be a finite speed > 0 [m/s]");
+  EXPECT_EQ(message(p), "unicycle: parameter v_max = nan is not allowed; it must be a speed in (0, 1e6] [m/s]");
   EXPECT_THROW(Unicycle(1.0, 1.0, 0.0), ModelError);
   // Each factor allowed, their product not (found by fuzz_automaton_step).
   p = {};
   p.w_max = 1e-200;
   p.w_scale = 1e-200;
-  EXPECT_EQ(message(p), "unicycle: parameter w_scale*w_max = 0 is not allowed; it must be a positive bound on "
-                        "|omega| (the product underflowed)");
+  EXPECT_EQ(message(p), "unicycle: parameter w_scale*w_max = 0 is not allowed; it must be a bound on |omega| in "
+                        "(0, 1e6] [rad/s] (a positive product that did not underflow)");
+  // U's bounds are offsets of its facets, within the coordinate range: a
+  // speed of 2e6 m/s was refused as a polytope's row.
+  p = {};
+  p.v_max = 2e6;
+  EXPECT_EQ(message(p), "unicycle: parameter v_max = 2000000 is not allowed; it must be a speed in (0, 1e6] [m/s]");
+  p = {};
+  p.w_max = 1e7;  // w_scale 0.5
+  EXPECT_EQ(message(p), "unicycle: parameter w_scale*w_max = 5000000 is not allowed; it must be a bound on |omega| "
+                        "in (0, 1e6] [rad/s] (a positive product that did not underflow)");
+  p = {};
+  p.v_max = 1e6;
+  p.w_max = 1e6;
+  EXPECT_EQ(message(p), "no error");
 }
 
 TEST(Unicycle, StabilizerReachesStaticTargets) {
