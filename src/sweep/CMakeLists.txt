@@ -14,7 +14,7 @@ if(VIABOT_WITH_MPI AND NOT TARGET MPI::MPI_CXX)
   find_package(MPI COMPONENTS CXX QUIET GLOBAL)
 endif()
 
-set(VIABOT_SWEEP_SOURCES sweep_spec.cpp run_record.cpp sweep_summary.cpp sweep_plot.cpp sweep_runner.cpp)
+set(VIABOT_SWEEP_SOURCES sweep_spec.cpp scenario_checks.cpp run_record.cpp sweep_summary.cpp sweep_plot.cpp sweep_runner.cpp)
 if(VIABOT_WITH_MPI AND TARGET MPI::MPI_CXX)
   list(APPEND VIABOT_SWEEP_SOURCES mpi_sweep.cpp)
   set(VIABOT_SWEEP_MPI ON CACHE INTERNAL "the sweep layer has the MPI path")

@@ -11,6 +11,7 @@
 #include <set>
 #include <sstream>
 
+#include "scenario_checks.hpp"
 #include "viabot/core/counter_rng.hpp"
 
 namespace viabot::sweep {
@@ -90,6 +91,8 @@ void check_keys(const std::string& file, const YAML::Node& map, const std::strin
   }
 }
 
+std::string shortest(double v);
+
 Distribution parse_distribution(const std::string& file, const YAML::Node& node, const std::string& what) {
   if (!node.IsMap() || node.size() != 1) {
     fail(file, node, what + " must be one of {uniform: [lo, hi]}, {normal: {mean: m, std: s}}, {choice: [...]}, "
@@ -102,6 +105,11 @@ Distribution parse_distribution(const std::string& file, const YAML::Node& node,
     if (!v.IsSequence() || v.size() != 2) fail(file, v, what + ".uniform must be [lo, hi]");
     UniformDistribution d{number(file, v[0], what + ".uniform[0]"), number(file, v[1], what + ".uniform[1]")};
     if (d.lo > d.hi) fail(file, v, what + ".uniform: lo must not exceed hi");
+    // lo + (hi − lo)·u: a width that overflows draws infinities.
+    if (!std::isfinite(d.hi - d.lo)) {
+      fail(file, v, what + ".uniform: hi - lo overflows (lo " + shortest(d.lo) + ", hi " + shortest(d.hi) +
+                        "); allowed: a range whose width is a finite number");
+    }
     return d;
   }
   if (kind == "normal") {
@@ -110,6 +118,12 @@ Distribution parse_distribution(const std::string& file, const YAML::Node& node,
     if (!v["mean"] || !v["std"]) fail(file, v, what + ".normal needs both mean and std");
     NormalDistribution d{number(file, v["mean"], what + ".normal.mean"), number(file, v["std"], what + ".normal.std")};
     if (d.std < 0) fail(file, v["std"], what + ".normal.std must be >= 0");
+    // A draw is mean + std·z with |z| < 8.6 (Box–Muller from 53-bit
+    // uniforms, counter_rng.hpp): within 9 std, it must be finite.
+    if (!std::isfinite(std::abs(d.mean) + 9.0 * d.std)) {
+      fail(file, v, what + ".normal: a draw could overflow (mean " + shortest(d.mean) + ", std " + shortest(d.std) +
+                        "); allowed: |mean| + 9 std finite");
+    }
     return d;
   }
   if (kind == "choice") return ChoiceDistribution{scalar_list(file, v, what + ".choice")};
@@ -162,58 +176,6 @@ std::string shortest(double v) {
   char buf[64];
   const auto res = std::to_chars(buf, buf + sizeof buf, v);
   return std::string(buf, res.ptr);
-}
-
-// The lines of the scenario's nodes that every run replaces: the fixed and
-// swept values that it writes, and its seed. (Read through a const tree: a
-// YAML::Clone has no marks, and a mutable operator[] adds the keys it asks.)
-std::set<int> replaced_lines(const SweepSpec& spec, const YAML::Node& root) {
-  std::vector<const std::vector<KeyStep>*> paths;
-  for (const auto& f : spec.fixed) paths.push_back(&f.steps);
-  for (const auto& p : spec.parameters) paths.push_back(&p.steps);
-  const std::vector<KeyStep> seed{KeyStep{"seed", -1}};
-  paths.push_back(&seed);
-  std::set<int> lines;
-  for (const auto* steps : paths) {
-    std::optional<YAML::Node> node = root;
-    for (const auto& s : *steps) {
-      const YAML::Node& at = *node;
-      if (s.index < 0 && at.IsMap() && at[s.key]) {
-        node.emplace(at[s.key]);
-      } else if (s.index >= 0 && at.IsSequence() && static_cast<std::size_t>(s.index) < at.size()) {
-        node.emplace(at[static_cast<std::size_t>(s.index)]);
-      } else {
-        node.reset();
-        break;
-      }
-    }
-    if (node && !node->Mark().is_null()) lines.insert(node->Mark().line + 1);
-  }
-  return lines;
-}
-
-// A scenario that fails to load as written, at a line that no run changes,
-// and fails in run 0 with the same message, fails for a reason that no draw
-// touches: every run would fail so. That is the user's error, not a finding
-// of the sweep, and it is refused here, at the scenario's own line (a run's
-// message points into its emitted text), before any output is written.
-void refuse_a_scenario_that_no_run_can_load(const SweepSpec& spec, const std::filesystem::path& scenario_path) {
-  io::LoadOptions options = spec.load_options;
-  if (options.base_directory.empty()) options.base_directory = spec.scenario_directory;
-  const std::string name = scenario_path.lexically_normal().string();
-  try {
-    (void)io::parse_scenario(spec.scenario_text, name, options);
-    return;
-  } catch (const io::ScenarioError& as_written) {
-    if (replaced_lines(spec, YAML::Load(spec.scenario_text)).count(as_written.line()) != 0) return;
-    try {
-      (void)run_scenario_spec(spec, 0);
-    } catch (const io::ScenarioError& in_run) {
-      if (in_run.message() != as_written.message()) return;
-      throw SweepError(std::string(as_written.what()) + " (in the scenario of " + spec.sweep_name +
-                       ", where no fixed or drawn value changes it: every run would fail)");
-    }
-  }
 }
 
 }  // namespace
@@ -311,6 +273,7 @@ SweepSpec parse_sweep(std::string_view sweep_text, const std::string& sweep_name
   }
 
   std::set<std::string> paths;
+  const detail::SharedNodes shared(scenario);
   auto add_path = [&](const YAML::Node& key) {
     const std::string path = key.Scalar();
     if (path == "seed") fail(file, key, "the scenario's seed is derived per run from base_seed; do not sweep it");
@@ -322,6 +285,14 @@ SweepSpec parse_sweep(std::string_view sweep_text, const std::string& sweep_name
       fail(file, key, e.what());
     }
     check_path(file, key, scenario, steps, path);
+    // yaml-cpp gives an alias its anchor's node: a value written there
+    // would change every place that shares it, not the one the path names.
+    if (const std::string through = shared.first_shared(scenario, steps); !through.empty()) {
+      fail(file, key,
+           "key path '" + path + "' runs through '" + through +
+               "', which an alias shares with another place of the scenario (a value written there would change "
+               "both); allowed: a path through values written out where they are used (no anchor or alias)");
+    }
     return steps;
   };
   if (const auto f = root["fixed"]) {
@@ -392,7 +363,7 @@ SweepSpec load_sweep_file(const std::filesystem::path& path, const io::LoadOptio
   if (dir.empty()) dir = ".";
   auto spec = parse_sweep(sweep_text, path.filename().string(), scenario_text, scenario.filename().string(),
                           std::filesystem::absolute(dir).lexically_normal(), options);
-  refuse_a_scenario_that_no_run_can_load(spec, scenario);
+  detail::refuse_a_scenario_that_no_run_can_load(spec, scenario);
   return spec;
 }
 

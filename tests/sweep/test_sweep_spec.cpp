@@ -163,6 +163,42 @@ TEST(SweepSpec, ErrorsNameTheFileLineAndWhatIsAllowed) {
             "s.yaml:3:10: repeats needs at least one grid parameter (without grids, use runs)");
   EXPECT_EQ(error_of("scenario: x\nruns: 2\nparameters:\n  dt: {uniform: [0, 1]}\n  dt: {uniform: [0, 1]}\n"),
             "s.yaml:5:3: parameters: duplicate key 'dt'");
+  // Distributions whose draws could overflow (they wrote inf into runs.csv).
+  EXPECT_EQ(error_of("scenario: x\nruns: 2\nparameters:\n  dt: {uniform: [-1e308, 1e308]}\n"),
+            "s.yaml:4:17: parameters.dt.uniform: hi - lo overflows (lo -1e+308, hi 1e+308); allowed: a range whose "
+            "width is a finite number");
+  EXPECT_EQ(error_of("scenario: x\nruns: 2\nparameters:\n  dt: {normal: {mean: 0, std: 1e308}}\n"),
+            "s.yaml:4:16: parameters.dt.normal: a draw could overflow (mean 0, std 1e+308); allowed: |mean| + 9 std "
+            "finite");
+  EXPECT_EQ(error_of("scenario: x\nruns: 2\nparameters:\n  dt: {uniform: [-1e307, 1e307]}\n"), "no error");
+}
+
+// A key path through a node that an alias shares is refused: a value written
+// there changed every robot that shares the anchor, while runs.csv named one.
+TEST(SweepSpec, APathThroughANodeThatAnAliasSharesIsRefused) {
+  const std::string scenario =
+      "dt: 0.1\nduration: 1\nrobots:\n"
+      "  - {name: a, model: &m {type: unicycle, v_max: 0.1, w_max: 1}, start: [0, 0, 0], behavior: {profile: "
+      "forward}}\n"
+      "  - {name: b, model: *m, start: &s [0, 1, 0], behavior: {profile: forward}}\n";
+  const auto error = [&](const std::string& path) -> std::string {
+    try {
+      parse_sweep("scenario: x\nruns: 2\nparameters:\n  " + path + ": {choice: [0.5]}\n", "s.yaml", scenario,
+                  "al.yaml", ".");
+    } catch (const SweepError& e) {
+      return e.what();
+    }
+    return "no error";
+  };
+  EXPECT_EQ(error("robots[0].model.v_max"),
+            "s.yaml:4:3: key path 'robots[0].model.v_max' runs through 'robots[0].model', which an alias shares with "
+            "another place of the scenario (a value written there would change both); allowed: a path through values "
+            "written out where they are used (no anchor or alias)");
+  EXPECT_NE(error("robots[1].model.w_max").find("runs through 'robots[1].model', which an alias shares"),
+            std::string::npos);
+  EXPECT_EQ(error("robots[1].start[0]"), "no error");  // anchored, but used once
+  EXPECT_EQ(error("robots[0].start[0]"), "no error");
+  EXPECT_EQ(error("dt"), "no error");
 }
 
 // A scenario edited from Fig. 4's, and a sweep of it, in a folder of their
@@ -212,6 +248,14 @@ TEST(SweepSpec, AScenarioThatNoRunCanLoadIsRefusedAtItsOwnLine) {
   EXPECT_EQ(load_error("differently", "duration: 40", "duration: 40.005",
                        "parameters:\n  dt: {choice: [0.03, 0.005]}\n"),
             "no error");  // run 0 draws dt = 0.03: it fails, but not as the file does
+  // A misspelt last key: the path check takes it for a default the scenario
+  // leaves out, and every run failed on it; the right spelling loads.
+  const auto misspelt_key =
+      load_error("misspelt_key", "seed: 1", "seed: 1", "parameters:\n  robots[0].model.wscale: {uniform: [0.1, 0.2]}\n");
+  EXPECT_EQ(misspelt_key.rfind("sweep.yaml: a key path ends in 'wscale', which the scenario ", 0), 0u) << misspelt_key;
+  EXPECT_NE(misspelt_key.find("unknown key 'wscale'"), std::string::npos) << misspelt_key;
+  EXPECT_EQ(load_error("spelt_key", "seed: 1", "seed: 1", "parameters:\n  robots[0].model.w_scale: {uniform: [0.1, 0.2]}\n"),
+            "no error");
   // The check itself: with the sweep writing the misspelt line, it loads.
   EXPECT_EQ(load_error("repaired", "behavior: elliptic", "behavior: eliptic",
                        "fixed:\n  robots[0].behavior: elliptic\n"),
