@@ -9,6 +9,7 @@
 #include "commands.hpp"
 #include "whole_number_option.hpp"
 #include "viabot/app/run_scenario.hpp"
+#include "viabot/core/error.hpp"
 
 namespace viabot::cli {
 namespace {
@@ -42,6 +43,24 @@ class ProgressBar {
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
   std::chrono::steady_clock::time_point last_ = start_;
 };
+
+// An error of the computing layers inside the run ("robot 'r' at t = 2 s
+// (supervisor): ...": a set built beyond the coordinate range, a profile
+// that overflows) names the scenario file too, as the loader's errors do;
+// it has no line, since it comes of the run, not of one line. Its type, and
+// so the exit status, stay.
+template <class Run>
+auto run_in_scenario_file(const std::string& file, Run&& run) {
+  try {
+    return run();
+  } catch (const GeometryError& e) {
+    throw GeometryError(file + ": " + e.what());
+  } catch (const ModelError& e) {
+    throw ModelError(file + ": " + e.what());
+  } catch (const BehaviorError& e) {
+    throw BehaviorError(file + ": " + e.what());
+  }
+}
 
 }  // namespace
 
@@ -99,7 +118,7 @@ Command add_run_command(CLI::App& app) {
             request.progress = [&bar](double f) { bar.update(f); };
             // The spec is released once the run is built: a fleet's parsed
             // scenario would otherwise stay resident for the whole run.
-            const auto result = run_scenario(std::move(spec), request);
+            const auto result = run_in_scenario_file(state->scenario, [&] { return run_scenario(std::move(spec), request); });
             if (!state->quiet) {
               const auto violations = result.summary.value("viability_violations", std::int64_t{0});
               std::printf("viabot: %s: %lld steps, %d robot(s), %lld viability violations -> %s\n",
