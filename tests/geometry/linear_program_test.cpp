@@ -54,7 +54,8 @@ void random_bounded_lp(Rng& g, const Vector& center, int m, LpMatrix& A, Vector&
   A.resize(m + 2 * n, n);
   b.resize(m + 2 * n);
   for (int i = 0; i < m; ++i) {
-    const Vector a = test::unit_vector(g, n) * uniform(g, 0.5, 2.0);  // unnormalized rows
+    const Vector direction = test::unit_vector(g, n);
+    const Vector a = direction * uniform(g, 0.5, 2.0);  // unnormalized rows
     A.row(i) = a.transpose();
     b[i] = a.dot(center) + uniform(g, 0.1, 1.0);
   }
@@ -159,7 +160,8 @@ TEST(LinearProgram, RandomPlanarAndSpatialAgainstVertexEnumeration) {
         LpMatrix A;
         Vector b;
         random_bounded_lp(g, center, test::uniform_int(g, 1, n == 2 ? 12 : 8), A, b);
-        const Vector c = test::unit_vector(g, n) * uniform(g, 0.1, 10.0);
+        const Vector direction = test::unit_vector(g, n);
+        const Vector c = direction * uniform(g, 0.1, 10.0);
         const LpSolution s = maximize_linear(A, b, c, center);
         ASSERT_EQ(s.status, LpSolution::Status::kOptimal);
         const double scale = std::max(1.0, offset) * c.norm();
@@ -188,7 +190,8 @@ TEST(LinearProgram, ReusedWorkspaceGivesTheFreshResult) {
     LpMatrix A(m, n);
     Vector b(m);
     for (int i = 0; i < m; ++i) {
-      A.row(i) = test::unit_vector(rng, n).transpose() * uniform(rng, 0.5, 3.0);
+      const Vector direction = test::unit_vector(rng, n);
+      A.row(i) = direction.transpose() * uniform(rng, 0.5, 3.0);
       b[i] = uniform(rng, 0.1, 2.0);  // x0 = 0 is feasible
     }
     std::vector<char> enabled;

@@ -175,7 +175,8 @@ TEST(Projection, LargePolygons) {
   for (int c = 0; c < 200; ++c) {
     SCOPED_TRACE("seed 17, case " + std::to_string(c));
     const Vector2 center = c % 2 ? Vector2(1e4, 1e4) : Vector2(0, 0);
-    const Polytope P = Polytope::regular_polygon(256, uniform(g, 0.5, 2.0), center, uniform(g, 0, 1));
+    const double radius = uniform(g, 0.5, 2.0);
+    const Polytope P = Polytope::regular_polygon(256, radius, center, uniform(g, 0, 1));
     const Vector y = test::random_point(g, Vector(center), 4.0);
     check_projection(P, y, test::random_point(g, Vector(center), 4.0), c % 20 == 0);
   }

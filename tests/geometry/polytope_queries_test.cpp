@@ -76,7 +76,7 @@ Polytope random_pair_intersection(Rng& g, const Vector2& c) {
   auto one = [&](const Vector2& at) {
     return test::uniform_int(g, 0, 1) ? test::random_hull(g, at, 1.0) : test::random_regular(g, at, 1.0);
   };
-  const Vector2 shift(uniform(g, -2.5, 2.5), uniform(g, -2.5, 2.5));
+  const Vector2 shift{uniform(g, -2.5, 2.5), uniform(g, -2.5, 2.5)};
   return one(c).intersect(one(c + shift));
 }
 
@@ -241,8 +241,8 @@ TEST(Queries, PolytopeContainmentAgainstVertices) {
     SCOPED_TRACE("seed 107, case " + std::to_string(k));
     const Vector2 c = k % 2 ? Vector2(0, 0) : Vector2(1e4, -1e4);
     const Polytope P = test::random_hull(g, c, 1.0);
-    const Polytope Q = test::random_hull(g, c + Vector2(uniform(g, -0.5, 0.5), uniform(g, -0.5, 0.5)),
-                                         uniform(g, 0.05, 0.8));
+    const Vector2 shift{uniform(g, -0.5, 0.5), uniform(g, -0.5, 0.5)};
+    const Polytope Q = test::random_hull(g, c + shift, uniform(g, 0.05, 0.8));
     const double tol = scaled_tolerance(P.scale());
     double worst = -INFINITY;
     for (const Vector2& v : Q.vertices_2d()) worst = std::max(worst, P.max_violation(v));
@@ -349,7 +349,8 @@ TEST(Queries, PlanarBoundednessFromNormalsAgreesWithTheLinearPrograms) {
     Vector b(m);
     const int family = k % 3;
     // The widest gap for the built families: π ± δ, δ from 1e-1 down to 1e-9.
-    const double delta = std::pow(10.0, -test::uniform(g, 1.0, 9.0)) * (test::uniform01(g) < 0.5 ? -1.0 : 1.0);
+    const double magnitude = std::pow(10.0, -test::uniform(g, 1.0, 9.0));
+    const double delta = magnitude * (test::uniform01(g) < 0.5 ? -1.0 : 1.0);
     const double start = test::uniform(g, -std::numbers::pi, std::numbers::pi);
     for (int i = 0; i < m; ++i) {
       double angle = test::uniform(g, -std::numbers::pi, std::numbers::pi);  // family 0: anywhere
@@ -385,9 +386,9 @@ TEST(Queries, RegularPolygonsInEveryRowOrderAgreeWithTheLinearPrograms) {
   for (int facets = 3; facets <= 64; ++facets) {
     for (int variant = 0; variant < 5; ++variant) {
       SCOPED_TRACE("facets " + std::to_string(facets) + ", variant " + std::to_string(variant));
-      const Polytope P = Polytope::regular_polygon(facets, test::uniform(g, 0.1, 9.0),
-                                                   Vector2(test::uniform(g, -50, 50), test::uniform(g, -50, 50)),
-                                                   test::uniform(g, -4.0, 4.0));
+      const double radius = test::uniform(g, 0.1, 9.0);
+      const Vector2 center{test::uniform(g, -50, 50), test::uniform(g, -50, 50)};
+      const Polytope P = Polytope::regular_polygon(facets, radius, center, test::uniform(g, -4.0, 4.0));
       std::vector<int> order;
       for (int i = 0; i < facets; ++i) order.push_back(i);
       if (variant == 1) std::reverse(order.begin(), order.end());

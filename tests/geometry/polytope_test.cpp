@@ -232,14 +232,17 @@ TEST(Polytope, AssignHalfplanesIsFromHalfplanesBitForBit) {
       case 1: return -0.0;
       case 2: return std::numeric_limits<double>::quiet_NaN();
       case 3: return std::pow(10.0, 300.0 * unit());  // overflow and underflow of the plain norm
-      default: return unit() * std::pow(10.0, test_support::uniform_from(rng, -170.0, 7.0) / 10.0);
+      default: {
+        const double mantissa = unit();
+        return mantissa * std::pow(10.0, test_support::uniform_from(rng, -170.0, 7.0) / 10.0);
+      }
     }
   };
   Polytope reused(2);
   int failures = 0;
   for (int c = 0; c < 3000; ++c) {
     std::vector<Eigen::Vector3d> rows(static_cast<std::size_t>(rng() % 13));
-    for (auto& r : rows) r = Eigen::Vector3d(entry(), entry(), c % 3 == 0 ? entry() : unit() * 10.0);
+    for (auto& r : rows) r = Eigen::Vector3d{entry(), entry(), c % 3 == 0 ? entry() : unit() * 10.0};
     std::string expected_error, error;
     std::optional<Polytope> expected;
     try {

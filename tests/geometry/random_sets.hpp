@@ -55,7 +55,7 @@ inline Vector random_point(Rng& g, const Vector& center, double radius) {
 inline Polytope random_hull(Rng& g, const Vector2& c, double r) {
   for (;;) {
     std::vector<Vector2> pts(uniform_int(g, 3, 12));
-    for (auto& p : pts) p = c + Vector2(uniform(g, -r, r), uniform(g, -r, r));
+    for (auto& p : pts) p = c + Vector2{uniform(g, -r, r), uniform(g, -r, r)};
     try {
       return Polytope::convex_hull(pts);
     } catch (const GeometryError&) {
@@ -79,8 +79,9 @@ inline Polytope random_halfspaces(Rng& g, const Vector& c, double r, int m) {
 }
 
 inline Polytope random_regular(Rng& g, const Vector2& c, double r) {
-  return Polytope::regular_polygon(uniform_int(g, 3, 16), uniform(g, 0.2 * r, r), c,
-                                   uniform(g, -4.0, 4.0));
+  const int facets = uniform_int(g, 3, 16);
+  const double radius = uniform(g, 0.2 * r, r);
+  return Polytope::regular_polygon(facets, radius, c, uniform(g, -4.0, 4.0));
 }
 
 /// A set of any of the kinds the LPs meet, in Rⁿ: the whole space (1 in
@@ -105,7 +106,8 @@ inline Polytope random_mixed_set(Rng& g, int n) {
     return Polytope::from_halfspaces(A, b);
   }
   if (n == 2 && kind <= 3) return random_hull(g, Vector2(c[0], c[1]), uniform(g, 0.1, 5.0));
-  return random_halfspaces(g, c, uniform(g, 0.1, 5.0), uniform_int(g, 1, 24));
+  const double radius = uniform(g, 0.1, 5.0);
+  return random_halfspaces(g, c, radius, uniform_int(g, 1, 24));
 }
 
 /// Independent reference projection: every subset S of at most n rows, the
