@@ -23,9 +23,13 @@ using test::pose;
 using test::Rng;
 
 std::unique_ptr<ArcModel> random_model(Rng& rng, bool car) {
-  if (car) return std::make_unique<CarLike>(rng.uniform(0.05, 2.0), rng.uniform(0.05, 1.0));
+  if (car) {
+    const double v_max = rng.uniform(0.05, 2.0), r_min = rng.uniform(0.05, 1.0);
+    return std::make_unique<CarLike>(v_max, r_min);
+  }
   const double w_scale = rng.below(2) == 0 ? 0.5 : rng.uniform(0.1, 1.0);
-  return std::make_unique<Unicycle>(rng.uniform(0.05, 2.0), rng.uniform(0.2, 10.0), w_scale);
+  const double v_max = rng.uniform(0.05, 2.0), w_max = rng.uniform(0.2, 10.0);
+  return std::make_unique<Unicycle>(v_max, w_max, w_scale);
 }
 
 struct Case {
@@ -38,7 +42,8 @@ struct Case {
 Case random_case(Rng& rng, const ArcModel& m) {
   Case c;
   const double theta = rng.angle();
-  c.q = pose(rng.uniform(-1, 1), rng.uniform(-1, 1), theta);
+  const double x = rng.uniform(-1, 1), y = rng.uniform(-1, 1);
+  c.q = pose(x, y, theta);
   c.dt = std::exp(rng.uniform(std::log(1e-3), std::log(0.2)));
   const double reach = m.v_max() * c.dt;
   const int k = 1 + rng.below(4);
@@ -56,7 +61,8 @@ Case random_case(Rng& rng, const ArcModel& m) {
     }
     c.constraints.push_back(pc);
   }
-  const Vector2 pv = rng.uniform(0, 1.5) * m.v_max() * rng.unit_vector();
+  const double speed = rng.uniform(0, 1.5) * m.v_max();
+  const Vector2 pv = speed * rng.unit_vector();
   c.p = pose(pv.x(), pv.y(), rng.uniform(-1.5, 1.5) * m.omega_bound());
   if (rng.below(4) == 0) c.p[2] = rng.uniform(-1e-8, 1e-8);
   return c;

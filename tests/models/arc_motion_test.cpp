@@ -40,7 +40,10 @@ TEST(ArcMotion, SmallAngleSincosWithinAnUlpOfLibm) {
     ASSERT_EQ(arc::small_angle_sincos(-a).cos, sc.cos) << "a = " << a;   // even
   };
   for (int i = 0; i < 100000; ++i) check(rng.uniform(-arc::kSmallAngle, arc::kSmallAngle));
-  for (int i = 0; i < 100000; ++i) check(std::ldexp(rng.uniform(0.5, 1.0), -rng.below(60)));
+  for (int i = 0; i < 100000; ++i) {
+    const double mantissa = rng.uniform(0.5, 1.0);
+    check(std::ldexp(mantissa, -rng.below(60)));
+  }
   for (int i = 0; i < 100000; ++i) check(rng.uniform(-2.0 * arc::kTinyAngle, 2.0 * arc::kTinyAngle));
   for (double a : {0.0, 5e-324, 1e-300, 1e-8, arc::kSmallAngle, std::nextafter(arc::kSmallAngle, 0.0),
                    arc::kTinyAngle, std::nextafter(arc::kTinyAngle, 0.0), std::nextafter(arc::kTinyAngle, 1.0)})

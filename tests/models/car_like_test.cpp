@@ -46,15 +46,17 @@ TEST(CarLike, CommandsAlwaysLieInTriangle) {
   Rng rng(5);
   for (int i = 0; i < 5000; ++i) {
     SCOPED_TRACE(i);
-    const CarLike m(rng.uniform(0.05, 2), rng.uniform(0.05, 1));
-    const StateVector q = pose(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.angle());
-    const StateVector p = pose(rng.uniform(-3, 3), rng.uniform(-3, 3), rng.uniform(-30, 30));
+    const CarLike m{rng.uniform(0.05, 2), rng.uniform(0.05, 1)};
+    const double qx = rng.uniform(-1, 1), qy = rng.uniform(-1, 1), qtheta = rng.angle();
+    const StateVector q = pose(qx, qy, qtheta);
+    const double px = rng.uniform(-3, 3), py = rng.uniform(-3, 3), ptheta = rng.uniform(-30, 30);
+    const StateVector p = pose(px, py, ptheta);
     EXPECT_TRUE(m.contains_input(m.project_velocity(q, p)));
     const PathConstraint pc{rng.unit_vector(), rng.uniform(0, 0.01)};
     EXPECT_TRUE(m.contains_input(m.nearest_admissible_input(q, p, 0.05, {&pc, 1}).u));
     StabilizerMemory mem;
-    EXPECT_TRUE(m.contains_input(
-        m.stabilizing_input(q, Vector2(rng.uniform(-1, 1), rng.uniform(-1, 1)), rng.unit_vector(), 0.05, mem)));
+    const Vector2 target{rng.uniform(-1, 1), rng.uniform(-1, 1)};
+    EXPECT_TRUE(m.contains_input(m.stabilizing_input(q, target, rng.unit_vector(), 0.05, mem)));
   }
 }
 
@@ -91,10 +93,11 @@ TEST(CarLike, StabilizerReachesStaticTargets) {
   Rng rng(6);
   for (int i = 0; i < 200; ++i) {
     SCOPED_TRACE(i);
-    const CarLike m(rng.uniform(0.05, 1.0), rng.uniform(0.05, 1.0));
+    const CarLike m{rng.uniform(0.05, 1.0), rng.uniform(0.05, 1.0)};
     const double dt = std::exp(rng.uniform(std::log(1e-3), std::log(0.2)));
-    const Vector2 target(rng.uniform(-2, 2), rng.uniform(-2, 2));
-    const StateVector q0 = pose(rng.uniform(-2, 2), rng.uniform(-2, 2), rng.angle());
+    const Vector2 target{rng.uniform(-2, 2), rng.uniform(-2, 2)};
+    const double x0 = rng.uniform(-2, 2), y0 = rng.uniform(-2, 2), theta0 = rng.angle();
+    const StateVector q0 = pose(x0, y0, theta0);
     const auto r = test::run_stabilizer(m, q0, target, Vector2::Zero(), m.min_reachable_radius(dt), dt, 600.0,
                                         [&](const InputVector& u) { return m.contains_input(u); });
     EXPECT_TRUE(r.reached) << "dt " << dt << " v_max " << m.v_max() << " r " << m.turn_radius();
@@ -111,11 +114,13 @@ TEST(CarLike, StabilizerCatchesMovingTargets) {
   int reached = 0;
   for (int i = 0; i < 200; ++i) {
     SCOPED_TRACE(i);
-    const CarLike m(rng.uniform(0.05, 1.0), rng.uniform(0.05, 1.0));
+    const CarLike m{rng.uniform(0.05, 1.0), rng.uniform(0.05, 1.0)};
     const double dt = std::exp(rng.uniform(std::log(1e-3), std::log(0.1)));
-    const Vector2 c = rng.uniform(0.1, 0.8) * m.v_max() * rng.unit_vector();
-    const Vector2 target(rng.uniform(-1, 1), rng.uniform(-1, 1));
-    const StateVector q0 = pose(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.angle());
+    const double speed = rng.uniform(0.1, 0.8) * m.v_max();
+    const Vector2 c = speed * rng.unit_vector();
+    const Vector2 target{rng.uniform(-1, 1), rng.uniform(-1, 1)};
+    const double x0 = rng.uniform(-1, 1), y0 = rng.uniform(-1, 1), theta0 = rng.angle();
+    const StateVector q0 = pose(x0, y0, theta0);
     const auto r = test::run_stabilizer(m, q0, target, c, m.min_reachable_radius(dt), dt, 600.0,
                                         [&](const InputVector& u) { return m.contains_input(u); });
     if (r.reached) ++reached;

@@ -54,7 +54,8 @@ TEST(Unicycle, CircularArcClosedForm) {
   for (int i = 0; i < 1000; ++i) {
     SCOPED_TRACE(i);
     const double th = rng.angle(), v = rng.uniform(0.01, 1), w = rng.uniform(-2, 2), dt = rng.uniform(0.01, 3);
-    const StateVector q = pose(rng.uniform(-5, 5), rng.uniform(-5, 5), th);
+    const double x0 = rng.uniform(-5, 5), y0 = rng.uniform(-5, 5);
+    const StateVector q = pose(x0, y0, th);
     const StateVector q1 = m.advance(q, input(v, w), dt);
     const double R = v / w;
     const Vector2 c(q[0] - R * std::sin(th), q[1] + R * std::cos(th));
@@ -96,7 +97,8 @@ TEST(Unicycle, ProjectionOntoBoxIsClamp) {
   const StateVector q = pose(0, 0, 0.5);
   Rng rng(2);
   for (int i = 0; i < 1000; ++i) {
-    StateVector p = pose(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-3, 3));
+    const double px = rng.uniform(-1, 1), py = rng.uniform(-1, 1), ptheta = rng.uniform(-3, 3);
+    StateVector p = pose(px, py, ptheta);
     const InputVector u = m.project_velocity(q, p);
     EXPECT_EQ(u[0], std::clamp(p[0] * std::cos(0.5) + p[1] * std::sin(0.5), 0.0, 0.3));
     EXPECT_EQ(u[1], std::clamp(p[2], -1.0, 1.0));
@@ -183,10 +185,11 @@ TEST(Unicycle, StabilizerReachesStaticTargets) {
   Rng rng(3);
   for (int i = 0; i < 200; ++i) {
     SCOPED_TRACE(i);
-    const Unicycle m(rng.uniform(0.05, 1.0), rng.uniform(0.5, 20.0));
+    const Unicycle m{rng.uniform(0.05, 1.0), rng.uniform(0.5, 20.0)};
     const double dt = std::exp(rng.uniform(std::log(1e-3), std::log(0.2)));
-    const Vector2 target(rng.uniform(-2, 2), rng.uniform(-2, 2));
-    const StateVector q0 = pose(rng.uniform(-2, 2), rng.uniform(-2, 2), rng.angle());
+    const Vector2 target{rng.uniform(-2, 2), rng.uniform(-2, 2)};
+    const double x0 = rng.uniform(-2, 2), y0 = rng.uniform(-2, 2), theta0 = rng.angle();
+    const StateVector q0 = pose(x0, y0, theta0);
     const double radius = m.min_reachable_radius(dt);
     const auto r = test::run_stabilizer(m, q0, target, Vector2::Zero(), radius, dt, 400.0,
                                         [&](const InputVector& u) { return m.contains_input(u); });
@@ -200,11 +203,13 @@ TEST(Unicycle, StabilizerCatchesMovingTargets) {
   Rng rng(4);
   for (int i = 0; i < 200; ++i) {
     SCOPED_TRACE(i);
-    const Unicycle m(rng.uniform(0.05, 1.0), rng.uniform(0.5, 20.0));
+    const Unicycle m{rng.uniform(0.05, 1.0), rng.uniform(0.5, 20.0)};
     const double dt = std::exp(rng.uniform(std::log(1e-3), std::log(0.1)));
-    const Vector2 c = rng.uniform(0.1, 0.8) * m.v_max() * rng.unit_vector();
-    const Vector2 target(rng.uniform(-1, 1), rng.uniform(-1, 1));
-    const StateVector q0 = pose(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.angle());
+    const double speed = rng.uniform(0.1, 0.8) * m.v_max();
+    const Vector2 c = speed * rng.unit_vector();
+    const Vector2 target{rng.uniform(-1, 1), rng.uniform(-1, 1)};
+    const double x0 = rng.uniform(-1, 1), y0 = rng.uniform(-1, 1), theta0 = rng.angle();
+    const StateVector q0 = pose(x0, y0, theta0);
     const double radius = m.min_reachable_radius(dt);
     const auto r = test::run_stabilizer(m, q0, target, c, radius, dt, 600.0,
                                         [&](const InputVector& u) { return m.contains_input(u); });
