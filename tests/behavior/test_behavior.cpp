@@ -26,16 +26,22 @@ Behavior random_behavior(Random& rng, const std::string& name) {
   b.name = name;
   // A random polygon around a point near the origin, so that a few of them
   // usually intersect.
-  b.soft_set = Polytope::regular_polygon(rng.integer(3, 12), rng.uniform(0.8, 2.0), rng.point(0.5),
-                                         rng.uniform(0, 6.28));
+  const int facets = rng.integer(3, 12);
+  const double radius = rng.uniform(0.8, 2.0);
+  const Vector2 center = rng.point(0.5);
+  b.soft_set = Polytope::regular_polygon(facets, radius, center, rng.uniform(0, 6.28));
   if (rng.coin(0.3)) {
-    const Eigen::Vector3d row(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(0.5, 1.0));
+    const Eigen::Vector3d row{rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(0.5, 1.0)};
     b.hard_set = Polytope::from_halfplanes(std::span<const Eigen::Vector3d>(&row, 1));
   }
   switch (rng.integer(0, 2)) {
     case 0: b.profile = VelocityProfile::forward().scaled(rng.uniform(0.1, 1)); break;
     case 1: b.profile = VelocityProfile::turn_left().scaled(rng.uniform(0.1, 1)); break;
-    default: b.profile = VelocityProfile::go_to(rng.point(2), rng.uniform(0.1, 1)); break;
+    default: {
+      const Vector2 goal = rng.point(2);
+      b.profile = VelocityProfile::go_to(goal, rng.uniform(0.1, 1));
+      break;
+    }
   }
   if (rng.coin(0.5)) b.window = {rng.uniform(-10, 0), rng.uniform(10, 20)};
   return b;

@@ -64,8 +64,10 @@ Exit exit_over_interval(const RobotModel& model, const Polytope& set, const Stat
 
 Polytope random_polygon(Random& rng, const Vector2& around, double size) {
   if (rng.coin()) {
-    return Polytope::regular_polygon(rng.integer(3, 20), size * rng.uniform(0.3, 1.0), around + rng.point(0.1 * size),
-                                     rng.uniform(0, 2 * std::numbers::pi));
+    const int facets = rng.integer(3, 20);
+    const double radius = size * rng.uniform(0.3, 1.0);
+    const Vector2 center = around + rng.point(0.1 * size);
+    return Polytope::regular_polygon(facets, radius, center, rng.uniform(0, 2 * std::numbers::pi));
   }
   std::vector<Vector2> pts;
   const int n = rng.integer(4, 12);
@@ -91,7 +93,7 @@ Vector2 random_interior_point(Random& rng, const Polytope& set) {
   const auto ball = set.chebyshev_ball();
   const Vector2 c = ball.center.head<2>();
   for (int attempt = 0; attempt < 100; ++attempt) {
-    const Vector2 dir(std::cos(rng.uniform(0, 7)), std::sin(rng.uniform(0, 7)));
+    const Vector2 dir{std::cos(rng.uniform(0, 7)), std::sin(rng.uniform(0, 7))};
     // Walk towards the border: a fraction near 1 puts the start on it.
     double lo = 0, hi = 1e3;
     for (int i = 0; i < 80; ++i) {
@@ -113,7 +115,7 @@ void check_sampled_data_viability(std::uint64_t seed, const Vector2& where, int 
   Random rng(seed);
   for (int trial = 0; trial < trajectories; ++trial) {
     SCOPED_TRACE("seed " + std::to_string(seed) + " trajectory " + std::to_string(trial));
-    const Unicycle model(rng.uniform(0.05, 2.0), rng.uniform(0.2, 4.0));
+    const Unicycle model{rng.uniform(0.05, 2.0), rng.uniform(0.2, 4.0)};
     const double dt = rng.log_uniform(1e-3, 0.2);
     const Polytope set = random_polygon(rng, where, rng.uniform(0.2, 2.0));
     if (set.chebyshev_ball().radius < model.min_reachable_radius(dt)) continue;
@@ -399,7 +401,7 @@ TEST(Proposition1, FromAnInteriorStartWithNonZeroProfileTheRobotMoves) {
   int moved_cases = 0;
   for (int trial = 0; trial < 3000; ++trial) {
     SCOPED_TRACE("seed 2002 trial " + std::to_string(trial));
-    const Unicycle model(rng.uniform(0.05, 2.0), rng.uniform(0.2, 4.0));
+    const Unicycle model{rng.uniform(0.05, 2.0), rng.uniform(0.2, 4.0)};
     const double dt = rng.log_uniform(1e-3, 0.2);
     const Polytope set = random_polygon(rng, Vector2::Zero(), 1.0);
     if (set.chebyshev_ball().radius < model.min_reachable_radius(dt)) continue;
@@ -514,15 +516,18 @@ TEST(InactiveLaw, ReachesAnyBoundedSetAtLeastTheMinimumRadius) {
   int reached = 0;
   for (int trial = 0; trial < 300; ++trial) {
     SCOPED_TRACE("seed 3003 trial " + std::to_string(trial));
-    const Unicycle model(rng.uniform(0.1, 1.0), rng.uniform(0.5, 3.0));
+    const Unicycle model{rng.uniform(0.1, 1.0), rng.uniform(0.5, 3.0)};
     const double dt = rng.log_uniform(1e-3, 0.1);
     const double r_min = model.min_reachable_radius(dt);
     const double radius = r_min * rng.log_uniform(1.0, 1e4);
-    const Polytope set = Polytope::regular_polygon(rng.integer(3, 16), radius / std::cos(std::numbers::pi / 3),
-                                                   rng.point(2.0), rng.uniform(0, 6));
+    const int facets = rng.integer(3, 16);
+    const Vector2 center = rng.point(2.0);
+    const Polytope set =
+        Polytope::regular_polygon(facets, radius / std::cos(std::numbers::pi / 3), center, rng.uniform(0, 6));
     if (set.chebyshev_ball().radius < r_min) continue;
     BehaviorAutomaton automaton(model, behavior_in(set, VelocityProfile::forward()), dt);
-    StateVector q = pose(rng.uniform(-3, 3), rng.uniform(-3, 3), rng.uniform(-3, 3));
+    const double x0 = rng.uniform(-3, 3), y0 = rng.uniform(-3, 3), theta0 = rng.uniform(-3, 3);
+    StateVector q = pose(x0, y0, theta0);
     automaton.reset(0, q);
     bool in = automaton.mode() == Mode::kViable;
     const int max_steps = static_cast<int>(600.0 / dt);
@@ -562,7 +567,7 @@ TEST(HardSets, HoldInTheNotViableMode) {
   long checked = 0;
   for (int trial = 0; trial < 400; ++trial) {
     SCOPED_TRACE("seed 4004 trial " + std::to_string(trial));
-    const Unicycle model(rng.uniform(0.1, 1.0), rng.uniform(0.5, 3.0));
+    const Unicycle model{rng.uniform(0.1, 1.0), rng.uniform(0.5, 3.0)};
     const double dt = rng.log_uniform(1e-3, 0.05);
     const double angle = rng.uniform(-3, 3);
     const Vector2 n(std::cos(angle), std::sin(angle));
@@ -575,7 +580,8 @@ TEST(HardSets, HoldInTheNotViableMode) {
     if (b.viable_set().is_empty() || b.soft_set.chebyshev_ball().radius < model.min_reachable_radius(dt)) continue;
     BehaviorAutomaton automaton(model, b, dt);
     StateVector q = pose(0, 0, rng.uniform(-3, 3));
-    const Vector2 start = (wall - rng.uniform(0.0, 0.1)) * n + rng.uniform(-1, 1) * Vector2(-n.y(), n.x());
+    const double depth = rng.uniform(0.0, 0.1), along = rng.uniform(-1, 1);
+    const Vector2 start = (wall - depth) * n + along * Vector2(-n.y(), n.x());
     q[0] = start.x();
     q[1] = start.y();
     automaton.reset(0, q);

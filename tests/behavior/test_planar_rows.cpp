@@ -64,7 +64,8 @@ TEST(PlanarRows, VectorizedPassesEqualTheScalarDefinitions) {
     SCOPED_TRACE("seed 11 trial " + std::to_string(trial));
     const int facets = rng.integer(3, 40);
     const double radius = rng.log_uniform(1e-3, 1e4);
-    Polytope p = Polytope::regular_polygon(facets, radius, rng.point(radius), rng.uniform(0, 6.3));
+    const Vector2 center = rng.point(radius);
+    Polytope p = Polytope::regular_polygon(facets, radius, center, rng.uniform(0, 6.3));
     if (rng.coin(0.15)) {  // one or two half-planes: fewer rows than one register round
       std::vector<Eigen::Vector3d> half;
       const int count = rng.integer(1, 2);

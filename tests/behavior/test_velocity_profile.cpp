@@ -35,8 +35,15 @@ VelocityProfile random_part(testing::Random& rng, int kinds) {
       c << rng.uniform(-1, 1), rng.integer(0, 1) ? 0.5 : rng.uniform(-1, 1), rng.uniform(-1, 1);
       return VelocityProfile::constant(c);
     }
-    case 3: return VelocityProfile::go_to(rng.point(3), rng.uniform(0.1, 1));
-    default: return VelocityProfile::track(rng.point(2), rng.uniform(-1, 1), rng.uniform(0, 2));
+    case 3: {
+      const Vector2 goal = rng.point(3);
+      return VelocityProfile::go_to(goal, rng.uniform(0.1, 1));
+    }
+    default: {
+      const Vector2 velocity = rng.point(2);
+      const double turn_rate = rng.uniform(-1, 1);
+      return VelocityProfile::track(velocity, turn_rate, rng.uniform(0, 2));
+    }
   }
 }
 
@@ -108,7 +115,8 @@ TEST(VelocityProfile, SumIsBitIdenticalInAnyOrder) {
     std::vector<VelocityProfile> parts;
     const int k = rng.integer(1, 6);
     for (int i = 0; i < k; ++i) parts.push_back(random_part(rng, 4));
-    const auto q = pose(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-3, 3));
+    const double qx = rng.uniform(-1, 1), qy = rng.uniform(-1, 1), qtheta = rng.uniform(-3, 3);
+    const auto q = pose(qx, qy, qtheta);
     const auto reference = VelocityProfile::sum(parts).evaluate(0.0, q);
     // Reversed, and nested the other way round.
     std::vector<VelocityProfile> reversed(parts.rbegin(), parts.rend());
@@ -154,7 +162,8 @@ TEST(VelocityProfile, AssignSumIsTheSumInAnyOrder) {
         EXPECT_LE(static_cast<int>(reused.terms()[i - 1].kind), static_cast<int>(a.kind)) << "sorted by kind";
       }
     }
-    const auto q = pose(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-3, 3));
+    const double qx = rng.uniform(-1, 1), qy = rng.uniform(-1, 1), qtheta = rng.uniform(-3, 3);
+    const auto q = pose(qx, qy, qtheta);
     const StateVector x = reused.evaluate(0.5, q), y = expected.evaluate(0.5, q);
     for (int i = 0; i < 3; ++i) EXPECT_EQ(x[i], y[i]);
   }
