@@ -76,7 +76,8 @@ TEST(AvoidRobotsTask, NeighborListsGiveTheRowsOfTheFullScan) {
     std::vector<RobotSnapshot> robots;
     std::vector<Vector2> points;
     for (int i = 0; i < n; ++i) {
-      robots.push_back(at(80 * unit(rng) - 40, 80 * unit(rng) - 40, 6.3 * unit(rng)));
+      const double x = 80 * unit(rng) - 40, y = 80 * unit(rng) - 40, theta = 6.3 * unit(rng);
+      robots.push_back(at(x, y, theta));
       points.push_back(robots.back().q.head<2>());
     }
     FakeView view(robots);

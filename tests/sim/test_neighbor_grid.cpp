@@ -28,7 +28,7 @@ TEST(NeighborGrid, MatchesBruteForceOnRandomSets) {
     const double extent = 1.0 + 200.0 * unit(rng);
     const double cell = 0.5 + 20.0 * unit(rng);
     std::vector<Vector2> pts(static_cast<std::size_t>(n));
-    for (auto& p : pts) p = Vector2(extent * (2 * unit(rng) - 1), extent * (2 * unit(rng) - 1));
+    for (auto& p : pts) p = Vector2{extent * (2 * unit(rng) - 1), extent * (2 * unit(rng) - 1)};
     // Duplicates and points on cell borders on purpose.
     if (n > 3) pts[1] = pts[0];
     if (n > 4) pts[2] = Vector2(cell * 3, -cell * 2);
@@ -37,7 +37,7 @@ TEST(NeighborGrid, MatchesBruteForceOnRandomSets) {
     ASSERT_EQ(grid.size(), n);
     for (int q = 0; q < 20; ++q) {
       const Vector2 x = q < 10 ? pts[static_cast<std::size_t>(rng() % pts.size())]
-                               : Vector2(extent * (2 * unit(rng) - 1), extent * (2 * unit(rng) - 1));
+                               : Vector2{extent * (2 * unit(rng) - 1), extent * (2 * unit(rng) - 1)};
       const double radius = cell * 2.5 * unit(rng);
       std::vector<int> got;
       grid.within(x, radius, got);
@@ -148,8 +148,8 @@ TEST(NeighborLists, ReusedCellBlocksGiveTheBruteForce) {
     points.emplace_back(150 * std::cos(a), 150 * std::sin(a));
   }
   for (int s = 0; s < 40; ++s) {  // squads of three
-    const Vector2 c(std::floor(jitter() * 200), std::floor(jitter() * 200));
-    for (int m = 0; m < 3; ++m) points.push_back(c + Vector2(jitter(), jitter()));
+    const Vector2 c{std::floor(jitter() * 200), std::floor(jitter() * 200)};
+    for (int m = 0; m < 3; ++m) points.push_back(c + Vector2{jitter(), jitter()});
   }
   for (int k = 0; k < 30; ++k) points.emplace_back(15.0 * (k % 5), 15.0 * (k / 5 % 3));  // on cell borders
   points.push_back(points.back());  // a duplicate
@@ -182,7 +182,7 @@ TEST(NeighborLists, KeptCandidatesGiveTheBruteForceAtEveryInstant) {
     const double skin = c % 5 == 0 ? 0.0 : radius * unit(rng);
     const double extent = 10.0 + 100.0 * unit(rng);
     std::vector<Vector2> points(n), anchors;
-    for (auto& p : points) p = Vector2(extent * (2 * unit(rng) - 1), extent * (2 * unit(rng) - 1));
+    for (auto& p : points) p = Vector2{extent * (2 * unit(rng) - 1), extent * (2 * unit(rng) - 1)};
     // `lists` scans for moved points itself; `checked` is told by a caller
     // that asked keeps() for every point, as the simulator does.
     NeighborLists lists, checked;
@@ -194,7 +194,7 @@ TEST(NeighborLists, KeptCandidatesGiveTheBruteForceAtEveryInstant) {
         for (auto& p : points) {
           const double kind = unit(rng);
           if (kind < 0.01) {
-            p = Vector2(extent * (2 * unit(rng) - 1), extent * (2 * unit(rng) - 1));  // a jump
+            p = Vector2{extent * (2 * unit(rng) - 1), extent * (2 * unit(rng) - 1)};  // a jump
           } else if (kind < 0.8) {
             const double a = 2 * std::numbers::pi * unit(rng);
             p += step * Vector2(std::cos(a), std::sin(a));

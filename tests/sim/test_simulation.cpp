@@ -408,7 +408,8 @@ TEST(SimulationFleet, SeparationCounterMatchesBruteForce) {
       setup.start = StateVector(3);
       setup.start << uniform(-30, 30), uniform(-30, 30), uniform(-3, 3);
       setup.behavior.name = "cross";
-      setup.behavior.profile = VelocityProfile::go_to(Vector2(uniform(-30, 30), uniform(-30, 30)), uniform(0.2, 2.0));
+      const Vector2 goal{uniform(-30, 30), uniform(-30, 30)};
+      setup.behavior.profile = VelocityProfile::go_to(goal, uniform(0.2, 2.0));
       sim.add_robot(std::move(setup));
     }
     struct Sample {
@@ -487,7 +488,7 @@ TEST(SimulationFleet, SeparationHoldsToTheLastBitFarFromTheOrigin) {
     const double spacing = 2 * r + uniform(0.5, 3.0);
     const double radius = spacing * n / (2 * std::numbers::pi);
     const double range = 2 * r + 2 * v_max * dt + uniform(1.0, 8.0);
-    const Vector2 centre(uniform(-1e5, 1e5), uniform(-1e5, 1e5));
+    const Vector2 centre{uniform(-1e5, 1e5), uniform(-1e5, 1e5)};
     SCOPED_TRACE("trial " + std::to_string(trial) + ": " + std::to_string(n) + " robots, r " + std::to_string(r) +
                  ", centre (" + std::to_string(centre.x()) + ", " + std::to_string(centre.y()) + ")");
     SimulationOptions options;

@@ -124,7 +124,8 @@ TEST(Formation, SlotProfileIsTheMotionOfAPointFixedInTheLeadersFrame) {
   const Unicycle leader_model(0.5, 2.0);
   Random rng(63);
   for (int trial = 0; trial < 300; ++trial) {
-    const StateVector q = pose(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-3, 3));
+    const double qx = rng.uniform(-1, 1), qy = rng.uniform(-1, 1), qtheta = rng.uniform(-3, 3);
+    const StateVector q = pose(qx, qy, qtheta);
     const double v = rng.uniform(0, 0.5), w = rng.uniform(-1, 1);
     const Vector2 offset = rng.point(0.5);
     FollowTask task(0, offset, Polytope::regular_polygon(8, 0.05), 0.0, 1.0);
@@ -286,7 +287,8 @@ TEST(PathClearance, MinimumDistanceAlongAnArcMatchesBruteForce) {
   Random rng(64);
   for (int trial = 0; trial < 400; ++trial) {
     SCOPED_TRACE("seed 64 trial " + std::to_string(trial));
-    const StateVector q = pose(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-3, 3));
+    const double qx = rng.uniform(-1, 1), qy = rng.uniform(-1, 1), qtheta = rng.uniform(-3, 3);
+    const StateVector q = pose(qx, qy, qtheta);
     InputVector u(2);
     u << rng.uniform(0, 1), rng.uniform(-1, 1);
     const double dt = rng.log_uniform(1e-3, 1.0);
