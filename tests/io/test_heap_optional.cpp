@@ -36,7 +36,11 @@ TEST(HeapOptional, AnswersAsStdOptionalOverRandomOperations) {
   std::array<HeapOptional<std::string>, kSlots> h;
   std::array<std::optional<std::string>, kSlots> o;
   // Long enough to leave the small-string buffer: the heap's own copies.
-  auto word = [&] { return std::string(1 + rng() % 40, static_cast<char>('a' + rng() % 26)); };
+  auto word = [&] {
+    const auto length = 1 + rng() % 40;
+    const auto letter = static_cast<char>('a' + rng() % 26);
+    return std::string(length, letter);
+  };
   for (int step = 0; step < 20000; ++step) {
     const auto i = rng() % kSlots, j = rng() % kSlots;
     switch (rng() % 8) {

@@ -28,14 +28,20 @@ double random_double(std::mt19937_64& rng) {
     }
     case 1:
       return test_support::uniform_from(rng, -1000.0, 1000.0);
-    case 2:  // coordinates of a big fleet, and times
-      return std::ldexp(test_support::uniform_from(rng, -1.0, 1.0), static_cast<int>(rng() % 40) - 10);
-    case 3:  // integral values, which dump() writes with ".0", and ±0
-      return static_cast<double>(static_cast<std::int64_t>(rng() % 2000001) - 1000000) * (rng() % 4 == 0 ? 0.0 : 1.0) *
-             (rng() % 2 == 0 ? -1.0 : 1.0);
-    case 4:  // around the switches between fixed and exponent forms
-      return std::pow(10.0, static_cast<double>(static_cast<int>(rng() % 40) - 20)) *
-             test_support::uniform_from(rng, 0.9, 1.1);
+    case 2: {  // coordinates of a big fleet, and times
+      const double mantissa = test_support::uniform_from(rng, -1.0, 1.0);
+      return std::ldexp(mantissa, static_cast<int>(rng() % 40) - 10);
+    }
+    case 3: {  // integral values, which dump() writes with ".0", and ±0
+      const auto whole = static_cast<double>(static_cast<std::int64_t>(rng() % 2000001) - 1000000);
+      const double zero_or_one = rng() % 4 == 0 ? 0.0 : 1.0;
+      const double sign = rng() % 2 == 0 ? -1.0 : 1.0;
+      return whole * zero_or_one * sign;
+    }
+    case 4: {  // around the switches between fixed and exponent forms
+      const double power = std::pow(10.0, static_cast<double>(static_cast<int>(rng() % 40) - 20));
+      return power * test_support::uniform_from(rng, 0.9, 1.1);
+    }
     default: {
       constexpr double kEdges[] = {std::numeric_limits<double>::max(), std::numeric_limits<double>::min(),
                                    std::numeric_limits<double>::denorm_min(), 1e15, 1e16, 1e-4, 1e-5, 0.1,
@@ -65,7 +71,7 @@ SetSnapshot random_snapshot(std::mt19937_64& rng) {
   s.role = rng() % 2 == 0 ? SetRole::kSoft : SetRole::kHard;
   s.unbounded = rng() % 2 == 0;
   const auto count = rng() % 9;
-  for (std::uint64_t i = 0; i < count; ++i) s.vertices.emplace_back(random_double(rng), random_double(rng));
+  for (std::uint64_t i = 0; i < count; ++i) s.vertices.push_back(Vector2{random_double(rng), random_double(rng)});
   s.clip = {random_double(rng), random_double(rng), random_double(rng), random_double(rng)};
   return s;
 }

@@ -144,7 +144,7 @@ TEST_F(OutputWriter, SetsAndSceneRoundTrip) {
     s.behavior += std::to_string(i);
     s.role = i % 2 ? SetRole::kHard : SetRole::kSoft;
     s.t = random_double(rng);
-    for (int k = 0; k < i % 7; ++k) s.vertices.emplace_back(random_double(rng), random_double(rng));
+    for (int k = 0; k < i % 7; ++k) s.vertices.push_back(Vector2{random_double(rng), random_double(rng)});
     s.unbounded = i % 5 == 0;
     if (s.unbounded) s.clip = {-random_double(rng), -1, 1, 2};
     sets.push_back(s);
