@@ -49,13 +49,13 @@ Polytope make_set(RawInput& in, bool raw) {
     case 0: {
       const int facets = in.integer(3, 40);
       const double r = number(in, raw, 1e-3, 50.0);
-      const Vector2 c(number(in, raw, -50, 50), number(in, raw, -50, 50));
+      const Vector2 c{number(in, raw, -50, 50), number(in, raw, -50, 50)};
       return Polytope::regular_polygon(facets, r, c, number(in, raw, -4, 4));
     }
     case 1: {
-      const Vector2 lo(number(in, raw, -50, 50), number(in, raw, -50, 50));
-      const Vector2 size(number(in, raw, 1e-3, 50), number(in, raw, 1e-3, 50));
-      return Polytope::box(lo, raw ? Vector2(in.real(), in.real()) : Vector2(lo + size));
+      const Vector2 lo{number(in, raw, -50, 50), number(in, raw, -50, 50)};
+      const Vector2 size{number(in, raw, 1e-3, 50), number(in, raw, 1e-3, 50)};
+      return Polytope::box(lo, raw ? Vector2{in.real(), in.real()} : Vector2(lo + size));
     }
     case 2: {
       const int rows = in.integer(0, 6);
@@ -85,13 +85,14 @@ VelocityProfile make_profile(RawInput& in, bool raw) {
       return VelocityProfile::constant(c);
     }
     case 5: {
-      const Vector2 goal(number(in, raw, -60, 60), number(in, raw, -60, 60));
-      return VelocityProfile::go_to(goal, number(in, raw, 1e-3, 5), number(in, raw, 1e-3, 10),
-                                    number(in, raw, 0, 1));
+      const Vector2 goal{number(in, raw, -60, 60), number(in, raw, -60, 60)};
+      const double speed = number(in, raw, 1e-3, 5), heading_gain = number(in, raw, 1e-3, 10);
+      return VelocityProfile::go_to(goal, speed, heading_gain, number(in, raw, 0, 1));
     }
     default: {
-      const Vector2 w(number(in, raw, -2, 2), number(in, raw, -2, 2));
-      return VelocityProfile::track(w, number(in, raw, -2, 2), number(in, raw, 0, 10));
+      const Vector2 w{number(in, raw, -2, 2), number(in, raw, -2, 2)};
+      const double turn_rate = number(in, raw, -2, 2);
+      return VelocityProfile::track(w, turn_rate, number(in, raw, 0, 10));
     }
   }
 }
@@ -148,8 +149,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   double dt = 0.0, t = 0.0;
   StateVector q(3);
   try {
-    unicycle.emplace(number(in, raw_model, 1e-3, 10), number(in, raw_model, 1e-3, 10),
-                     number(in, raw_model, 1e-3, 1));
+    const double v_max = number(in, raw_model, 1e-3, 10), w_max = number(in, raw_model, 1e-3, 10);
+    unicycle.emplace(v_max, w_max, number(in, raw_model, 1e-3, 1));
     dt = number(in, raw_model, 1e-4, 1.0);
     behavior.name = "fuzz";
     behavior.soft_set = make_set(in, raw_sets);

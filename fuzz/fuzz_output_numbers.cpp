@@ -82,8 +82,10 @@ double number(viabot::fuzz::RawInput& in) {
       return in.in_range(-1e6, 1e6);  // coordinates
     case 2:
       return static_cast<double>(in.integer(-300, 300));  // integral values
-    case 3:
-      return std::ldexp(in.in_range(1.0, 2.0), in.integer(-1074, 1023));  // every scale
+    case 3: {  // every scale
+      const double mantissa = in.in_range(1.0, 2.0);
+      return std::ldexp(mantissa, in.integer(-1074, 1023));
+    }
     default: {
       // An odd integer over a power of two: a decimal expansion that ends
       // in 5, often just past the 17th digit, where the rounding is a tie.

@@ -74,7 +74,7 @@ Polytope build(viabot::fuzz::RawInput& in) {
       // redundancy) fast enough for millions of executions.
       const int facets = in.integer(-4, 64);
       const double radius = in.real();
-      const Vector2 center(in.real(), in.real());
+      const Vector2 center{in.real(), in.real()};
       const double rotation = in.real();
       Polytope P = Polytope::regular_polygon(facets, radius, center, rotation);
       kept().assign_regular_polygon(facets, radius, center, rotation);
