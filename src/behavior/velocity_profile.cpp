@@ -215,10 +215,11 @@ VelocityProfile VelocityProfile::scaled(double k) const {
   require_finite(k, "scale factor");
   VelocityProfile out = *this;
   for (auto& t : out.terms_) {
+    const double weight = t.weight;
     t.weight *= k;
     if (!std::isfinite(t.weight)) {
       throw BehaviorError("velocity profile '" + to_string() + "': scaled by " + format_value(k) +
-                          ", a term's weight overflows (" + format_value(t.weight / k) + " * " + format_value(k) +
+                          ", a term's weight overflows (" + format_value(weight) + " * " + format_value(k) +
                           "); allowed: weights whose products are finite");
     }
   }

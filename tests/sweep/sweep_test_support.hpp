@@ -2,6 +2,7 @@
 // Helpers shared by the sweep tests: temporary folders and small sweeps of
 // short Fig. 4 runs.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -10,8 +11,11 @@
 
 namespace viabot::sweep::testing {
 
+// Named with the process id too: two suites running at once (two build
+// trees) must not delete each other's folders.
 inline std::filesystem::path fresh_dir(const std::string& name) {
-  const auto dir = std::filesystem::path(::testing::TempDir()) / ("viabot_sweep_" + name);
+  const auto dir =
+      std::filesystem::path(::testing::TempDir()) / ("viabot_sweep_" + std::to_string(::getpid()) + "_" + name);
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
