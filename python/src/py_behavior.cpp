@@ -349,11 +349,18 @@ the located crossing time (motion) or the time of the set jump (update_sets).
 The z1 target is the Chebyshev center of C (DESIGN point 4).
 
 The model must be kept alive (this object keeps a reference). dt > 0 is the
-control period. Raises BehaviorError if the behavior is invalid, its set is
-empty, or its bounded soft set is thinner than model.min_reachable_radius(dt).
+control period. Raises InputError if model is None, BehaviorError if the
+behavior is invalid, its set is empty, or its bounded soft set is thinner than
+model.min_reachable_radius(dt).
 )doc")
       .def(py::init([](std::shared_ptr<RobotModel> model, const Behavior& behavior, double dt, double stuck_time,
                        double rest_speed) {
+             // pybind11 passes None as an empty holder; the automaton keeps a
+             // reference to the model, so it is refused here.
+             if (!model) {
+               throw InputError("BehaviorAutomaton: behavior '" + behavior.name +
+                                "' needs a model (a Unicycle, a CarLike, ...), got None");
+             }
              AutomatonOptions o;
              o.stuck_time = stuck_time;
              o.rest_speed = rest_speed;

@@ -164,3 +164,12 @@ def test_automaton_errors():
         a.update_sets(Polytope.box([0, 0, 0], [1, 1, 1]), Polytope(2), 5.02)
     with pytest.raises(viabot.BehaviorError, match="update_window: time window"):
         a.update_window((math.nan, 1.0))
+
+
+def test_a_model_of_none_is_refused_not_dereferenced():
+    # pybind11 hands None to a shared_ptr argument as an empty pointer; the
+    # automaton would dereference it (a segfault before the check).
+    with pytest.raises(viabot.InputError, match="behavior 'b' needs a model"):
+        BehaviorAutomaton(None, Behavior("b"), 0.01)
+    with pytest.raises(viabot.InputError, match="robot 'r' needs a model"):
+        viabot.Simulation().add_robot("r", None, [0, 0, 0], Behavior("b"))
