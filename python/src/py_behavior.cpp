@@ -1,5 +1,7 @@
 // Profiles, behaviors, composition and the automaton
 // (include/viabot/behavior/*.hpp).
+#include <cxxabi.h>
+
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -41,6 +43,8 @@ VelocityProfile::Function wrap_profile(const py::object& f, const std::string& n
     py::gil_scoped_acquire gil;
     try {
       return callback_result(h.get()(t, to_array(q)), n, "velocity profile '" + name + "'");
+    } catch (abi::__forced_unwind&) {
+      throw;  // pthread_exit (CPython ending a daemon thread): swallowing it aborts the process
     } catch (...) {
       remember_callback_error();
       return StateVector::Zero(n);
@@ -61,6 +65,8 @@ ProfileCombiner wrap_combiner(const py::object& g, const std::string& name) {
       for (std::size_t k = 0; k < profiles.size(); ++k)
         for (int i = 0; i < n; ++i) r(k, i) = profiles[k][i];
       return callback_result(h.get()(p), n, "composition '" + name + "': g");
+    } catch (abi::__forced_unwind&) {
+      throw;  // pthread_exit (CPython ending a daemon thread): swallowing it aborts the process
     } catch (...) {
       remember_callback_error();
       return StateVector::Zero(n);
