@@ -1,15 +1,16 @@
 #pragma once
 // Shared helpers of the Python bindings: numpy <-> Eigen conversions that
-// check shapes and name the argument in their message, and the hand-off of
-// Python exceptions raised inside C++ callbacks.
+// check shapes and name the argument in their message, and the way Python
+// exceptions raised inside C++ callbacks get out.
 //
 // Callbacks (a Python profile, a Python combiner g) run inside viabot's
-// per-step path, which must not throw (velocity_profile.hpp). A Python
-// exception there is therefore caught by the callback, remembered for this
-// thread, and the callback returns zeros; every binding that may run a
-// callback calls rethrow_pending_callback_error() when the C++ call
-// returns, and the bulk loops stop at the first pending error. The Python
-// caller sees the original exception.
+// per-step path. An exception raised in one (or a bad value it returned)
+// leaves the callback as a CallbackError that carries the original: the C++
+// code it passes through unwinds as for an error of its own
+// (BehaviorAutomaton::step() puts its state back, so the step can be
+// retried; a bulk loop stops at it; Simulation::run's worker threads hand
+// it to the calling thread), and the exception translator (bind_errors)
+// raises the original in Python, with its type, message and traceback.
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -52,11 +53,30 @@ inline py::array_t<double> to_array(const Vector2& v) {
   return out;
 }
 
-/// Remembers the exception being handled (call from a catch block).
-void remember_callback_error();
-bool has_pending_callback_error();
-/// Throws the remembered exception, if any, and forgets it.
-void rethrow_pending_callback_error();
+/// The exception a Python callback raised (a py::error_already_set), or the
+/// InputError for a bad value it returned, on its way out through C++ code.
+/// Not a viabot::Error: no layer of viabot mistakes it for one of its own
+/// and handles it. The exception translator raises original() in Python.
+/// It may be destroyed on any thread, with or without the GIL:
+/// py::error_already_set's destructor takes the GIL itself (pybind11 2.10).
+class CallbackError : public std::exception {
+ public:
+  CallbackError(std::exception_ptr original, std::string what)
+      : original_(std::move(original)), what_(std::move(what)) {}
+  const std::exception_ptr& original() const noexcept { return original_; }
+  /// "<who> raised: <the original's message>", for C++ readers; built when
+  /// thrown, with the GIL held, so that reading it needs no GIL.
+  const char* what() const noexcept override { return what_.c_str(); }
+
+ private:
+  std::exception_ptr original_;
+  std::string what_;
+};
+
+/// Throws a CallbackError carrying the exception being handled. Call it
+/// from a catch block, with the GIL held; `who` names the callback
+/// ("velocity profile 'f'").
+[[noreturn]] void throw_callback_error(const std::string& who);
 
 // Binding entry points, one per source file.
 void bind_errors(py::module_& m);

@@ -1,4 +1,4 @@
-// numpy conversions, the callback-error hand-off, and the exception types.
+// numpy conversions, the callback-error carrier, and the exception types.
 #include <sstream>
 
 #include "common.hpp"
@@ -86,20 +86,16 @@ py::array_t<double> to_array_2d(const Eigen::Matrix<double, Eigen::Dynamic, Eige
   return out;
 }
 
-namespace {
-thread_local std::exception_ptr pending_callback_error;
-}
-
-void remember_callback_error() {
-  if (!pending_callback_error) pending_callback_error = std::current_exception();
-}
-bool has_pending_callback_error() { return static_cast<bool>(pending_callback_error); }
-void rethrow_pending_callback_error() {
-  if (pending_callback_error) {
-    std::exception_ptr e = pending_callback_error;
-    pending_callback_error = nullptr;
-    std::rethrow_exception(e);
+void throw_callback_error(const std::string& who) {
+  std::exception_ptr original = std::current_exception();
+  std::string what = who + " raised an exception";
+  try {
+    std::rethrow_exception(original);
+  } catch (const std::exception& e) {
+    what = who + " raised: " + e.what();  // error_already_set::what() needs the GIL, held here
+  } catch (...) {
   }
+  throw CallbackError(std::move(original), std::move(what));
 }
 
 // ---------------------------------------------------------------- errors ---
@@ -188,7 +184,18 @@ void bind_errors(py::module_& m) {
       m, "NonFiniteValueError", "A record held a NaN or an infinity (C++ viabot::NonFiniteValueError).",
       error_type);
 
+  // viabot's exceptions become the types above. A callback's exception
+  // arrives as a CallbackError and is replaced by the one it carries; what
+  // is not viabot's own (a Python exception, std::bad_alloc) leaves this
+  // translator and reaches pybind11's, which raises a Python exception as it
+  // was raised, with its traceback.
   py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const CallbackError& e) {
+      p = e.original();
+    } catch (...) {
+    }
     try {
       if (p) std::rethrow_exception(p);
     } catch (const io::ScenarioError& e) {

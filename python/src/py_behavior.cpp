@@ -34,43 +34,41 @@ StateVector callback_result(const py::object& r, int n, const std::string& who) 
   return v;
 }
 
+// Runs call() (a call into Python, GIL held). Whatever it throws leaves as
+// a CallbackError carrying it (common.hpp), but for the forced unwind of
+// pthread_exit (CPython ending a daemon thread at exit), which must go on
+// unwinding: swallowing it aborts the process.
+template <class Call>
+StateVector guarded(const std::string& who, Call&& call) {
+  try {
+    return call();
+  } catch (abi::__forced_unwind&) {
+    throw;
+  } catch (...) {
+    throw_callback_error(who);
+  }
+}
+
 VelocityProfile::Function wrap_profile(const py::object& f, const std::string& name) {
   if (!PyCallable_Check(f.ptr())) throw InputError("velocity profile '" + name + "': the function is not callable");
-  PyCallable h(f);
-  return [h, name](double t, const StateVector& q) -> StateVector {
-    const int n = static_cast<int>(q.size());
-    if (has_pending_callback_error()) return StateVector::Zero(n);
+  return [h = PyCallable(f), who = "velocity profile '" + name + "'"](double t, const StateVector& q) {
     py::gil_scoped_acquire gil;
-    try {
-      return callback_result(h.get()(t, to_array(q)), n, "velocity profile '" + name + "'");
-    } catch (abi::__forced_unwind&) {
-      throw;  // pthread_exit (CPython ending a daemon thread): swallowing it aborts the process
-    } catch (...) {
-      remember_callback_error();
-      return StateVector::Zero(n);
-    }
+    return guarded(who, [&] { return callback_result(h.get()(t, to_array(q)), static_cast<int>(q.size()), who); });
   };
 }
 
 ProfileCombiner wrap_combiner(const py::object& g, const std::string& name) {
   if (!PyCallable_Check(g.ptr())) throw InputError("composition '" + name + "': g is not callable");
-  PyCallable h(g);
-  return [h, name](std::span<const StateVector> profiles) -> StateVector {
+  return [h = PyCallable(g), who = "composition '" + name + "': g"](std::span<const StateVector> profiles) {
     const int n = profiles.empty() ? 3 : static_cast<int>(profiles[0].size());
-    if (has_pending_callback_error()) return StateVector::Zero(n);
     py::gil_scoped_acquire gil;
-    try {
+    return guarded(who, [&] {
       py::array_t<double> p({static_cast<py::ssize_t>(profiles.size()), static_cast<py::ssize_t>(n)});
       auto r = p.mutable_unchecked<2>();
       for (std::size_t k = 0; k < profiles.size(); ++k)
         for (int i = 0; i < n; ++i) r(k, i) = profiles[k][i];
-      return callback_result(h.get()(p), n, "composition '" + name + "': g");
-    } catch (abi::__forced_unwind&) {
-      throw;  // pthread_exit (CPython ending a daemon thread): swallowing it aborts the process
-    } catch (...) {
-      remember_callback_error();
-      return StateVector::Zero(n);
-    }
+      return callback_result(h.get()(p), n, who);
+    });
   };
 }
 
@@ -139,8 +137,10 @@ name), so a composed profile is bit-identical however it was written. The
 zero profile (no terms) is the identity of the sum. `p + q` is sum([p, q]),
 `k * p` is p.scaled(k).
 
-A Python callable runs with the GIL held; an exception it raises stops the
-step or run in progress and is re-raised to the caller.
+A Python callable runs with the GIL held; an exception it raises (or a bad
+value it returns) stops the step or run in progress and reaches the caller as
+it was raised. A BehaviorAutomaton.step() it stopped changed nothing, so the
+step can be retried at the same t.
 )doc")
       .def(py::init<>(), "The zero profile (the identity of the sum).")
       .def_static("zero", &VelocityProfile::zero, "The zero profile.")
@@ -186,18 +186,14 @@ step or run in progress and is re-raised to the caller.
           [](const VelocityProfile& p, double t, const Array& q) {
             const StateVector s = to_state(q, "VelocityProfile.evaluate: q");
             if (s.size() < 3) throw InputError("VelocityProfile.evaluate: q must have at least 3 entries (x, y, theta)");
-            const StateVector v = p.evaluate(t, s);
-            rethrow_pending_callback_error();
-            return to_array(v);
+            return to_array(p.evaluate(t, s));
           },
           py::arg("t"), py::arg("q"), "p(t, q) as an n-vector, n = len(q) >= 3 (the pose comes first).")
       .def("__call__",
            [](const VelocityProfile& p, double t, const Array& q) {
              const StateVector s = to_state(q, "VelocityProfile: q");
              if (s.size() < 3) throw InputError("VelocityProfile: q must have at least 3 entries (x, y, theta)");
-             const StateVector v = p.evaluate(t, s);
-             rethrow_pending_callback_error();
-             return to_array(v);
+             return to_array(p.evaluate(t, s));
            },
            py::arg("t"), py::arg("q"))
       .def_property_readonly("is_zero", &VelocityProfile::is_zero)
@@ -386,14 +382,13 @@ model.min_reachable_radius(dt).
       .def(
           "step",
           [](BehaviorAutomaton& a, double t, const Array& q) {
-            const StepResult r = a.step(t, to_state(q, "BehaviorAutomaton.step: q", a.model().state_size()));
-            rethrow_pending_callback_error();
-            return r;
+            return a.step(t, to_state(q, "BehaviorAutomaton.step: q", a.model().state_size()));
           },
           py::arg("t"), py::arg("q"),
           "One control step at sample time t with state q: guards, then the command to hold over [t, t + dt].\n"
           "Steps come every dt: a t that is not one period after the previous step's raises BehaviorError\n"
-          "(after a gap, call reset(t, q) first).")
+          "(after a gap, call reset(t, q) first). A step whose profile raised (a Python callable's exception\n"
+          "or bad value, which reaches the caller) leaves the automaton as it was: retry it at the same t.")
       .def(
           "run",
           [](BehaviorAutomaton& a, const Array& q0, std::int64_t steps, double t0, bool reset) {
@@ -418,7 +413,7 @@ model.min_reachable_radius(dt).
               py::gil_scoped_release nogil;
               const double dt = a.dt();
               if (reset) a.reset(t0, q);
-              for (std::int64_t k = 0; k < steps && !has_pending_callback_error(); ++k) {
+              for (std::int64_t k = 0; k < steps; ++k) {
                 const double t = t0 + static_cast<double>(k) * dt;
                 tp[k] = t;
                 for (int i = 0; i < n; ++i) qp[k * n + i] = q[i];
@@ -435,7 +430,6 @@ model.min_reachable_radius(dt).
               tp[done] = t0 + static_cast<double>(done) * dt;
               for (int i = 0; i < n; ++i) qp[done * n + i] = q[i];
             }
-            rethrow_pending_callback_error();
             py::dict out;
             out["t"] = t_out;
             out["q"] = q_out;

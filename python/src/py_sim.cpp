@@ -76,7 +76,6 @@ class CollectingObserver final : public RunObserver {
   void on_set(double t, int robot, const std::string& behavior, std::string_view role, const Polytope& set) override {
     sets_.push_back({t, robot, behavior, std::string(role), set});
   }
-  bool on_progress(double) override { return !has_pending_callback_error(); }
 
   py::dict to_python(const std::function<std::string(int)>& name_of) const {
     py::dict robots;
@@ -156,7 +155,6 @@ py::dict run_in_memory(Simulation& sim, const std::vector<std::string>& warnings
     py::gil_scoped_release nogil;
     stats = sim.run(observer);
   }
-  rethrow_pending_callback_error();
   py::dict out = observer.to_python([&sim](int i) { return sim.robot_name(i); });
   out["stats"] = stats_dict(stats);
   out["warnings"] = warnings;
@@ -402,6 +400,18 @@ run by run_scenario().)doc")
            py::arg("behavior"), py::arg("avoid_obstacles") = py::none(), py::arg("avoid_robots") = py::none(),
            py::arg("follow") = py::none())
       .def("run", &PySimulation::run)
+      .def(
+          "_set_threads",
+          [](PySimulation& s, int threads, int min_robots_per_thread) {
+            ExecutionOptions e = s.sim().execution();
+            e.threads = threads;
+            e.min_robots_per_thread = min_robots_per_thread;
+            e.validate();
+            s.sim().set_execution(e);
+          },
+          py::arg("threads"), py::arg("min_robots_per_thread"),
+          "For the tests: step the robots on `threads` threads (ExecutionOptions), so that Python callbacks run "
+          "on C++ worker threads with the GIL released.")
       .def_property_readonly("robot_count", [](PySimulation& s) { return s.sim().robot_count(); })
       .def("robot_index", [](PySimulation& s, const std::string& n) { return s.sim().robot_index(n); });
 }
