@@ -53,6 +53,17 @@ inline py::array_t<double> to_array(const Vector2& v) {
   return out;
 }
 
+/// __eq__ of a bound class T: the C++ == for another T; NotImplemented for
+/// anything else, so that Python falls back to identity (== False, != True,
+/// `x in [None, x]` works) instead of raising TypeError. pybind11 sets
+/// __hash__ to None next to a __eq__ (the classes that use it are not
+/// hashable).
+template <class T>
+py::object equal_or_not_implemented(const T& a, const py::object& b) {
+  if (!py::isinstance<T>(b)) return py::reinterpret_borrow<py::object>(Py_NotImplemented);
+  return py::bool_(a == b.cast<const T&>());
+}
+
 /// The exception a Python callback raised (a py::error_already_set), or the
 /// InputError for a bad value it returned, on its way out through C++ code.
 /// Not a viabot::Error: no layer of viabot mistakes it for one of its own

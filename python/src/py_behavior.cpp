@@ -219,7 +219,8 @@ step can be retried at the same t.
       .def("is_empty", &TimeWindow::is_empty)
       .def("is_unbounded", &TimeWindow::is_unbounded)
       .def("intersect", &TimeWindow::intersect, py::arg("other"))
-      .def("__eq__", [](const TimeWindow& a, const TimeWindow& b) { return a == b; })
+      .def("__eq__", &equal_or_not_implemented<TimeWindow>, py::arg("other"),
+           "Same bounds, for another TimeWindow; False for anything else (a pair included).")
       .def("__iter__", [](const TimeWindow& w) { return py::iter(py::make_tuple(w.t0, w.t1)); })
       .def("__repr__", [](const TimeWindow& w) {
         std::ostringstream o;

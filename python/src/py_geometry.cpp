@@ -226,8 +226,9 @@ methods take a (k, dim()) array and loop in C++.
       .def("is_bounded", &Polytope::is_bounded, "True if P is bounded (has no recession direction).")
       .def("to_string", &Polytope::to_string, "Human-readable rows: '{x + 0 y <= 1, ...}'.")
       .def("__repr__", [](const Polytope& p) { return "Polytope(" + p.to_string() + ")"; })
-      .def("__eq__", [](const Polytope& a, const Polytope& b) { return a == b; },
-           "Row-wise equality of the stored representation (bit-identical rows).")
+      .def("__eq__", &equal_or_not_implemented<Polytope>, py::arg("other"),
+           "Row-wise equality of the stored representation (bit-identical rows), for another Polytope; False for "
+           "anything else.")
       .def(py::pickle(
           [](const Polytope& p) { return py::make_tuple(to_array_2d(p.A()), to_array(Vector(p.b())), p.dim()); },
           [](const py::tuple& t) {

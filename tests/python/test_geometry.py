@@ -146,3 +146,24 @@ def test_errors_carry_the_cpp_messages():
         Polytope.box([0, 0], [1, 1]).project([1, 2, 3])
     with pytest.raises(viabot.InputError, match=r"rows must be a 2-D array with 3 columns, got shape \(1, 2\)"):
         Polytope.from_halfplanes([[1, 0]])
+
+
+def test_equality_with_other_types_is_false_not_a_type_error():
+    # __eq__ returns NotImplemented for other types, so Python falls back to
+    # identity: == is False, != is True, and `in` works on mixed lists.
+    p = Polytope.box([0, 0], [1, 1])
+    w = viabot.TimeWindow(0, 1)
+    for x in (p, w):
+        assert (x == None) is False and (x != None) is True  # noqa: E711
+        assert (x == "box") is False and (None == x) is False  # noqa: E711
+        assert x in [None, 3, x] and None not in [x]
+    assert (w == (0, 1)) is False  # a TimeWindow iterates as a pair, but is not one
+    assert (p == w) is False and (w == p) is False
+    # Same type: the value, as before.
+    assert p == Polytope.box([0, 0], [1, 1]) and p != Polytope.box([0, 0], [1, 2])
+    assert w == viabot.TimeWindow(0, 1) and w != viabot.TimeWindow(0, 2)
+    # Neither is hashable (a TimeWindow is mutable; a Polytope has no hash
+    # that agrees with its ==), as before.
+    for x in (p, w):
+        with pytest.raises(TypeError, match="unhashable"):
+            hash(x)
