@@ -1,8 +1,10 @@
 // Polytope bindings (include/viabot/geometry/polytope.hpp).
+#include <cmath>
 #include <sstream>
 
 #include "common.hpp"
 #include "viabot/core/error.hpp"
+#include "viabot/core/format.hpp"
 #include "viabot/geometry/polytope.hpp"
 
 namespace viabot::python {
@@ -10,8 +12,25 @@ namespace {
 
 using Matrix = Polytope::Matrix;
 
-double tol_or_default(const Polytope& p, const py::object& tol) {
-  return tol.is_none() ? scaled_tolerance(p.scale()) : tol.cast<double>();
+// A "tol" argument: None is the scaled default; anything else must be a
+// number, finite and >= 0. A NaN would make every comparison with it false
+// (a vertex with no active facet, the centre outside the set), a negative
+// one shrinks the set and +inf makes it the whole space.
+double tolerance_of(const Polytope& p, const py::object& tol, const char* what) {
+  if (tol.is_none()) return scaled_tolerance(p.scale());
+  double t = 0.0;
+  try {
+    t = tol.cast<double>();
+  } catch (const py::cast_error&) {
+    throw InputError(std::string(what) + " must be a number or None (got " +
+                     std::string(py::str(py::type::of(tol).attr("__name__"))) + ")");
+  }
+  if (!std::isfinite(t) || t < 0.0) {
+    throw InputError(std::string(what) + " = " + format_exact(t) +
+                     " is not allowed; it must be a finite number >= 0 m, or None for the default "
+                     "scaled_tolerance(scale())");
+  }
+  return t;
 }
 
 Vector point(const Polytope& p, const Array& x, const char* what) { return to_vector(x, what, p.dim()); }
@@ -58,8 +77,9 @@ strip, a cone); empty sets and sets with empty interior can be represented
 Construction validates: a zero normal, a NaN or Inf, a coordinate beyond
 1e6 raises GeometryError naming the row and the value. project() is the exact
 Euclidean projection (a finite dual active-set method), not an iterative
-approximation. A "tol" argument is absolute (metres); when omitted it is the
-scaled tolerance 64*eps*max(1, scale()) the rest of viabot uses.
+approximation. A "tol" argument is absolute (metres), a finite number >= 0
+(InputError otherwise); when omitted (None) it is the scaled tolerance
+64*eps*max(1, scale()) the rest of viabot uses.
 
 Points are 1-D numpy arrays (or sequences) of dim() numbers; the *_many
 methods take a (k, dim()) array and loop in C++.
@@ -145,13 +165,13 @@ methods take a (k, dim()) array and loop in C++.
       .def(
           "contains",
           [](const Polytope& p, const Array& x, const py::object& tol) {
-            return p.contains(point(p, x, "Polytope.contains: x"), tol_or_default(p, tol));
+            return p.contains(point(p, x, "Polytope.contains: x"), tolerance_of(p, tol, "Polytope.contains: tol"));
           },
-          py::arg("x"), py::arg("tol") = py::none(), "max_violation(x) <= tol.")
+          py::arg("x"), py::arg("tol") = py::none(), "max_violation(x) <= tol; tol finite and >= 0 (None: the default).")
       .def(
           "contains",
           [](const Polytope& p, const Polytope& other, const py::object& tol) {
-            return p.contains(other, tol_or_default(p, tol));
+            return p.contains(other, tolerance_of(p, tol, "Polytope.contains: tol"));
           },
           py::arg("other"), py::arg("tol") = py::none(),
           "other is a subset of P within tol: for every row of P, max over `other` of a_i.x <= b_i + tol (one LP "
@@ -189,7 +209,7 @@ methods take a (k, dim()) array and loop in C++.
       .def(
           "tangent_cone",
           [](const Polytope& p, const Array& x, const py::object& tol) {
-            return p.tangent_cone(point(p, x, "Polytope.tangent_cone: x"), tol_or_default(p, tol));
+            return p.tangent_cone(point(p, x, "Polytope.tangent_cone: x"), tolerance_of(p, tol, "Polytope.tangent_cone: tol"));
           },
           py::arg("x"), py::arg("tol") = py::none(),
           "The tangent cone T(x, P) of Def. 4, for x in P: {y : a_i.y <= 0 for every facet with b_i - a_i.x <= "
@@ -197,7 +217,7 @@ methods take a (k, dim()) array and loop in C++.
       .def(
           "active_facets",
           [](const Polytope& p, const Array& x, const py::object& tol) {
-            return p.active_facets(point(p, x, "Polytope.active_facets: x"), tol_or_default(p, tol));
+            return p.active_facets(point(p, x, "Polytope.active_facets: x"), tolerance_of(p, tol, "Polytope.active_facets: tol"));
           },
           py::arg("x"), py::arg("tol") = py::none(), "Indices of the facets with b_i - a_i.x <= tol.")
       .def("intersect", &Polytope::intersect, py::arg("other"),

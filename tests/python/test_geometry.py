@@ -167,3 +167,28 @@ def test_equality_with_other_types_is_false_not_a_type_error():
     for x in (p, w):
         with pytest.raises(TypeError, match="unhashable"):
             hash(x)
+
+
+def test_a_tolerance_must_be_a_finite_number_at_least_zero():
+    # A NaN tolerance made every comparison false: tangent_cone() gave the
+    # whole plane at a vertex, contains() said no for the centre and yes for
+    # any set; a negative one shrinks the set, an infinite one makes it R^n.
+    p = Polytope.box([0, 0], [1, 1])
+    calls = {
+        "Polytope.contains: tol": lambda tol: p.contains([0.5, 0.5], tol=tol),
+        "Polytope.contains: tol ": lambda tol: p.contains(Polytope.box([0, 0], [2, 2]), tol=tol),
+        "Polytope.tangent_cone: tol": lambda tol: p.tangent_cone([1, 1], tol=tol),
+        "Polytope.active_facets: tol": lambda tol: p.active_facets([1, 1], tol=tol),
+    }
+    for name, call in calls.items():
+        name = name.strip()
+        for bad in (math.nan, -1e-9, math.inf, -math.inf):
+            with pytest.raises(viabot.InputError, match=rf"{name} = .* is not allowed; it must be a finite number >= 0"):
+                call(bad)
+        with pytest.raises(viabot.InputError, match=rf"{name} must be a number"):
+            call("0.1")
+        call(0.0)
+        call(1)  # a whole number is a number
+        call(None)  # the default
+    assert p.active_facets([1, 1], tol=0.0) == [0, 2]
+    assert p.contains([1.05, 0.5], tol=0.1) and not p.contains([1.05, 0.5])
