@@ -37,6 +37,15 @@ Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> to_matrix
                                                                                   int cols = -1);
 std::string shape_of(const py::array& a);
 
+/// The message for a file or folder name `what` = `path` that holds a NUL
+/// character, or "" if it holds none. The C++ side (the file system) reads
+/// a path as a C string and would use the part before the NUL, so the
+/// bindings refuse such names, each with the exception its function raises
+/// for a name it cannot use.
+std::string nul_in_path(const std::string& path, const char* what);
+/// `path` itself; InputError (nul_in_path) if it holds a NUL character.
+const std::string& path_argument(const std::string& path, const char* what);
+
 /// Copies into new numpy arrays.
 py::array_t<double> to_array(const Eigen::VectorXd& v);
 py::array_t<double> to_array_2d(const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>& m);

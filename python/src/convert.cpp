@@ -1,5 +1,6 @@
 // numpy conversions, the callback-error carrier, and the exception types.
 #include <sstream>
+#include <string_view>
 
 #include "common.hpp"
 #include "viabot/core/error.hpp"
@@ -86,6 +87,18 @@ py::array_t<double> to_array_2d(const Eigen::Matrix<double, Eigen::Dynamic, Eige
   return out;
 }
 
+std::string nul_in_path(const std::string& path, const char* what) {
+  const std::size_t nul = path.find('\0');
+  if (nul == std::string::npos) return {};
+  return std::string(what) + " contains a NUL character (at index " + std::to_string(nul) +
+         "); a file or folder name cannot contain one";
+}
+
+const std::string& path_argument(const std::string& path, const char* what) {
+  if (std::string refusal = nul_in_path(path, what); !refusal.empty()) throw InputError(refusal);
+  return path;
+}
+
 void throw_callback_error(const std::string& who) {
   std::exception_ptr original = std::current_exception();
   std::string what = who + " raised an exception";
@@ -130,14 +143,26 @@ PyObject* output_error_type = nullptr;
 PyObject* io_failure_type = nullptr;
 PyObject* non_finite_error_type = nullptr;
 
+// Text for Python, with its length: a NUL inside (YAML's "\0" in a value a
+// message quotes) is kept, where PyErr_SetString would stop at it, and
+// bytes that are not UTF-8 become U+FFFD instead of a UnicodeDecodeError.
+py::str python_text(std::string_view text) {
+  PyObject* s = PyUnicode_DecodeUTF8(text.data(), static_cast<Py_ssize_t>(text.size()), "replace");
+  if (!s) throw py::error_already_set();
+  return py::reinterpret_steal<py::str>(s);
+}
+
+void raise_error(PyObject* type, std::string_view text) { PyErr_SetObject(type, python_text(text).ptr()); }
+
+// what() is a C string; ScenarioError keeps its parts as std::strings, from
+// which the whole text is built again (what() is "FILE:LINE:COLUMN: message").
 void raise_scenario_error(const io::ScenarioError& e) {
-  py::object inst = py::reinterpret_steal<py::object>(
-      PyObject_CallFunction(scenario_error_type, "s", e.what()));
-  if (!inst) throw py::error_already_set();
-  inst.attr("file") = e.file();
+  py::object inst = py::reinterpret_borrow<py::object>(scenario_error_type)(
+      python_text(e.where().to_string() + ": " + e.message()));
+  inst.attr("file") = python_text(e.file());
   inst.attr("line") = e.line();
   inst.attr("column") = e.column();
-  inst.attr("message") = e.message();
+  inst.attr("message") = python_text(e.message());
   PyErr_SetObject(scenario_error_type, inst.ptr());
 }
 
@@ -201,21 +226,21 @@ void bind_errors(py::module_& m) {
     } catch (const io::ScenarioError& e) {
       raise_scenario_error(e);
     } catch (const GeometryError& e) {
-      PyErr_SetString(geometry_error_type, e.what());
+      raise_error(geometry_error_type, e.what());
     } catch (const ModelError& e) {
-      PyErr_SetString(model_error_type, e.what());
+      raise_error(model_error_type, e.what());
     } catch (const BehaviorError& e) {
-      PyErr_SetString(behavior_error_type, e.what());
+      raise_error(behavior_error_type, e.what());
     } catch (const OutputError& e) {
-      PyErr_SetString(output_error_type, e.what());
+      raise_error(output_error_type, e.what());
     } catch (const InputError& e) {
-      PyErr_SetString(input_error_type, e.what());
+      raise_error(input_error_type, e.what());
     } catch (const IoFailure& e) {
-      PyErr_SetString(io_failure_type, e.what());
+      raise_error(io_failure_type, e.what());
     } catch (const NonFiniteValueError& e) {
-      PyErr_SetString(non_finite_error_type, e.what());
+      raise_error(non_finite_error_type, e.what());
     } catch (const Error& e) {
-      PyErr_SetString(error_type, e.what());
+      raise_error(error_type, e.what());
     }
   });
 }

@@ -10,6 +10,7 @@
 #include "viabot/app/run_scenario.hpp"
 #include "viabot/app/scenario_builder.hpp"
 #include "viabot/core/error.hpp"
+#include "viabot/io/output_error.hpp"
 #include "viabot/io/scenario.hpp"
 #include "viabot/sim/avoid_robots_task.hpp"
 #include "viabot/sim/follow_task.hpp"
@@ -161,6 +162,13 @@ py::dict run_in_memory(Simulation& sim, const std::vector<std::string>& warnings
   // The content of the output folder's summary.json, for scenario runs.
   out["summary"] = spec ? json_to_python(summary_json(*spec, sim, stats)) : py::object(py::none());
   return out;
+}
+
+// A scenario's file name with a NUL: a ScenarioError at that file, as for a
+// file that cannot be read.
+const std::string& scenario_file_argument(const std::string& file, const char* what) {
+  if (std::string refusal = nul_in_path(file, what); !refusal.empty()) throw io::ScenarioError({file, 0, 0}, refusal);
+  return file;
 }
 
 io::LoadOptions load_options(std::optional<std::int64_t> max_samples, std::optional<std::int64_t> max_robots,
@@ -319,26 +327,28 @@ run by run_scenario().)doc")
       "load_scenario",
       [](const std::string& path, std::optional<std::int64_t> max_samples, std::optional<std::int64_t> max_robots,
          std::optional<std::int64_t> max_facets, std::optional<std::int64_t> max_output_bytes) {
-        return io::load_scenario_file(path, load_options(max_samples, max_robots, max_facets, max_output_bytes, ""));
+        return io::load_scenario_file(scenario_file_argument(path, "the path"), load_options(max_samples, max_robots, max_facets, max_output_bytes, ""));
       },
       py::arg("path"), py::kw_only(), py::arg("max_samples") = py::none(), py::arg("max_robots") = py::none(),
       py::arg("max_facets") = py::none(), py::arg("max_output_bytes") = py::none(),
       "Reads and validates a scenario file (docs/scenarios.md). Raises ScenarioError 'FILE:LINE:COLUMN: what is "
-      "wrong; what is allowed' for the first fault, also for a file that cannot be read. The max_* arguments "
-      "override the file's limits.");
+      "wrong; what is allowed' for the first fault, also for a file that cannot be read or a path with a NUL "
+      "character. The max_* arguments override the file's limits.");
   m.def(
       "parse_scenario",
       [](const std::string& text, const std::string& file_name, std::optional<std::int64_t> max_samples,
          std::optional<std::int64_t> max_robots, std::optional<std::int64_t> max_facets,
          std::optional<std::int64_t> max_output_bytes, const std::string& base_directory) {
-        return io::parse_scenario(text, file_name,
-                                  load_options(max_samples, max_robots, max_facets, max_output_bytes, base_directory));
+        return io::parse_scenario(text, scenario_file_argument(file_name, "the file_name"),
+                                  load_options(max_samples, max_robots, max_facets, max_output_bytes,
+                                               path_argument(base_directory, "parse_scenario: base_directory")));
       },
       py::arg("text"), py::arg("file_name") = "<string>", py::kw_only(), py::arg("max_samples") = py::none(),
       py::arg("max_robots") = py::none(), py::arg("max_facets") = py::none(),
       py::arg("max_output_bytes") = py::none(), py::arg("base_directory") = "",
       "Validates scenario text; file_name is used in messages and to resolve relative trajectory files (unless "
-      "base_directory is given).");
+      "base_directory is given). A file_name with a NUL character raises ScenarioError, a base_directory with one "
+      "InputError.");
 
   m.def(
       "_run_scenario_in_memory",
@@ -354,6 +364,9 @@ run by run_scenario().)doc")
       "_run_scenario_to_folder",
       [](const io::ScenarioSpec& spec, const std::string& out, bool force, bool plot) {
         RunRequest request;
+        if (std::string refusal = nul_in_path(out, "run_scenario: the output folder out"); !refusal.empty()) {
+          throw OutputError(refusal);
+        }
         request.out = out;
         request.force = force;
         request.plot = plot;

@@ -118,7 +118,8 @@ def run_scenario(scenario, out=None, *, force=False, plot=False):
     --out DIR [--plot]` does (trajectory.csv, events.csv, sets.json, then
     summary.json; C++ run_scenario) and returns a RunResult with stats,
     summary and folder (no tables: read the CSV). `force` writes into a
-    foreign non-empty folder. Raises ScenarioError, OutputError, IoFailure.
+    foreign non-empty folder. Raises ScenarioError (OutputError for `out`) for a
+    name with a NUL character, ScenarioError, OutputError, IoFailure.
     """
     spec = scenario if isinstance(scenario, Scenario) else load_scenario(str(scenario))
     if out is None:

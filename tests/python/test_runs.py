@@ -168,3 +168,30 @@ def test_avoid_robots_gains_from_python():
         _head_on((0.5, 4.0, 1.0))
     with pytest.raises(viabot.InputError, match="avoid_robots must be .* a dict of numbers"):
         _head_on({"radius": "wide", "range": 4.0})
+
+
+def test_a_path_with_a_nul_is_refused_not_cut_short(fig4_path, tmp_path):
+    # The C++ side takes a path up to its first NUL: the file named by the
+    # part before it was loaded, or written to, silently. A scenario's name
+    # is refused as a file that cannot be read is, a ScenarioError at it.
+    path = str(fig4_path) + "\x00junk"
+    with pytest.raises(viabot.ScenarioError, match=r"the path contains a NUL character \(at index \d+\)") as e:
+        viabot.load_scenario(path)
+    assert e.value.file == path and e.value.line == 0 and str(e.value).startswith(path + ": the path")
+    with pytest.raises(viabot.ScenarioError, match="the file_name contains a NUL character") as e:
+        viabot.parse_scenario("dt: 0.01\n", "a\x00b.yaml")
+    assert e.value.file == "a\x00b.yaml"
+    with pytest.raises(viabot.InputError, match="parse_scenario: base_directory contains a NUL character"):
+        viabot.parse_scenario("dt: 0.01\n", base_directory=str(tmp_path) + "\x00x")
+    with pytest.raises(viabot.OutputError, match="run_scenario: the output folder out contains a NUL character"):
+        viabot.run_scenario(str(fig4_path), out=str(tmp_path / "run") + "\x00x")
+    assert not (tmp_path / "run").exists()
+
+
+def test_a_message_with_a_nul_reaches_python_whole():
+    # YAML's "\0" escape puts a NUL in a value the message quotes; the
+    # translator passed the message as a C string, which ended there.
+    with pytest.raises(viabot.ScenarioError) as e:
+        viabot.parse_scenario('dt: "a\\0b"\n')
+    assert e.value.message == 'dt must be a number in [1e-06, 10] s (got the string "a\x00b"; write numbers without quotes)'
+    assert str(e.value) == "<string>:1:5: " + e.value.message
