@@ -18,6 +18,7 @@
 #include <exception>
 #include <string>
 
+#include "viabot/core/error.hpp"
 #include "viabot/core/numeric.hpp"
 
 namespace viabot::python {
@@ -36,6 +37,26 @@ Vector2 to_vector2(const Array& a, const char* what);
 Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> to_matrix(const Array& a, const char* what,
                                                                                   int cols = -1);
 std::string shape_of(const py::array& a);
+
+/// "str 'ab'", "tuple (1, 2, 3)": a value's type and repr (cut after 60
+/// characters), for the "(got ...)" of a message.
+std::string describe_value(py::handle value);
+
+/// `value` converted to T as pybind11 converts arguments; InputError
+/// "<what> must be <allowed> (got <describe_value>)" when it cannot be,
+/// instead of pybind11's "Unable to cast Python instance to C++ type",
+/// which names neither. Not for pybind11 object types (py::array_t...),
+/// whose cast() raises the Python error of their constructor instead.
+template <class T>
+T cast_argument(py::handle value, const std::string& what, const char* allowed) {
+  try {
+    return value.cast<T>();
+  } catch (const py::cast_error&) {
+    throw InputError(what + " must be " + allowed + " (got " + describe_value(value) + ")");
+  } catch (const py::reference_cast_error&) {  // None for a class (not a cast_error)
+    throw InputError(what + " must be " + allowed + " (got " + describe_value(value) + ")");
+  }
+}
 
 /// The message for a file or folder name `what` = `path` that holds a NUL
 /// character, or "" if it holds none. The C++ side (the file system) reads

@@ -87,6 +87,13 @@ py::array_t<double> to_array_2d(const Eigen::Matrix<double, Eigen::Dynamic, Eige
   return out;
 }
 
+std::string describe_value(py::handle value) {
+  constexpr std::size_t kMaxRepr = 60;
+  std::string repr = py::repr(value);
+  if (repr.size() > kMaxRepr) repr = repr.substr(0, kMaxRepr) + "...";
+  return std::string(py::str(py::type::handle_of(value).attr("__name__"))) + " " + repr;
+}
+
 std::string nul_in_path(const std::string& path, const char* what) {
   const std::size_t nul = path.find('\0');
   if (nul == std::string::npos) return {};

@@ -72,10 +72,12 @@ ProfileCombiner wrap_combiner(const py::object& g, const std::string& name) {
   };
 }
 
-TimeWindow window_of(const py::object& w) {
+// A window argument `what`: None (always), a TimeWindow or a pair (t0, t1).
+TimeWindow window_of(const py::object& w, const char* what) {
   if (w.is_none()) return {};
   if (py::isinstance<TimeWindow>(w)) return w.cast<TimeWindow>();
-  const auto t = w.cast<std::pair<double, double>>();
+  const auto t =
+      cast_argument<std::pair<double, double>>(w, what, "a TimeWindow, a pair (t0, t1) of numbers or None");
   return {t.first, t.second};
 }
 
@@ -246,7 +248,7 @@ defaults to the whole plane, the profile to zero, the window to always.
              if (soft) b.soft_set = *soft;
              if (hard) b.hard_set = *hard;
              if (profile) b.profile = *profile;
-             b.window = window_of(window);
+             b.window = window_of(window, "Behavior: window");
              b.validate();
              return b;
            }),
@@ -259,7 +261,7 @@ defaults to the whole plane, the profile to zero, the window to always.
       .def_readwrite("profile", &Behavior::profile)
       .def_property(
           "window", [](const Behavior& b) { return b.window; },
-          [](Behavior& b, const py::object& w) { b.window = window_of(w); })
+          [](Behavior& b, const py::object& w) { b.window = window_of(w, "Behavior.window"); })
       .def("viable_set", &Behavior::viable_set, "The paper's C = C_s and C_h.")
       .def("validate", &Behavior::validate,
            "Validates: 2-D sets, finite window bounds or +-inf, t0 <= t1. Raises BehaviorError naming the behavior.")
@@ -462,7 +464,7 @@ Python loop over step() and advance().)doc")
           "apply to the new sets.")
       .def("update_profile", py::overload_cast<const VelocityProfile&>(&BehaviorAutomaton::update_profile), py::arg("profile"),
            "Replaces the profile; takes effect at the next step().")
-      .def("update_window", [](BehaviorAutomaton& a, const py::object& w) { a.update_window(window_of(w)); },
+      .def("update_window", [](BehaviorAutomaton& a, const py::object& w) { a.update_window(window_of(w, "BehaviorAutomaton.update_window: window")); },
            py::arg("window"), "Replaces the time window.")
       .def_property_readonly("mode", &BehaviorAutomaton::mode)
       .def_property_readonly("is_stuck", &BehaviorAutomaton::is_stuck)

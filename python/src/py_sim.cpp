@@ -215,16 +215,26 @@ class PySimulation {
       if (!f.contains("leader") || !f.contains("offset") || !f.contains("set")) {
         throw InputError("Simulation.add_robot: robot '" + s.name + "': follow needs leader, offset and set");
       }
-      const std::string leader = f["leader"].cast<std::string>();
+      const std::string who = "Simulation.add_robot: robot '" + s.name + "': follow";
+      const std::string leader =
+          cast_argument<std::string>(f["leader"], who + "['leader']", "the name of a robot (a str)");
       const int li = sim_.robot_index(leader);
       if (li < 0) {
         throw InputError("Simulation.add_robot: robot '" + s.name + "' follows '" + leader +
                          "', which is not a robot added before it");
       }
-      const double delay = f.contains("delay") ? f["delay"].cast<double>() : 0.0;
-      const double gain = f.contains("heading_gain") ? f["heading_gain"].cast<double>() : 1.0;
-      s.tasks.push_back(std::make_unique<FollowTask>(
-          li, to_vector2(f["offset"].cast<Array>(), "follow offset"), f["set"].cast<Polytope>(), delay, gain));
+      const double delay = f.contains("delay") ? cast_argument<double>(f["delay"], who + "['delay']", "a number") : 0.0;
+      const double gain =
+          f.contains("heading_gain") ? cast_argument<double>(f["heading_gain"], who + "['heading_gain']", "a number")
+                                     : 1.0;
+      const std::string offset_name = who + "['offset']";
+      const Array offset = Array::ensure(f["offset"]);
+      if (!offset) {
+        throw InputError(offset_name + " must be (x, y), two numbers (got " + describe_value(f["offset"]) + ")");
+      }
+      const Vector2 slot_offset = to_vector2(offset, offset_name.c_str());
+      const Polytope slot = cast_argument<Polytope>(f["set"], who + "['set']", "a Polytope");
+      s.tasks.push_back(std::make_unique<FollowTask>(li, slot_offset, slot, delay, gain));
     }
     return sim_.add_robot(std::move(s));
   }

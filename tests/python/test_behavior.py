@@ -121,3 +121,18 @@ def test_compose_errors_name_the_infeasible_subset():
         viabot.compose([early, late], "w")
     with pytest.raises(viabot.InputError, match="g is not callable"):
         viabot.compose([a], "x", g=3)
+
+
+def test_a_window_that_is_not_one_names_the_argument():
+    # pybind11's own "Unable to cast Python instance to C++ type" named
+    # neither the argument nor what it takes.
+    allowed = r"must be a TimeWindow, a pair \(t0, t1\) of numbers or None"
+    for bad, shown in (("ab", "str 'ab'"), ((1, 2, 3), r"tuple \(1, 2, 3\)"), ((0, "x"), r"tuple \(0, 'x'\)")):
+        with pytest.raises(viabot.InputError, match=rf"Behavior: window {allowed} \(got {shown}\)"):
+            Behavior("w", window=bad)
+        with pytest.raises(viabot.InputError, match=rf"Behavior.window {allowed}"):
+            Behavior("w").window = bad
+        a = viabot.BehaviorAutomaton(viabot.Unicycle(), Behavior("w"), 0.01)
+        with pytest.raises(viabot.InputError, match=rf"BehaviorAutomaton.update_window: window {allowed}"):
+            a.update_window(bad)
+    assert tuple(Behavior("w", window=[1, 2]).window) == (1, 2)  # any pair of numbers

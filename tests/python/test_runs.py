@@ -195,3 +195,25 @@ def test_a_message_with_a_nul_reaches_python_whole():
         viabot.parse_scenario('dt: "a\\0b"\n')
     assert e.value.message == 'dt must be a number in [1e-06, 10] s (got the string "a\x00b"; write numbers without quotes)'
     assert str(e.value) == "<string>:1:5: " + e.value.message
+
+
+def test_follow_entries_of_the_wrong_type_name_the_entry():
+    slot = Polytope.regular_polygon(8, 0.05)
+    good = {"leader": "l", "offset": (-0.1, 0.1), "set": slot}
+    cases = [
+        ({"leader": 3}, r"follow\['leader'\] must be the name of a robot \(a str\) \(got int 3\)"),
+        ({"set": "x"}, r"follow\['set'\] must be a Polytope \(got str 'x'\)"),
+        ({"set": None}, r"follow\['set'\] must be a Polytope \(got NoneType None\)"),
+        ({"offset": "ab"}, r"follow\['offset'\] must be \(x, y\), two numbers \(got str 'ab'\)"),
+        ({"offset": (1, 2, 3)}, r"follow\['offset'\] must be a 1-D array of 2 numbers, got shape \(3,\)"),
+        ({"delay": "x"}, r"follow\['delay'\] must be a number"),
+        ({"heading_gain": [1]}, r"follow\['heading_gain'\] must be a number"),
+    ]
+    for change, message in cases:
+        sim = viabot.Simulation()
+        sim.add_robot("l", Unicycle(), [0, 0, 0], Behavior("l"))
+        with pytest.raises(viabot.InputError, match=r"Simulation.add_robot: robot 'f': " + message):
+            sim.add_robot("f", Unicycle(), [0, 0, 0], Behavior("f"), follow={**good, **change})
+    sim = viabot.Simulation()
+    sim.add_robot("l", Unicycle(), [0, 0, 0], Behavior("l"))
+    assert sim.add_robot("f", Unicycle(), [0, 0, 0], Behavior("f"), follow={**good, "delay": 1, "heading_gain": 2.0}) == 1
