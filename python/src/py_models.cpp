@@ -1,4 +1,5 @@
 // Robot model bindings (include/viabot/models/*.hpp).
+#include <cmath>
 #include <memory>
 #include <vector>
 
@@ -30,6 +31,32 @@ double held_time(double dt, const char* what) {
     throw InputError(std::string(what) + " must be a finite number >= 0 s (got " + format_value(dt) + ")");
   }
   return dt;
+}
+
+double control_period(double dt, const char* what) {
+  if (!(dt > 0) || !std::isfinite(dt)) {
+    throw InputError(std::string(what) + " must be a finite number > 0 s (got " + format_value(dt) + ")");
+  }
+  return dt;
+}
+double finite_number(double x, const char* what) {
+  if (!std::isfinite(x)) throw InputError(std::string(what) + " must be finite (no NaN or infinity)");
+  return x;
+}
+
+// path_support()'s closed forms take the normal as a unit vector: a zero one
+// gives a support of 0 for any motion and a NaN one NaN, a longer one a
+// support scaled by its length. The tolerance admits a normal normalized in
+// floating point (0.6, 0.8 has length 1 + 1.1e-16).
+constexpr double kUnitNormalTolerance = 1e-9;
+Vector2 unit_normal(const Array& normal, const char* what) {
+  const Vector2 n = to_vector2(normal, what);
+  if (!n.allFinite() || !(std::abs(n.norm() - 1.0) <= kUnitNormalTolerance)) {
+    throw InputError(std::string(what) + " must be a unit vector (finite, with |normal| = 1 within " +
+                     format_value(kUnitNormalTolerance) + "), got (" + format_exact(n.x()) + ", " + format_exact(n.y()) + ") of length " +
+                     format_value(n.norm()));
+  }
+  return n;
 }
 
 std::vector<PathConstraint> constraints_of(const Array& rows) {
@@ -130,11 +157,12 @@ a linear functional of the position takes along it.
           "path_support",
           [](const RobotModel& r, const Array& q, const Array& u, double dt, const Array& normal) {
             return r.path_support(state(r, q, "path_support: q"), input(r, u, "path_support: u"),
-                                  held_time(dt, "path_support: dt"), to_vector2(normal, "path_support: normal"));
+                                  held_time(dt, "path_support: dt"), unit_normal(normal, "path_support: normal"));
           },
           py::arg("q"), py::arg("u"), py::arg("dt"), py::arg("normal"),
           "max over s in [0, dt] of normal.(pos(s) - pos(0)) along the held motion (>= 0, since s = 0 is included). "
-          "normal must be a unit vector. Closed form for arc motion.")
+          "normal must be a unit vector (|normal| = 1 within 1e-9; InputError otherwise). Closed form for arc "
+          "motion.")
       .def(
           "nearest_admissible_input",
           [](const RobotModel& r, const Array& q, const Array& p, double dt, const Array& constraints) {
@@ -154,8 +182,10 @@ a linear functional of the position takes along it.
              bool driving) {
             StabilizerMemory mem{driving};
             const InputVector u = r.stabilizing_input(state(r, q, "stabilizing_input: q"),
-                                                      to_vector2(target, "stabilizing_input: target"),
-                                                      to_vector2(target_velocity, "stabilizing_input: target_velocity"),
+                                                      finite(to_vector2(target, "stabilizing_input: target"),
+                                                             "stabilizing_input: target"),
+                                                      finite(to_vector2(target_velocity, "stabilizing_input: target_velocity"),
+                                                             "stabilizing_input: target_velocity"),
                                                       held_time(dt, "stabilizing_input: dt"), mem);
             return py::make_tuple(to_array(u), mem.driving);
           },
@@ -165,9 +195,14 @@ a linear functional of the position takes along it.
           "a point moving at `target_velocity` (feed-forward, DESIGN point 2). With dt > 0 the command is limited "
           "so that one held step does not overshoot. `driving` is the alignment-hysteresis memory; returns "
           "(u, driving) with the memory after the call.")
-      .def("min_reachable_radius", &RobotModel::min_reachable_radius, py::arg("dt"),
-           "The smallest Chebyshev radius of a set the stabilizer is guaranteed to enter in finite time at control "
-           "period dt. Behaviors refuse thinner viable sets.")
+      .def(
+          "min_reachable_radius",
+          [](const RobotModel& r, double dt) {
+            return r.min_reachable_radius(control_period(dt, "min_reachable_radius: dt"));
+          },
+          py::arg("dt"),
+          "The smallest Chebyshev radius of a set the stabilizer is guaranteed to enter in finite time at control "
+          "period dt (finite, > 0). Behaviors refuse thinner viable sets.")
       .def_property_readonly("max_speed", &RobotModel::max_speed,
                              "An upper bound on the speed ||d pos/dt|| over U.")
       .def("__repr__", [](const RobotModel& r) { return "<viabot model " + std::string(r.type_name()) + ">"; });
@@ -189,8 +224,11 @@ so advance() and path_support() are exact closed forms.
           "contains_input", [](const ArcModel& a, const Array& u) { return a.contains_input(input(a, u, "contains_input: u")); },
           py::arg("u"), "Exact membership in U, with the same expressions the model enforces.")
       .def(
-          "project_input", [](const ArcModel& a, double v, double w) { return to_array(a.project_input(v, w)); },
-          py::arg("v"), py::arg("w"), "The point of U nearest to (v, w) (Euclidean in the (v, w) plane).");
+          "project_input",
+          [](const ArcModel& a, double v, double w) {
+            return to_array(a.project_input(finite_number(v, "project_input: v"), finite_number(w, "project_input: w")));
+          },
+          py::arg("v"), py::arg("w"), "The point of U nearest to (v, w) (Euclidean in the (v, w) plane); v, w finite.");
 
   py::class_<Unicycle, ArcModel, std::shared_ptr<Unicycle>>(m, "Unicycle", R"doc(
 The paper's unicycle, Eqs. (11)-(12):

@@ -118,3 +118,27 @@ def test_model_errors():
         Unicycle().rollout([0, 0, 0], [[0.1, 0.0], [math.nan, 0.0]], 0.1)
     with pytest.raises(viabot.InputError, match=r"nearest_admissible_input: dt must be a finite number >= 0 s"):
         Unicycle().nearest_admissible_input([0, 0, 0], [0, 0, 0], math.nan)
+
+
+@pytest.mark.parametrize("model", [Unicycle(0.1, 1.0), CarLike(0.2, 0.5)], ids=["unicycle", "car"])
+def test_helper_arguments_are_refused_by_name_instead_of_giving_nan(model):
+    # Each of these returned NaN (or, for a negative period, a negative
+    # radius; for a zero normal, a support of 0) instead of raising.
+    for dt in (math.nan, -1.0, 0.0, math.inf):
+        with pytest.raises(viabot.InputError, match=r"min_reachable_radius: dt must be a finite number > 0 s"):
+            model.min_reachable_radius(dt)
+    assert model.min_reachable_radius(0.01) > 0
+    for v, w in ((math.nan, 0.0), (0.0, math.inf), (-math.inf, 0.0)):
+        with pytest.raises(viabot.InputError, match=r"project_input: (v|w) must be finite \(no NaN or infinity\)"):
+            model.project_input(v, w)
+    q, u = [0, 0, 0], [0.1, 0.0]
+    for normal in ([math.nan, 0.0], [0.0, 0.0], [2.0, 0.0], [0.6, 0.79]):
+        with pytest.raises(viabot.InputError, match=r"path_support: normal must be a unit vector \(finite, with "
+                                                    r"\|normal\| = 1 within 1e-09\), got \("):
+            model.path_support(q, u, 1.0, normal)
+    assert model.path_support(q, u, 1.0, [0.6, 0.8]) == pytest.approx(0.06)
+    for target, velocity in (([math.nan, 0.0], [0.0, 0.0]), ([1.0, 0.0], [math.nan, 0.0]), ([math.inf, 0], [0, 0])):
+        with pytest.raises(viabot.InputError, match=r"stabilizing_input: target(_velocity)? must be finite"):
+            model.stabilizing_input(q, target, velocity)
+    u_stab, _ = model.stabilizing_input(q, [1.0, 0.0], [0.0, 0.0], 0.1)
+    assert np.all(np.isfinite(u_stab))
