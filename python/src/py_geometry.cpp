@@ -83,6 +83,10 @@ approximation. A "tol" argument is absolute (metres), a finite number >= 0
 
 Points are 1-D numpy arrays (or sequences) of dim() numbers; the *_many
 methods take a (k, dim()) array and loop in C++.
+
+Pickling keeps the set but not always its bits: unpickling normalizes the
+stored rows once more (from_halfspaces), which can move a row by an ulp, so
+the copy may compare unequal (==) to the original.
 )doc")
       .def(py::init<int>(), py::arg("dim") = 2, "The whole space R^dim (no facets). dim >= 1.")
       .def_static(
@@ -249,13 +253,23 @@ methods take a (k, dim()) array and loop in C++.
       .def("__eq__", &equal_or_not_implemented<Polytope>, py::arg("other"),
            "Row-wise equality of the stored representation (bit-identical rows), for another Polytope; False for "
            "anything else.")
+      // The state is (A, b, dim). Unpickling rebuilds the set with
+      // from_halfspaces(), which normalizes the stored (already normalized)
+      // rows again: the same set, but rows can move by an ulp, so
+      // pickle.loads(pickle.dumps(p)) == p is not guaranteed. Polytope has
+      // no public constructor that takes rows as they are stored.
       .def(py::pickle(
           [](const Polytope& p) { return py::make_tuple(to_array_2d(p.A()), to_array(Vector(p.b())), p.dim()); },
           [](const py::tuple& t) {
-            const int dim = t[2].cast<int>();
-            const Array a = t[0].cast<Array>();
+            const char* what = "Polytope: a pickled state is (A, b, dim)";
+            if (t.size() != 3) throw InputError(std::string(what) + ", got " + std::to_string(t.size()) + " items");
+            const int dim = cast_argument<int>(t[2], "Polytope: the pickled dim", "an int");
+            const Array a = Array::ensure(t[0]), b = Array::ensure(t[1]);
+            if (!a || !b) throw InputError(std::string(what) + " with A and b arrays of numbers");
             if (a.size() == 0) return Polytope(dim);
-            return Polytope::from_halfspaces(to_matrix(a, "A", dim), to_vector(t[1].cast<Array>(), "b"));
+            const Matrix rows = to_matrix(a, "Polytope: the pickled A", dim);
+            return Polytope::from_halfspaces(rows,
+                                             to_vector(b, "Polytope: the pickled b", static_cast<int>(rows.rows())));
           }));
 }
 

@@ -192,3 +192,24 @@ def test_a_tolerance_must_be_a_finite_number_at_least_zero():
         call(None)  # the default
     assert p.active_facets([1, 1], tol=0.0) == [0, 2]
     assert p.contains([1.05, 0.5], tol=0.1) and not p.contains([1.05, 0.5])
+
+
+@pytest.mark.xfail(strict=True, reason="needs a C++ constructor from rows stored as they are (not normalized again); "
+                                       "unpickling goes through from_halfspaces, which normalizes the normalized rows "
+                                       "once more and moves them by an ulp")
+def test_pickle_round_trip_is_bit_for_bit():
+    import pickle
+    for p in (Polytope.from_halfspaces([[1.0, 2.0]], [1.0]), Polytope.from_halfspaces([[3.0, 7.0]], [1.0]),
+              Polytope.regular_polygon(7, 0.3), Polytope.convex_hull([[0, 0], [1, 0.3], [0.2, 1]])):
+        assert pickle.loads(pickle.dumps(p)) == p
+
+
+def test_pickle_round_trip_is_the_same_set_and_refuses_a_malformed_state():
+    import pickle
+    p = Polytope.from_halfspaces([[3.0, 7.0], [-1.0, 0.5]], [1.0, 2.0])
+    q = pickle.loads(pickle.dumps(p))
+    np.testing.assert_allclose(q.A, p.A, rtol=0, atol=4e-16)
+    np.testing.assert_allclose(q.b, p.b, rtol=0, atol=4e-16)
+    assert pickle.loads(pickle.dumps(Polytope(3))).dim == 3
+    with pytest.raises(viabot.InputError, match=r"Polytope: a pickled state is \(A, b, dim\)"):
+        Polytope.__new__(Polytope).__setstate__(("x",))
