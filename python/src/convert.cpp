@@ -114,6 +114,7 @@ void throw_callback_error(const std::string& who) {
   } catch (const std::exception& e) {
     what = who + " raised: " + e.what();  // error_already_set::what() needs the GIL, held here
   } catch (...) {
+    // Not a std::exception: the generic text above.
   }
   throw CallbackError(std::move(original), std::move(what));
 }
@@ -159,6 +160,9 @@ py::str python_text(std::string_view text) {
   return py::reinterpret_steal<py::str>(s);
 }
 
+// For what(), which has no length: a NUL in the message of a viabot::Error
+// other than ScenarioError still ends it here (the class keeps no
+// std::string to read the length from).
 void raise_error(PyObject* type, std::string_view text) { PyErr_SetObject(type, python_text(text).ptr()); }
 
 // what() is a C string; ScenarioError keeps its parts as std::strings, from
@@ -227,6 +231,7 @@ void bind_errors(py::module_& m) {
     } catch (const CallbackError& e) {
       p = e.original();
     } catch (...) {
+      // Not a callback's: p as it is.
     }
     try {
       if (p) std::rethrow_exception(p);

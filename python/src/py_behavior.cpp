@@ -464,8 +464,12 @@ Python loop over step() and advance().)doc")
           "apply to the new sets.")
       .def("update_profile", py::overload_cast<const VelocityProfile&>(&BehaviorAutomaton::update_profile), py::arg("profile"),
            "Replaces the profile; takes effect at the next step().")
-      .def("update_window", [](BehaviorAutomaton& a, const py::object& w) { a.update_window(window_of(w, "BehaviorAutomaton.update_window: window")); },
-           py::arg("window"), "Replaces the time window.")
+      .def(
+          "update_window",
+          [](BehaviorAutomaton& a, const py::object& w) {
+            a.update_window(window_of(w, "BehaviorAutomaton.update_window: window"));
+          },
+          py::arg("window"), "Replaces the time window (a TimeWindow, a pair (t0, t1) or None).")
       .def_property_readonly("mode", &BehaviorAutomaton::mode)
       .def_property_readonly("is_stuck", &BehaviorAutomaton::is_stuck)
       .def_property_readonly("behavior", &BehaviorAutomaton::behavior)

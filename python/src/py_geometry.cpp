@@ -171,7 +171,8 @@ the copy may compare unequal (==) to the original.
           [](const Polytope& p, const Array& x, const py::object& tol) {
             return p.contains(point(p, x, "Polytope.contains: x"), tolerance_of(p, tol, "Polytope.contains: tol"));
           },
-          py::arg("x"), py::arg("tol") = py::none(), "max_violation(x) <= tol; tol finite and >= 0 (None: the default).")
+          py::arg("x"), py::arg("tol") = py::none(),
+          "max_violation(x) <= tol; tol finite and >= 0 (None: the default).")
       .def(
           "contains",
           [](const Polytope& p, const Polytope& other, const py::object& tol) {
@@ -213,7 +214,8 @@ the copy may compare unequal (==) to the original.
       .def(
           "tangent_cone",
           [](const Polytope& p, const Array& x, const py::object& tol) {
-            return p.tangent_cone(point(p, x, "Polytope.tangent_cone: x"), tolerance_of(p, tol, "Polytope.tangent_cone: tol"));
+            return p.tangent_cone(point(p, x, "Polytope.tangent_cone: x"),
+                                  tolerance_of(p, tol, "Polytope.tangent_cone: tol"));
           },
           py::arg("x"), py::arg("tol") = py::none(),
           "The tangent cone T(x, P) of Def. 4, for x in P: {y : a_i.y <= 0 for every facet with b_i - a_i.x <= "
@@ -221,7 +223,8 @@ the copy may compare unequal (==) to the original.
       .def(
           "active_facets",
           [](const Polytope& p, const Array& x, const py::object& tol) {
-            return p.active_facets(point(p, x, "Polytope.active_facets: x"), tolerance_of(p, tol, "Polytope.active_facets: tol"));
+            return p.active_facets(point(p, x, "Polytope.active_facets: x"),
+                                   tolerance_of(p, tol, "Polytope.active_facets: tol"));
           },
           py::arg("x"), py::arg("tol") = py::none(), "Indices of the facets with b_i - a_i.x <= tol.")
       .def("intersect", &Polytope::intersect, py::arg("other"),

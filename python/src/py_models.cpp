@@ -53,8 +53,8 @@ Vector2 unit_normal(const Array& normal, const char* what) {
   const Vector2 n = to_vector2(normal, what);
   if (!n.allFinite() || !(std::abs(n.norm() - 1.0) <= kUnitNormalTolerance)) {
     throw InputError(std::string(what) + " must be a unit vector (finite, with |normal| = 1 within " +
-                     format_value(kUnitNormalTolerance) + "), got (" + format_exact(n.x()) + ", " + format_exact(n.y()) + ") of length " +
-                     format_value(n.norm()));
+                     format_value(kUnitNormalTolerance) + "), got (" + format_exact(n.x()) + ", " +
+                     format_exact(n.y()) + ") of length " + format_value(n.norm()));
   }
   return n;
 }
@@ -181,12 +181,12 @@ a linear functional of the position takes along it.
           [](const RobotModel& r, const Array& q, const Array& target, const Array& target_velocity, double dt,
              bool driving) {
             StabilizerMemory mem{driving};
-            const InputVector u = r.stabilizing_input(state(r, q, "stabilizing_input: q"),
-                                                      finite(to_vector2(target, "stabilizing_input: target"),
-                                                             "stabilizing_input: target"),
-                                                      finite(to_vector2(target_velocity, "stabilizing_input: target_velocity"),
-                                                             "stabilizing_input: target_velocity"),
-                                                      held_time(dt, "stabilizing_input: dt"), mem);
+            const char* target_name = "stabilizing_input: target";
+            const char* velocity_name = "stabilizing_input: target_velocity";
+            const InputVector u = r.stabilizing_input(
+                state(r, q, "stabilizing_input: q"), finite(to_vector2(target, target_name), target_name),
+                finite(to_vector2(target_velocity, velocity_name), velocity_name),
+                held_time(dt, "stabilizing_input: dt"), mem);
             return py::make_tuple(to_array(u), mem.driving);
           },
           py::arg("q"), py::arg("target"), py::arg("target_velocity") = std::vector<double>{0.0, 0.0},
@@ -226,7 +226,8 @@ so advance() and path_support() are exact closed forms.
       .def(
           "project_input",
           [](const ArcModel& a, double v, double w) {
-            return to_array(a.project_input(finite_number(v, "project_input: v"), finite_number(w, "project_input: w")));
+            return to_array(
+                a.project_input(finite_number(v, "project_input: v"), finite_number(w, "project_input: w")));
           },
           py::arg("v"), py::arg("w"), "The point of U nearest to (v, w) (Euclidean in the (v, w) plane); v, w finite.");
 

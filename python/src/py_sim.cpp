@@ -337,7 +337,8 @@ run by run_scenario().)doc")
       "load_scenario",
       [](const std::string& path, std::optional<std::int64_t> max_samples, std::optional<std::int64_t> max_robots,
          std::optional<std::int64_t> max_facets, std::optional<std::int64_t> max_output_bytes) {
-        return io::load_scenario_file(scenario_file_argument(path, "the path"), load_options(max_samples, max_robots, max_facets, max_output_bytes, ""));
+        return io::load_scenario_file(scenario_file_argument(path, "the path"),
+                                      load_options(max_samples, max_robots, max_facets, max_output_bytes, ""));
       },
       py::arg("path"), py::kw_only(), py::arg("max_samples") = py::none(), py::arg("max_robots") = py::none(),
       py::arg("max_facets") = py::none(), py::arg("max_output_bytes") = py::none(),
