@@ -16,6 +16,7 @@ set(VIABOT_IO_SCENARIO_SOURCES
 set(VIABOT_IO_OUTPUT_SOURCES
   atomic_file.cpp
   folder_lock.cpp
+  folder_marker.cpp
   output_format.cpp
   output_reader.cpp
   output_writer.cpp

@@ -91,6 +91,7 @@ void AtomicFile::commit() {
     throw IoFailure("cannot rename '" + temp_.string() + "' onto '" + final_.string() + "': " + std::strerror(err));
   }
   committed_ = true;
+  if (after_commit_) after_commit_();
 }
 
 }  // namespace viabot

@@ -6,6 +6,7 @@
 // path and strerror(errno).
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <string_view>
 
@@ -23,8 +24,13 @@ class AtomicFile {
   ~AtomicFile();
 
   void write(std::string_view bytes);
-  /// Flushes, closes and renames onto the final name.
+  /// Flushes, closes and renames onto the final name; then calls the
+  /// function given to after_commit(), if any.
   void commit();
+  /// `f` runs once the file is in place under its final name (the output
+  /// folder lists a name there whose file replaced a user's: not before,
+  /// so that a kill in between never lists the user's file).
+  void after_commit(std::function<void()> f) { after_commit_ = std::move(f); }
   bool committed() const { return file_ == nullptr && committed_; }
   const std::filesystem::path& final_path() const { return final_; }
   /// The hidden temporary, for a library that must open the file by name
@@ -45,6 +51,7 @@ class AtomicFile {
   std::FILE* file_ = nullptr;
   bool committed_ = false;
   OpenCounter counter_;
+  std::function<void()> after_commit_;
 };
 
 }  // namespace viabot

@@ -1,13 +1,22 @@
 #include "viabot/io/output_writer.hpp"
 
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
+#include <map>
+#include <mutex>
 #include <nlohmann/json.hpp>
+#include <optional>
+#include <set>
 #include <system_error>
 
 #include "atomic_file.hpp"
 #include "folder_lock.hpp"
+#include "folder_marker.hpp"
 #include "output_format.hpp"
 
 namespace viabot {
@@ -22,11 +31,6 @@ const char* to_string(TrajectoryRow::Mode mode) {
 const char* to_string(SetRole role) { return role == SetRole::kSoft ? "soft" : "hard"; }
 
 namespace {
-
-// The files a run writes; a rerun deletes them after summary.json.
-constexpr std::string_view kRunFiles[] = {"trajectory.csv", "events.csv",     "sets.json",      "scene.json",
-                                          "plot.png",       "plot.svg",       "trajectory.mat", "trajectory.json",
-                                          "replay.html"};
 
 [[noreturn, gnu::noinline, gnu::cold]] void throw_not_finite(double v, const char* file, const char* field,
                                                            std::uint64_t row, std::string_view robot, double t) {
@@ -195,12 +199,151 @@ void SetsWriter::close(const SceneOverlay& scene) {
 
 // ---------------------------------------------------------------- directory
 
+namespace {
+
+constexpr std::string_view kSummaryName = "summary.json";
+
+// The names in `dir`, hidden ones included.
+std::set<std::string> names_in(const fs::path& dir) {
+  std::set<std::string> names;
+  std::error_code ec;
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec))
+    names.insert(it->path().filename().string());
+  if (ec) io_failure("cannot read output directory", dir, ec);
+  return names;
+}
+
+bool present(const fs::path& p) {
+  std::error_code ec;
+  return fs::exists(fs::symlink_status(p, ec));
+}
+
+// What a marker lists and the folder still holds, for messages, the files
+// that say most about it first: "runs.log, summary.json, runs.csv,
+// hist_deadlock_events.png and 4 more files".
+std::string describe_files(const fs::path& dir, const FolderMarker& marker) {
+  constexpr std::string_view kTellingFirst[] = {"runs.log",  "trajectory.csv", "summary.json",
+                                                "runs.csv",  "events.csv",     "sets.json"};
+  std::vector<std::string> names;
+  for (auto name : kTellingFirst)
+    if (marker.files.contains(std::string(name)) && present(dir / std::string(name))) names.emplace_back(name);
+  for (const auto& name : marker.files)
+    if (std::find(std::begin(kTellingFirst), std::end(kTellingFirst), name) == std::end(kTellingFirst) &&
+        present(dir / name))
+      names.push_back(name);
+  if (names.empty()) return "nothing but its marker";
+  constexpr std::size_t kShown = 4;
+  std::string text;
+  for (std::size_t i = 0; i < std::min(names.size(), kShown); ++i) text += (i ? ", " : "") + names[i];
+  if (names.size() > kShown) text += " and " + std::to_string(names.size() - kShown) + " more files";
+  return text;
+}
+
+[[noreturn]] void refuse_users_file(const fs::path& dir, const std::string& name) {
+  throw OutputError("output directory '" + dir.string() + "': '" + name +
+                    "' is there and viabot did not write it (the folder's " +
+                    std::string(OutputDirectory::kMarkerName) +
+                    " does not list it); move it away, or use --force to replace it");
+}
+
+}  // namespace
+
 struct OutputDirectory::State {
   fs::path dir;
   AtomicFile::OpenCounter open = std::make_shared<int>(0);
   std::shared_ptr<const FolderLock> lock;  // held while this process writes the folder
+  bool force = false;                      // a user's file may be replaced (rule 2)
+  // The marker as this command keeps it. Absent only in a folder without
+  // one that was reopened with force: what is written there is the user's.
+  std::optional<FolderMarker> marker;
+  std::mutex marker_mutex;  // one rewrite of the marker at a time
+  // Rule 8: a run in a folder that existed without a marker takes back, if
+  // it does not finish, the files it wrote where `found` had none.
+  bool tidy_up_unless_finished = false;
+  std::set<std::string> found;
+  bool finished = false;
+  std::pair<dev_t, ino_t> id{};
+
+  ~State();
+
+  // Rule 2 for a name about to be written: refuses a user's file unless
+  // forced, and lists the name now if nothing is there; true if it must be
+  // listed once its file has replaced the user's (list()).
+  bool admit(const std::string& name);
+  // Adds `name` to the marker's list (a rewrite of the marker if it is new).
+  void list(const std::string& name);
+
+  // This process's folders being written, so that a reopen() shares the
+  // state of the command that has the folder open (its force, its list).
+  struct Open {
+    std::mutex mutex;
+    std::map<std::pair<dev_t, ino_t>, std::weak_ptr<State>> states;
+  };
+  static Open& open_folders() {
+    static Open folders;
+    return folders;
+  }
+  static std::optional<std::pair<dev_t, ino_t>> identity(const fs::path& dir) {
+    struct stat st {};
+    if (::stat(dir.c_str(), &st) != 0) return std::nullopt;
+    return std::pair{st.st_dev, st.st_ino};
+  }
+  static void enter(const std::shared_ptr<State>& state) {
+    const auto id = identity(state->dir);
+    if (!id) return;
+    state->id = *id;
+    Open& folders = open_folders();
+    const std::lock_guard<std::mutex> guard(folders.mutex);
+    folders.states[*id] = state;
+  }
+  static std::shared_ptr<State> find(const fs::path& dir) {
+    const auto id = identity(dir);
+    if (!id) return nullptr;
+    Open& folders = open_folders();
+    const std::lock_guard<std::mutex> guard(folders.mutex);
+    const auto it = folders.states.find(*id);
+    return it == folders.states.end() ? nullptr : it->second.lock();
+  }
 };
 
+OutputDirectory::State::~State() {
+  if (tidy_up_unless_finished && !finished && marker) {
+    // Still under the folder's lock (a member, released after this body).
+    for (const auto& name : marker->files)
+      if (!found.contains(name)) ::unlink((dir / name).c_str());
+    ::unlink((dir / std::string(kMarkerName)).c_str());
+  }
+  Open& folders = open_folders();
+  const std::lock_guard<std::mutex> guard(folders.mutex);
+  const auto it = folders.states.find(id);
+  if (it != folders.states.end() && it->second.expired()) folders.states.erase(it);
+}
+
+bool OutputDirectory::State::admit(const std::string& name) {
+  if (!marker) return false;
+  {
+    const std::lock_guard<std::mutex> guard(marker_mutex);
+    if (marker->files.contains(name)) return false;
+  }
+  if (present(dir / name)) {
+    if (!force) refuse_users_file(dir, name);
+    return true;
+  }
+  list(name);
+  return false;
+}
+
+void OutputDirectory::State::list(const std::string& name) {
+  if (!marker) return;
+  const std::lock_guard<std::mutex> guard(marker_mutex);
+  if (!marker->files.insert(name).second) return;
+  try {
+    write_folder_marker(dir, *marker);
+  } catch (...) {
+    marker->files.erase(name);
+    throw;
+  }
+}
 
 OutputDirectory::OutputDirectory(std::shared_ptr<State> state) : state_(std::move(state)) {}
 OutputDirectory::OutputDirectory(OutputDirectory&&) noexcept = default;
@@ -210,7 +353,8 @@ OutputDirectory::~OutputDirectory() = default;
 const fs::path& OutputDirectory::path() const { return state_->dir; }
 int OutputDirectory::open_files() const { return *state_->open; }
 
-OutputDirectory OutputDirectory::create(const fs::path& dir, bool force) {
+OutputDirectory OutputDirectory::create(const fs::path& dir, bool force, OutputKind kind,
+                                        std::span<const std::string> keep) {
   if (dir.empty()) throw OutputError("output directory: the path is empty");
   std::error_code ec;
   const auto st = fs::status(dir, ec);
@@ -222,58 +366,94 @@ OutputDirectory OutputDirectory::create(const fs::path& dir, bool force) {
 
   auto state = std::make_shared<State>();
   state->dir = dir;
+  state->force = force;
+  const std::string wanted = to_string(kind);
+  FolderMarker marker{wanted, {}, false};
+  std::optional<FolderMarker> found_marker;
+  std::set<std::string> found;
   if (!exists) {
     fs::create_directories(dir, ec);
     if (ec) io_failure("cannot create output directory", dir, ec);
     state->lock = FolderLock::acquire(dir);
   } else {
     state->lock = FolderLock::acquire(dir);
-    const bool marked = fs::exists(dir / kMarkerName, ec);
-    bool empty = true;
-    for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
-      empty = false;
-      break;
-    }
-    if (ec) io_failure("cannot read output directory", dir, ec);
-    if (!empty && !marked && !force)
+    found_marker = read_folder_marker(dir);
+    found = names_in(dir);
+    if (!found_marker && !found.empty() && !force)
       throw OutputError("output directory '" + dir.string() +
                         "' is not empty and was not made by viabot (it has no " + std::string(kMarkerName) +
-                        " marker); choose a new or empty directory, or use --force to write into it anyway");
-    // Rule 2: the old summary goes first, so the folder stops looking
-    // complete before anything in it changes.
-    // The other files of a run are deleted only in viabot's own folder: with
-    // --force in a foreign one, files this run does not rewrite are kept.
-    remove_if_present(dir / "summary.json");
-    if (marked)
-      for (auto name : kRunFiles) remove_if_present(dir / std::string(name));
-    std::vector<fs::path> temporaries;
-    for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec))
-      if (AtomicFile::is_temporary_name(it->path().filename().string())) temporaries.push_back(it->path());
-    if (ec) io_failure("cannot read output directory", dir, ec);
-    for (const auto& p : temporaries) remove_if_present(p);
+                        " marker); choose a new or empty directory, or use --force to write into it anyway (files "
+                        "of the names written are replaced, the others kept)");
+    const bool other_kind = found_marker && found_marker->kind != wanted;
+    if (other_kind && !force)
+      throw OutputError("output directory '" + dir.string() + "' holds the output of a viabot " + found_marker->kind +
+                        " (" + describe_files(dir, *found_marker) + "), not of a " + wanted +
+                        "; choose another folder, or use --force to start over there (the " + found_marker->kind +
+                        "'s files are deleted, any others kept)");
+    // Rule 2: only what the marker lists goes, the old summary first, so
+    // the folder stops looking complete before anything in it changes. A
+    // folder of the other kind (forced) is started over: nothing is kept.
+    const std::set<std::string> listed = found_marker ? found_marker->files : std::set<std::string>{};
+    const auto kept = [&](const std::string& name) {
+      return !other_kind && name != kSummaryName && std::find(keep.begin(), keep.end(), name) != keep.end();
+    };
+    if (listed.contains(std::string(kSummaryName))) remove_if_present(dir / std::string(kSummaryName));
+    for (const auto& name : listed) {
+      if (kept(name)) {
+        if (present(dir / name)) marker.files.insert(name);
+      } else {
+        remove_if_present(dir / name);
+      }
+    }
+    for (const auto& name : found)
+      if (AtomicFile::is_temporary_name(name)) remove_if_present(dir / name);
   }
-  OutputDirectory out(std::move(state));
-  AtomicFile marker(dir, kMarkerName, nullptr);
-  marker.write("This directory holds the output of a viabot run; viabot may overwrite it.\n");
-  marker.commit();
-  return out;
+  // The marker is in place before any file of this command's appears.
+  write_folder_marker(dir, marker);
+  state->marker = std::move(marker);
+  state->tidy_up_unless_finished = kind == OutputKind::kRun && exists && !found_marker;
+  if (state->tidy_up_unless_finished) state->found = std::move(found);
+  State::enter(state);
+  return OutputDirectory(std::move(state));
 }
 
 OutputDirectory OutputDirectory::reopen(const fs::path& dir, bool force) {
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) throw OutputError("output directory '" + dir.string() + "' does not exist");
-  if (!force && !fs::exists(dir / kMarkerName, ec))
+  if (auto shared = State::find(dir)) return OutputDirectory(std::move(shared));
+  auto marker = read_folder_marker(dir);
+  if (!force && !marker)
     throw OutputError("directory '" + dir.string() + "' was not made by viabot (it has no " +
                       std::string(kMarkerName) + " marker); use --force to write into it anyway");
+  if (!force && marker->kind != to_string(OutputKind::kRun))
+    throw OutputError("directory '" + dir.string() + "' holds the output of a viabot " + marker->kind + " (" +
+                      describe_files(dir, *marker) + "), not of a run; `viabot plot` and `viabot replay` read "
+                      "the folder of a run (`viabot sweep replay " + dir.string() +
+                      " --run K --out DIR` writes one for run K of a sweep); use --force to write into it anyway");
   auto state = std::make_shared<State>();
   state->dir = dir;
+  state->force = force;
   state->lock = FolderLock::acquire(dir);
+  state->marker = std::move(marker);
+  State::enter(state);
   return OutputDirectory(std::move(state));
 }
 
 std::unique_ptr<AtomicFile> OutputDirectory::open_file(std::string_view name) {
   check_output_file_name(name);
-  return std::make_unique<AtomicFile>(state_->dir, name, state_->open);
+  const std::string listed_name(name);
+  const bool list_once_in_place = state_->admit(listed_name);
+  auto file = std::make_unique<AtomicFile>(state_->dir, name, state_->open);
+  if (list_once_in_place) file->after_commit([state = state_, listed_name] { state->list(listed_name); });
+  return file;
+}
+
+void OutputDirectory::claim(std::string_view name) {
+  check_output_file_name(name);
+  const std::string listed_name(name);
+  // A user's file (forced) is listed at once too: the caller replaces it
+  // right away, and there is no rename to wait for.
+  if (state_->admit(listed_name)) state_->list(listed_name);
 }
 
 TrajectoryWriter OutputDirectory::open_trajectory() { return TrajectoryWriter(open_file("trajectory.csv")); }
@@ -299,7 +479,8 @@ void OutputDirectory::write_summary(const nlohmann::json& summary) {
   output_format::check_finite(summary, "summary.json");
   nlohmann::json j = summary;
   j["completed"] = true;
-  write_file("summary.json", j.dump(2) + "\n");
+  write_file(kSummaryName, j.dump(2) + "\n");
+  state_->finished = true;
 }
 
 PathFileWriter::PathFileWriter(std::unique_ptr<AtomicFile> file) : file_(std::move(file)) {}

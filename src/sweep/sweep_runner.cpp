@@ -186,17 +186,22 @@ SweepFolder SweepFolder::open(const SweepSpec& spec, const fs::path& dir, const 
                         "); use another folder, or --force to start over");
     }
   }
-  auto state = std::make_unique<State>(spec, dir, shard, OutputDirectory::create(dir, force));
-  // A folder being filled holds neither a stale table nor stale plots.
-  for (const auto& entry : fs::directory_iterator(dir)) {
-    const auto name = entry.path().filename().string();
-    if (name == "runs.csv" || (name.starts_with("hist_") && name.ends_with(".png")) ||
-        (!resume && name == kLogName)) {
-      fs::remove(entry.path());
-    }
-  }
+  // The folder's cleanup deletes every file an earlier sweep wrote there
+  // (its table, plots and summary: a folder being filled holds none of them
+  // stale) but, on a resume, the log and the copies of its files.
+  const std::vector<std::string> resumed = {kLogName, kSweepCopy, kScenarioCopy};
+  auto state = std::make_unique<State>(
+      spec, dir, shard,
+      OutputDirectory::create(dir, force, OutputKind::kSweep,
+                              resume ? std::span<const std::string>(resumed) : std::span<const std::string>()));
   state->out.write_file(kSweepCopy, spec.sweep_text);
   state->out.write_file(kScenarioCopy, spec.scenario_text);
+  state->out.claim(kLogName);
+  // Starting anew, a log that is still there is a user's, which --force
+  // replaces (claim() refused it otherwise).
+  if (!resume && ::unlink(log_path.c_str()) != 0 && errno != ENOENT) {
+    throw IoFailure(log_path.string() + ": cannot delete: " + system_reason());
+  }
   state->fd = ::open(log_path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
   if (state->fd < 0) throw IoFailure(log_path.string() + ": cannot open: " + system_reason());
   if (resume) {

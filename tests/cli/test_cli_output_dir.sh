@@ -34,10 +34,10 @@ pass
 # A new folder, then a rerun into it: accepted without --force, and only the
 # folder changed (nothing in the working directory or next to the folder).
 before="$(tree_listing "$work/tree" | grep -v -E '^\./own( |/)|^\. ')"
-run_viabot first run "$scenario" --out "$work/tree/own" -q
+run_viabot first run "$scenario" --out "$work/tree/own" -q --plot
 expect_status first 0
+[[ -f "$work/tree/own/plot.png" ]] || fail "first run: no plot.png"
 old_summary="$(cat "$work/tree/own/summary.json")"
-echo stale >"$work/tree/own/plot.png"  # a file of an older run with --plot
 run_viabot rerun run "$scenario" --out "$work/tree/own" -q
 expect_status rerun 0
 [[ -e "$work/tree/own/plot.png" ]] && fail "rerun: a stale plot.png of an older run survived"

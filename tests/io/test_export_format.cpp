@@ -61,8 +61,10 @@ TEST_F(RunWithFormats, AFailingExportLeavesNoSummary) {
   std::filesystem::create_directories(root_ / "run" / "trajectory.json" / "keep");
   EXPECT_THROW(testing::run_export_scenario(root_ / "run", {"json"}, /*force=*/true), IoFailure);
   EXPECT_FALSE(std::filesystem::exists(root_ / "run" / "summary.json"));
-  EXPECT_TRUE(std::filesystem::exists(root_ / "run" / "trajectory.csv"));
   for (const auto& name : listing(root_ / "run")) EXPECT_EQ(name.find(".viabot-tmp"), std::string::npos) << name;
+  // The folder was the user's: the failed run takes back what it wrote, its
+  // marker too (output_writer.hpp, rule 8), and leaves the user's entry.
+  EXPECT_EQ(listing(root_ / "run"), std::vector<std::string>{"trajectory.json"});
 }
 
 }  // namespace

@@ -1,13 +1,16 @@
 #include "viabot/io/output_writer.hpp"
 
 #include <gtest/gtest.h>
+#include <fcntl.h>
 #include <sys/resource.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <bit>
 #include <csignal>
 #include <cstring>
+#include <ctime>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <random>
@@ -288,8 +291,204 @@ TEST_F(OutputWriter, RefusesAForeignNonEmptyDirectoryUnlessForced) {
 TEST_F(OutputWriter, AcceptsNewAndEmptyDirectories) {
   EXPECT_NO_THROW(OutputDirectory::create(root_ / "a" / "b" / "c"));
   fs::create_directories(root_ / "empty");
-  EXPECT_NO_THROW(OutputDirectory::create(root_ / "empty"));
-  EXPECT_TRUE(fs::exists(root_ / "empty" / ".viabot-run"));
+  {
+    auto dir = OutputDirectory::create(root_ / "empty");
+    EXPECT_TRUE(fs::exists(root_ / "empty" / ".viabot-run"));
+  }
+  // A run that ends without its summary leaves the user's empty folder empty.
+  EXPECT_EQ(listing(root_ / "empty"), std::vector<std::string>{});
+}
+
+// A complete run's folder, as `viabot run --plot` leaves it.
+void write_complete_run(const fs::path& run, bool force = false) {
+  auto dir = OutputDirectory::create(run, force);
+  auto traj = dir.open_trajectory();
+  traj.write(sample_row(0.0, "robot"));
+  traj.close();
+  auto ev = dir.open_events();
+  ev.close();
+  dir.write_sets({}, {});
+  dir.write_file("plot.png", "the run's picture");
+  dir.write_summary(nlohmann::json::object());
+}
+
+TEST_F(OutputWriter, TheMarkerNamesTheKindAndEveryFileViabotWrote) {
+  const fs::path run = root_ / "run";
+  write_complete_run(run);
+  const auto marker = nlohmann::json::parse(slurp(run / ".viabot-run"));
+  EXPECT_EQ(marker["format"], "viabot-folder");
+  EXPECT_EQ(marker["kind"], "run");
+  EXPECT_EQ(marker["files"], nlohmann::json::array({"events.csv", "plot.png", "sets.json", "summary.json",
+                                                    "trajectory.csv"}));
+}
+
+TEST_F(OutputWriter, ARunAndASweepNeverTakeEachOthersFolder) {
+  // Before, both kinds wrote the same marker: a sweep into a run's folder
+  // deleted the run's files without a word, and a run into a sweep's
+  // replaced its summary.
+  const fs::path run = root_ / "run";
+  write_complete_run(run);
+  spit(run / "notes.txt", "the user's");
+  const auto before = listing(run);
+  try {
+    OutputDirectory::create(run, false, OutputKind::kSweep);
+    FAIL() << "a sweep took a run's folder";
+  } catch (const OutputError& e) {
+    EXPECT_CONTAINS(e.what(), "'" + run.string() + "' holds the output of a viabot run (trajectory.csv, summary.json");
+    EXPECT_CONTAINS(e.what(), "not of a sweep");
+    EXPECT_CONTAINS(e.what(), "--force to start over");
+  }
+  EXPECT_EQ(listing(run), before);
+  EXPECT_EQ(slurp(run / "plot.png"), "the run's picture");
+  {
+    // --force starts over: the run's files go, the user's stays.
+    auto dir = OutputDirectory::create(run, true, OutputKind::kSweep);
+    EXPECT_EQ(listing(run), (std::vector<std::string>{".viabot-run", "notes.txt"}));
+    dir.write_file("runs.csv", "a table");
+    dir.write_summary(nlohmann::json::object());
+  }
+  EXPECT_EQ(nlohmann::json::parse(slurp(run / ".viabot-run"))["kind"], "sweep");
+  try {
+    OutputDirectory::create(run);
+    FAIL() << "a run took a sweep's folder";
+  } catch (const OutputError& e) {
+    EXPECT_CONTAINS(e.what(), "holds the output of a viabot sweep (summary.json, runs.csv), not of a run");
+  }
+  EXPECT_THROW(OutputDirectory::reopen(run), OutputError);  // `viabot plot` of a sweep's folder
+  EXPECT_EQ(slurp(run / "runs.csv"), "a table");
+  // Each kind still reopens its own folder as before.
+  EXPECT_NO_THROW(OutputDirectory::create(run, false, OutputKind::kSweep));
+}
+
+TEST_F(OutputWriter, OnlyFilesViabotWroteAreDeletedOrReplaced) {
+  // Before, --force marked a user's folder, and the next plain run deleted
+  // every file there with a name of a run's output.
+  const fs::path mine = root_ / "mine";
+  fs::create_directories(mine);
+  for (const char* name : {"plot.png", "trajectory.json", "notes.txt", "scene.json"}) spit(mine / name, "mine");
+  {
+    auto dir = OutputDirectory::create(mine, /*force=*/true);
+    auto traj = dir.open_trajectory();
+    traj.close();
+    dir.write_summary(nlohmann::json::object());
+  }
+  {
+    auto dir = OutputDirectory::create(mine);  // no force: the folder is marked now
+    EXPECT_EQ(listing(mine), (std::vector<std::string>{".viabot-run", "notes.txt", "plot.png", "scene.json",
+                                                       "trajectory.json"}));
+    try {
+      dir.write_file("plot.png", "a run's picture");
+      FAIL() << "a user's file was replaced without --force";
+    } catch (const OutputError& e) {
+      EXPECT_CONTAINS(e.what(), "'plot.png' is there and viabot did not write it");
+      EXPECT_CONTAINS(e.what(), "--force to replace it");
+    }
+    EXPECT_EQ(listing(mine), (std::vector<std::string>{".viabot-run", "notes.txt", "plot.png", "scene.json",
+                                                       "trajectory.json"}));
+  }
+  for (const char* name : {"plot.png", "trajectory.json", "notes.txt", "scene.json"})
+    EXPECT_EQ(slurp(mine / name), "mine") << name;
+  // With --force it is replaced, and from then on it is viabot's.
+  {
+    auto dir = OutputDirectory::create(mine, /*force=*/true);
+    dir.write_file("plot.png", "a run's picture");
+    dir.write_summary(nlohmann::json::object());
+  }
+  auto dir = OutputDirectory::create(mine);
+  EXPECT_FALSE(fs::exists(mine / "plot.png"));
+  EXPECT_EQ(slurp(mine / "trajectory.json"), "mine");
+}
+
+TEST_F(OutputWriter, ANameIsListedBeforeItsFileAppearsButAUsersFileOnlyOnceReplaced) {
+  // A run killed at any instant leaves no file of its own unlisted, and
+  // never lists a user's file it had not yet replaced.
+  const fs::path mine = root_ / "mine";
+  fs::create_directories(mine);
+  spit(mine / "plot.png", "mine");
+  auto dir = OutputDirectory::create(mine, /*force=*/true);
+  const auto listed = [&] { return nlohmann::json::parse(slurp(mine / ".viabot-run"))["files"]; };
+  auto traj = dir.open_trajectory();
+  EXPECT_EQ(listed(), nlohmann::json::array({"trajectory.csv"}));  // its temporary is being written
+  auto picture = dir.open_by_path("plot.png");
+  EXPECT_EQ(listed(), nlohmann::json::array({"trajectory.csv"}));
+  spit(picture.temporary_path(), "a run's picture");
+  picture.commit();
+  EXPECT_EQ(listed(), nlohmann::json::array({"plot.png", "trajectory.csv"}));
+  traj.close();
+}
+
+TEST_F(OutputWriter, AFailedRunLeavesAUsersFolderAsItFoundIt) {
+  // Before, a --force run that failed left its marker (and its files) in
+  // the user's folder.
+  const fs::path mine = root_ / "mine";
+  fs::create_directories(mine);
+  spit(mine / "notes.txt", "mine");
+  spit(mine / "summary.json", "my own summary");
+  spit(mine / "events.csv", "my own events");
+  {
+    auto dir = OutputDirectory::create(mine, /*force=*/true);
+    auto traj = dir.open_trajectory();
+    traj.close();
+    auto ev = dir.open_events();
+    ev.close();
+    dir.write_file("plot.png", "a run's picture");
+    // ... and the run fails here, before its summary.
+  }
+  EXPECT_EQ(listing(mine), (std::vector<std::string>{"events.csv", "notes.txt", "summary.json"}));
+  EXPECT_EQ(slurp(mine / "summary.json"), "my own summary");
+  EXPECT_EQ(slurp(mine / "notes.txt"), "mine");
+  // A run into its own folder that fails keeps what it wrote (no summary):
+  // the folder is viabot's, and looks unfinished.
+  const fs::path own = root_ / "own";
+  write_complete_run(own);
+  {
+    auto dir = OutputDirectory::create(own);
+    auto traj = dir.open_trajectory();
+    traj.close();
+  }
+  EXPECT_EQ(listing(own), (std::vector<std::string>{".viabot-run", "trajectory.csv"}));
+}
+
+TEST_F(OutputWriter, AnOlderMarkerIsReadAsItsKindWithTheFilesNoOlderThanIt) {
+  // An older viabot's marker named neither the kind nor the files. It was
+  // rewritten as each command started, so the files that command wrote are
+  // no older than it; a user's file a --force run found is.
+  const auto set_age = [](const fs::path& p, std::time_t seconds) {
+    const timespec times[2] = {{seconds, 0}, {seconds, 0}};
+    ASSERT_EQ(::utimensat(AT_FDCWD, p.c_str(), times, 0), 0) << p;
+  };
+  const fs::path old_run = root_ / "old_run";
+  fs::create_directories(old_run);
+  spit(old_run / "plot.png", "the user's, older than the marker");
+  spit(old_run / ".viabot-run", "This directory holds the output of a viabot run; viabot may overwrite it.\n");
+  for (const char* name : {"trajectory.csv", "summary.json", "plot.svg", "scene.json"}) spit(old_run / name, "old");
+  set_age(old_run / "plot.png", 1000);
+  set_age(old_run / ".viabot-run", 2000);
+  for (const char* name : {"trajectory.csv", "summary.json", "plot.svg", "scene.json"}) set_age(old_run / name, 2000);
+  EXPECT_THROW(OutputDirectory::create(old_run, false, OutputKind::kSweep), OutputError);  // a run's
+  {
+    auto dir = OutputDirectory::create(old_run);
+    EXPECT_EQ(listing(old_run), (std::vector<std::string>{".viabot-run", "plot.png", "scene.json"}));
+    EXPECT_THROW(dir.write_file("plot.png", "x"), OutputError);
+  }
+  // A folder with runs.log is an older sweep's: it resumes, keeping its log
+  // even where the log is older than the marker (a resume with nothing to
+  // run appended nothing).
+  const fs::path old_sweep = root_ / "old_sweep";
+  fs::create_directories(old_sweep);
+  spit(old_sweep / "runs.log", "{\"format\":\"viabot-sweep-log\",\"identity\":\"0\"}\t0\n");
+  spit(old_sweep / "runs.csv", "old table");
+  spit(old_sweep / "hist_stuck_events.png", "old plot");
+  spit(old_sweep / ".viabot-run", "This directory holds the output of a viabot run; viabot may overwrite it.\n");
+  set_age(old_sweep / "runs.log", 1000);
+  set_age(old_sweep / ".viabot-run", 2000);
+  set_age(old_sweep / "runs.csv", 3000);
+  set_age(old_sweep / "hist_stuck_events.png", 3000);
+  EXPECT_THROW(OutputDirectory::create(old_sweep), OutputError);  // a sweep's
+  const std::vector<std::string> keep = {"runs.log"};
+  auto dir = OutputDirectory::create(old_sweep, false, OutputKind::kSweep, keep);
+  EXPECT_EQ(listing(old_sweep), (std::vector<std::string>{".viabot-run", "runs.log"}));
+  EXPECT_NO_THROW(dir.claim("runs.log"));
 }
 
 TEST_F(OutputWriter, RefusesAPathThatIsAFile) {
@@ -324,8 +523,11 @@ TEST_F(OutputWriter, RerunFailingAfterDeletingSummaryNeverLooksComplete) {
   const fs::path run = root_ / "run";
   {
     auto dir = OutputDirectory::create(run);
+    auto ev = dir.open_events();
+    ev.close();
     dir.write_summary(nlohmann::json::object());
   }
+  fs::remove(run / "events.csv");
   fs::create_directories(run / "events.csv" / "sub");
   EXPECT_THROW(OutputDirectory::create(run), IoFailure);
   EXPECT_FALSE(fs::exists(run / "summary.json"));
@@ -353,11 +555,22 @@ TEST_F(OutputWriter, ASymlinkAtAnOutputNameIsReplacedNotWrittenThrough) {
   fs::create_directories(run);
   spit(root_ / "victim.txt", "keep me");
   auto dir = OutputDirectory::create(run);
+  // At a name viabot wrote before (a link put in place of its file)...
+  dir.write_file("plot.svg", "<svg id='first'/>");
+  fs::remove(run / "plot.svg");
   fs::create_symlink(root_ / "victim.txt", run / "plot.svg");
   dir.write_file("plot.svg", "<svg/>");
   EXPECT_EQ(slurp(root_ / "victim.txt"), "keep me");
   EXPECT_FALSE(fs::is_symlink(run / "plot.svg"));
   EXPECT_EQ(slurp(run / "plot.svg"), "<svg/>");
+  // ... and, with force, at a name it did not.
+  fs::create_symlink(root_ / "victim.txt", run / "plot.png");
+  EXPECT_THROW(dir.write_file("plot.png", "png"), OutputError);
+  auto forced = OutputDirectory::create(root_ / "forced", /*force=*/true);
+  fs::create_symlink(root_ / "victim.txt", root_ / "forced" / "plot.png");
+  forced.write_file("plot.png", "png");
+  EXPECT_EQ(slurp(root_ / "victim.txt"), "keep me");
+  EXPECT_FALSE(fs::is_symlink(root_ / "forced" / "plot.png"));
 }
 
 TEST_F(OutputWriter, UncreatableDirectoryIsAnIoFailure) {

@@ -4,6 +4,7 @@
 
 #include "sweep/sweep_test_support.hpp"
 #include "viabot/io/output_error.hpp"
+#include "viabot/io/output_writer.hpp"
 
 namespace viabot::sweep {
 namespace {
@@ -120,6 +121,42 @@ TEST_F(SweepRunner, AnotherSweepsFolderIsRefusedUnlessForced) {
   const auto r = run_sweep(other, root_ / "a", forced);
   EXPECT_EQ(r.runs_reused, 0);
   EXPECT_TRUE(r.complete);
+}
+
+TEST_F(SweepRunner, ARunsFolderIsNoSweepsAndAResumeDeletesOnlyWhatTheSweepWrote) {
+  // Before, a sweep and a run wrote the same marker, and a sweep (or a
+  // merge) into a run's folder deleted the run's files without a word.
+  const fs::path run_dir = root_ / "run";
+  {
+    auto dir = OutputDirectory::create(run_dir);
+    dir.write_file("trajectory.csv", "the run's");
+    dir.write_summary(nlohmann::json::object());
+  }
+  try {
+    run("run");
+    FAIL() << "a sweep took a run's folder";
+  } catch (const OutputError& e) {
+    EXPECT_NE(std::string(e.what()).find("holds the output of a viabot run (trajectory.csv, summary.json), not of a "
+                                         "sweep"),
+              std::string::npos)
+        << e.what();
+  }
+  run("s", 1, {}, kRuns);
+  const std::vector<fs::path> shard = {root_ / "s"};
+  EXPECT_THROW(merge_sweeps(shard, run_dir, false), OutputError);
+  EXPECT_EQ(slurp(run_dir / "trajectory.csv"), "the run's");
+  EXPECT_TRUE(fs::exists(run_dir / "summary.json"));
+  // A resume keeps the log and a user's files, even one named like a plot
+  // (before, every hist_*.png in the folder was deleted).
+  run("part", 1, {}, 3);
+  testing::write_text(root_ / "part" / "hist_mine.png", "the user's");
+  testing::write_text(root_ / "part" / "notes.txt", "the user's");
+  const auto resumed = run("part");
+  EXPECT_EQ(resumed.runs_reused, 3);
+  EXPECT_TRUE(resumed.complete);
+  EXPECT_EQ(slurp(root_ / "part" / "hist_mine.png"), "the user's");
+  EXPECT_EQ(slurp(root_ / "part" / "notes.txt"), "the user's");
+  EXPECT_EQ(outputs(root_ / "part").summary, outputs(root_ / "s").summary);
 }
 
 TEST_F(SweepRunner, MergeRefusesMissingRunsAndOtherSweeps) {

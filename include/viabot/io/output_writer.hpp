@@ -5,16 +5,27 @@
 //
 // Guarantees of OutputDirectory:
 //  1. It writes only into a folder that is new, empty, or marked by an
-//     earlier viabot run (the marker is the file `.viabot-run`). A non-empty
-//     folder without the marker is refused with OutputError (exit status 2)
-//     unless `force` is set; then the folder is marked and written into.
-//  2. On a rerun into its own folder, the old summary.json is deleted before
-//     anything else is written, so a half-rewritten folder never looks
-//     complete. In a marked folder the other files a run writes
-//     (trajectory.csv, events.csv, sets.json, scene.json, plot.png, plot.svg,
-//     trajectory.mat, trajectory.json)
-//     are deleted next, so no stale file of an older run survives; in any
-//     folder, temporaries left by a killed run are deleted.
+//     earlier viabot command of the same kind (OutputKind: a run's or a
+//     sweep's). The marker, the file `.viabot-run`, records that kind and
+//     the name of every file viabot wrote into the folder. A non-empty folder
+//     without the marker, and a folder of the other kind, are refused with
+//     OutputError (exit status 2), each with what it holds, unless `force`
+//     is set. With `force` a foreign folder is marked and written into (its
+//     files of the names written are replaced, the others kept); a folder
+//     of the other kind is started over (the other command's files deleted,
+//     any others kept).
+//  2. Only files that the marker lists are ever deleted, and a file of the
+//     folder that it does not list (a user's) is replaced only with `force`:
+//     without it, writing that name throws OutputError before anything is
+//     written. On a rerun into its own folder the old summary.json goes
+//     first, so a half-rewritten folder never looks complete, then every
+//     other file the marker lists, so that no stale file of an older run
+//     survives (a sweep that resumes keeps the ones it names in `keep`:
+//     runs.log and its copies). Temporaries left by a killed command are
+//     deleted in any folder. A name enters the marker's list before its file
+//     appears under it, so a command killed at any instant leaves no file of
+//     its own unlisted; where it replaces a user's file (with `force`), the
+//     name enters right after, so a kill never lists a user's file.
 //  3. Every file is written to a temporary name in the same folder
 //     (`.NAME.viabot-tmp-PID`, created with O_EXCL|O_NOFOLLOW) and renamed
 //     onto NAME only once it is complete and closed. A killed run leaves at
@@ -36,6 +47,15 @@
 //     and released by the kernel when the process ends. Another process's
 //     create() or reopen() is refused with OutputError before it changes
 //     anything. A file system without flock() is not guarded.
+//  8. A run that fails in a folder it found existing without a marker (an
+//     empty one, or a user's with `force`) leaves it as it found it, as far
+//     as it can: when the last handle goes without write_summary() having
+//     completed, the files it wrote where there were none are deleted, and
+//     so is the marker. (Files of a user's that it already replaced stay
+//     replaced; a process killed outright cannot tidy up, and leaves the
+//     marker listing only what it wrote.) A sweep keeps what it wrote: its
+//     runs.log holds finished runs, which a resume reuses, and the marker
+//     lets that resume in without --force.
 //
 // File formats (UTF-8, '\n' line ends; CSV numbers printed as %.17g, JSON
 // numbers in nlohmann_json's form that reads back to the same double (its
@@ -191,17 +211,26 @@ class PathFileWriter {
   std::unique_ptr<AtomicFile> file_;
 };
 
+/// Which kind of command made an output folder; recorded in its marker, so
+/// that a run never takes a sweep's folder for its own, nor a sweep a run's.
+enum class OutputKind { kRun, kSweep };
+
 class OutputDirectory {
  public:
   static constexpr std::string_view kMarkerName = ".viabot-run";
 
-  /// For a run: creates `dir` (and its parents) if needed and applies rules
-  /// 1–2 above. Throws OutputError if `dir` is a non-directory or a foreign
-  /// non-empty folder (without force), IoFailure if it cannot be created or
-  /// cleaned.
-  static OutputDirectory create(const std::filesystem::path& dir, bool force = false);
+  /// For a command of `kind` that fills the folder anew: creates `dir` (and
+  /// its parents) if needed and applies rules 1–2 above; `keep` names
+  /// listed files of an earlier command of the same kind that survive (a
+  /// resumed sweep's runs.log). Throws OutputError if `dir` cannot name a
+  /// folder, is a foreign non-empty folder or one of the other kind
+  /// (without force), IoFailure if it cannot be created or cleaned.
+  static OutputDirectory create(const std::filesystem::path& dir, bool force = false,
+                                OutputKind kind = OutputKind::kRun, std::span<const std::string> keep = {});
   /// For adding files to a finished run (`viabot plot DIR`): `dir` must exist
-  /// and carry the marker (or force); nothing is deleted.
+  /// and carry a run's marker (or force); nothing is deleted. In a process
+  /// that has the folder open already (a run drawing its own plot), the
+  /// handle shares that one's state, and so its rules (its `force`).
   static OutputDirectory reopen(const std::filesystem::path& dir, bool force = false);
 
   OutputDirectory(OutputDirectory&&) noexcept;
@@ -228,6 +257,10 @@ class OutputDirectory {
   /// Any other file, for a library that writes files by path (see
   /// PathFileWriter). `name` must be a single component (rule 4).
   PathFileWriter open_by_path(std::string_view name);
+  /// Lists `name` in the marker as a file of this command's, for a file the
+  /// caller creates or replaces by its own means (a sweep's runs.log, which
+  /// grows in place): call it first. Rules 2 and 4 apply as to the others.
+  void claim(std::string_view name);
 
   /// Number of writers opened and not yet closed or destroyed.
   int open_files() const;
