@@ -10,6 +10,8 @@
 #include "whole_number_option.hpp"
 #include "viabot/app/run_scenario.hpp"
 #include "viabot/core/error.hpp"
+#include "viabot/io/export_format.hpp"
+#include "viabot/io/output_writer.hpp"
 
 namespace viabot::cli {
 namespace {
@@ -64,6 +66,14 @@ auto run_in_scenario_file(const std::string& file, Run&& run) {
 
 }  // namespace
 
+std::vector<std::string> run_output_names(bool plot, bool html, const std::vector<std::string>& formats) {
+  std::vector<std::string> names = {"trajectory.csv", "events.csv", "sets.json", "summary.json"};
+  if (plot) names.insert(names.end(), {"plot.png", "plot.svg"});
+  if (html) names.emplace_back("replay.html");
+  for (const ExportFormat f : parse_export_formats(formats)) names.emplace_back(export_file_name(f));
+  return names;
+}
+
 Command add_run_command(CLI::App& app) {
   struct State {
     std::string scenario, out;
@@ -116,6 +126,9 @@ Command add_run_command(CLI::App& app) {
             request.record_every = state->record.every;
             request.trajectory = !state->record.none;
             request.progress = [&bar](double f) { bar.update(f); };
+            // A user's file in the way is refused now, not after the run.
+            check_output_names(request.out, run_output_names(request.plot, request.html, request.formats),
+                               request.force);
             // The spec is released once the run is built: a fleet's parsed
             // scenario would otherwise stay resident for the whole run.
             const auto result = run_in_scenario_file(state->scenario, [&] { return run_scenario(std::move(spec), request); });

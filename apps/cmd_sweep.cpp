@@ -9,6 +9,7 @@
 
 #include "commands.hpp"
 #include "whole_number_option.hpp"
+#include "viabot/io/output_writer.hpp"
 #include "viabot/sweep/mpi_sweep.hpp"
 
 namespace viabot::cli {
@@ -116,6 +117,8 @@ Command add_sweep_command(CLI::App& app, int* argc, char*** argv) {
               request.out = state->replay_out;
               request.plot = true;
               request.force = state->force;
+              check_output_names(request.out, run_output_names(request.plot, request.html, request.formats),
+                                 request.force);
               const auto result = sweep::replay_run(state->replay_dir, state->replay_run, request);
               if (!state->quiet) {
                 std::printf("viabot: replayed run %lld (%lld steps) -> %s\n",

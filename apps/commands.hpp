@@ -6,6 +6,8 @@
 #include <cstdint>
 #include <functional>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "viabot/io/scenario.hpp"
 
@@ -33,6 +35,11 @@ struct RecordOptions {
   /// Into the loader's options (LoadOptions::record_every, trajectory).
   void apply_to(io::LoadOptions& load) const;
 };
+
+/// The names `viabot run` writes into its folder with these options (what
+/// run_scenario() writes: run_scenario.hpp), for check_output_names().
+/// Throws OutputError for an unknown format, as the run would.
+std::vector<std::string> run_output_names(bool plot, bool html, const std::vector<std::string>& formats);
 
 /// Prints the loader's warnings on stderr.
 void print_warnings(const io::ScenarioSpec& spec);

@@ -248,6 +248,15 @@ std::string describe_files(const fs::path& dir, const FolderMarker& marker) {
 
 }  // namespace
 
+void check_output_names(const fs::path& dir, std::span<const std::string> names, bool force) {
+  if (force) return;
+  const auto marker = read_folder_marker(dir);
+  // A folder without a marker, or of another kind, is create()'s to refuse.
+  if (!marker || marker->kind != to_string(OutputKind::kRun)) return;
+  for (const auto& name : names)
+    if (!marker->files.contains(name) && present(dir / name)) refuse_users_file(dir, name);
+}
+
 struct OutputDirectory::State {
   fs::path dir;
   AtomicFile::OpenCounter open = std::make_shared<int>(0);

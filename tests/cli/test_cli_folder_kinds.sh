@@ -85,11 +85,13 @@ expect_status plain 0
 for f in plot.png trajectory.json notes.txt; do
   [[ "$(cat ud/$f 2>/dev/null)" == mine ]] || fail "a plain run after --force deleted or changed the user's $f"
 done
-# Writing over the user's file needs --force.
+# Writing over the user's file needs --force, and is refused before the run
+# starts: the previous run's summary is still there.
+before="$(files_listing ud)"
 run_viabot plain_plot run "$scenario" --out ud -q --plot
 expect_status plain_plot 2
 expect_stderr plain_plot "output directory 'ud': 'plot\.png' is there and viabot did not write it .*--force to replace it"
-[[ "$(cat ud/plot.png)" == mine ]] || fail "run --plot replaced the user's plot.png without --force"
+expect_unchanged plain_plot ud "$before"
 
 # A --force run that fails leaves the user's folder as it found it: no
 # marker, no file of its own, the user's summary.json kept. (Before, the

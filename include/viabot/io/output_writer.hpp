@@ -272,6 +272,14 @@ class OutputDirectory {
   std::shared_ptr<State> state_;
 };
 
+/// Rule 2 ahead of time, for a command that knows every name it will
+/// write into a run's folder: throws the OutputError that writing one of
+/// them would throw (a user's file of that name in a folder viabot marked,
+/// without force), so that the command stops before it has changed
+/// anything, not after a long run. The folder is not locked meanwhile:
+/// the writes check again.
+void check_output_names(const std::filesystem::path& dir, std::span<const std::string> names, bool force);
+
 /// Checks rule 4 for `name`; throws OutputError naming it otherwise.
 void check_output_file_name(std::string_view name);
 
