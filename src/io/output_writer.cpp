@@ -203,6 +203,50 @@ namespace {
 
 constexpr std::string_view kSummaryName = "summary.json";
 
+// Rule 5: a path that cannot name a folder is the user's to change (exit
+// status 2, with what is allowed); a folder that the system cannot make or
+// reach (no permission, a read-only or full disk) is a failure (1).
+[[noreturn]] void refuse_or_fail(const std::string& what, const fs::path& dir, const std::error_code& ec) {
+  const std::string head = "output directory '" + dir.string() + "' cannot be used: ";
+  switch (ec.value()) {
+    case ENOTDIR: {
+      // The first part of the path that exists and is not a folder.
+      fs::path part;
+      for (const auto& component : dir) {
+        part /= component;
+        std::error_code e;
+        const auto st = fs::status(part, e);
+        if (!e && fs::exists(st) && !fs::is_directory(st))
+          throw OutputError(head + "'" + part.string() + "' is a file, not a folder; allowed: a path whose existing parts are folders");
+      }
+      throw OutputError(head + "a part of the path is not a folder; allowed: a path whose existing parts are folders");
+    }
+    case EEXIST: {
+      // create_directories() met a name it could not follow: a symbolic
+      // link to nothing.
+      fs::path part;
+      for (const auto& component : dir) {
+        part /= component;
+        std::error_code e, f;
+        if (fs::is_symlink(fs::symlink_status(part, e)) && !fs::exists(fs::status(part, f)))
+          throw OutputError(head + "'" + part.string() + "' is a symbolic link to nothing; allowed: a path whose "
+                            "existing parts are folders");
+      }
+      io_failure(what, dir, ec);
+    }
+    case ENOENT:
+    case EPERM:
+      throw OutputError(head + "the file system there takes no new folders (" + ec.message() +
+                        "); allowed: a folder on a disk that holds files");
+    case ENAMETOOLONG:
+      throw OutputError(head + ec.message() + "; allowed: names of at most 255 bytes in a path of at most 4095");
+    case ELOOP:
+      throw OutputError(head + ec.message() + "; allowed: a path without a loop of symbolic links");
+    default:
+      io_failure(what, dir, ec);
+  }
+}
+
 // The names in `dir`, hidden ones included.
 std::set<std::string> names_in(const fs::path& dir) {
   std::set<std::string> names;
@@ -368,7 +412,7 @@ OutputDirectory OutputDirectory::create(const fs::path& dir, bool force, OutputK
   std::error_code ec;
   const auto st = fs::status(dir, ec);
   if (ec && ec != std::errc::no_such_file_or_directory && ec != std::errc::not_a_directory)
-    io_failure("cannot inspect output directory", dir, ec);
+    refuse_or_fail("cannot inspect output directory", dir, ec);
   const bool exists = !ec && fs::exists(st);
   if (exists && !fs::is_directory(st))
     throw OutputError("output directory '" + dir.string() + "' exists and is not a directory");
@@ -382,7 +426,7 @@ OutputDirectory OutputDirectory::create(const fs::path& dir, bool force, OutputK
   std::set<std::string> found;
   if (!exists) {
     fs::create_directories(dir, ec);
-    if (ec) io_failure("cannot create output directory", dir, ec);
+    if (ec) refuse_or_fail("cannot create output directory", dir, ec);
     state->lock = FolderLock::acquire(dir);
   } else {
     state->lock = FolderLock::acquire(dir);

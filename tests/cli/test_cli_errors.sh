@@ -73,6 +73,36 @@ expect_status bad_format 2
 expect_stderr bad_format 'pdf'
 [[ -e "$work/out_format/summary.json" ]] && fail "bad --format: a summary.json was written"
 
+# A --out that cannot name a folder is the user's to change: exit 2, one line
+# naming it and what is allowed, for a run and a sweep alike. (Before, a path
+# under a file and one under /proc gave exit 1, while a path that is a file
+# gave 2.)
+echo x >a_file
+cat >sweep.yaml <<YAML
+scenario: $good
+runs: 2
+fixed:
+  duration: 1
+YAML
+for out in a_file/sub /proc/viabot-out; do
+  for cmd in run sweep; do
+    if [[ $cmd == run ]]; then run_viabot "bad_out_$cmd" run "$good" --out "$out" -q
+    else run_viabot "bad_out_$cmd" sweep sweep.yaml --out "$out" -q; fi
+    expect_status "bad_out_$cmd" 2
+    expect_stderr "bad_out_$cmd" "^viabot: output directory '$out' cannot be used: .*; allowed: "
+    [[ $(wc -l <"$work/bad_out_$cmd.err") == 1 ]] || fail "bad --out $out ($cmd): not one line: $(cat "$work/bad_out_$cmd.err")"
+  done
+done
+expect_stderr bad_out_run "the file system there takes no new folders"
+run_viabot bad_out_file run "$good" --out a_file/sub -q
+expect_stderr bad_out_file "'a_file' is a file, not a folder"
+[[ "$(cat a_file)" == x ]] || fail "a refused --out changed the file in its way"
+ln -s "$work/nowhere" a_link
+run_viabot bad_out_link run "$good" --out a_link/sub -q
+expect_status bad_out_link 2
+expect_stderr bad_out_link "output directory 'a_link/sub' cannot be used: 'a_link' is a symbolic link to nothing"
+rm a_file a_link sweep.yaml
+
 run_viabot help --help
 expect_status help 0
 

@@ -573,20 +573,28 @@ TEST_F(OutputWriter, ASymlinkAtAnOutputNameIsReplacedNotWrittenThrough) {
   EXPECT_FALSE(fs::is_symlink(root_ / "forced" / "plot.png"));
 }
 
-TEST_F(OutputWriter, UncreatableDirectoryIsAnIoFailure) {
-  // Tests run as root, which ignores permission bits, so an unwritable place
-  // is simulated with a path under a regular file and one under /proc. (The
-  // unprivileged-user test of a read-only folder is the CLI's, issue 4.)
+TEST_F(OutputWriter, APathThatCannotNameAFolderIsTheUsersToChange) {
+  // A path under a regular file, one where the file system takes no
+  // folders, a name too long: OutputError (exit status 2), saying what is
+  // allowed. Before, these were IoFailure (exit status 1), while a path
+  // that is itself a file was refused with exit status 2. (An unwritable
+  // folder stays an IoFailure: the unprivileged-user test is the CLI's.)
   spit(root_ / "plain", "x");
   try {
     OutputDirectory::create(root_ / "plain" / "out");
     FAIL();
-  } catch (const IoFailure& e) {
-    EXPECT_CONTAINS(e.what(), "cannot create output directory '" + (root_ / "plain" / "out").string());
-    EXPECT_CONTAINS(e.what(), "Not a directory");
+  } catch (const OutputError& e) {
+    EXPECT_CONTAINS(e.what(), "output directory '" + (root_ / "plain" / "out").string() + "' cannot be used: '" +
+                                  (root_ / "plain").string() + "' is a file, not a folder; allowed: ");
   }
+  try {
+    OutputDirectory::create("/proc/viabot-out");
+    FAIL();
+  } catch (const OutputError& e) {
+    EXPECT_CONTAINS(e.what(), "output directory '/proc/viabot-out' cannot be used: the file system there takes no new folders");
+  }
+  EXPECT_THROW(OutputDirectory::create(root_ / std::string(300, 'a')), OutputError);
   static_assert(!std::is_base_of_v<InputError, IoFailure>, "exit status 1");
-  EXPECT_THROW(OutputDirectory::create("/proc/viabot-out"), IoFailure);
 }
 
 TEST_F(OutputWriter, FullDiskIsAClearIoFailureAndLeavesNoFile) {

@@ -37,7 +37,10 @@
 //     replaces a symbolic link planted at NAME instead of writing through it.
 //  5. Every write, flush, close and rename is checked. A folder that cannot
 //     be created or written, or a full disk, throws IoFailure (exit status 1)
-//     naming the path and the system's reason; the temporary is removed.
+//     naming the path and the system's reason; the temporary is removed. A
+//     path that cannot name a folder (a part of it is a file, the file
+//     system takes no folders there, the name is too long) is the user's
+//     to change: OutputError (exit status 2), saying what is allowed.
 //  6. write_summary() writes summary.json with "completed": true. Call it
 //     last, after every other writer is closed (checked: writing the summary
 //     while a file is still open is a bug and aborts).
