@@ -1,8 +1,12 @@
 #include "viabot/io/output_reader.hpp"
 
+#include <cmath>
+#include <string_view>
 #include <system_error>
 
 #include "output_format.hpp"
+#include "viabot/core/format.hpp"
+#include "viabot/core/numeric.hpp"
 #include "viabot/io/output_writer.hpp"
 
 namespace viabot {
@@ -11,6 +15,74 @@ using output_format::CsvRecord;
 using output_format::parse_double;
 
 namespace {
+
+// The coordinate ranges of what viabot writes, so that a file read back
+// holds nothing a run could not have made (a tampered or foreign file would
+// otherwise reach the plot, whose drawing library fails on values near the
+// largest double with a message of its own, and draws unreadable axes well
+// before that).
+//
+// A robot's position: within kMaxCoordinate plus the micrometre of rounding
+// a step may add (Simulation stops a run whose robot goes farther:
+// simulation.cpp, the same bound).
+constexpr double kMaxRobotCoordinate = kMaxCoordinate + 1e-6;
+// An unbounded set is written as its part within its clip box, the drawing
+// box, which the scenario builder keeps within kMaxCoordinate: the box's
+// corners are within it exactly, the vertices to rounding.
+constexpr double kMaxClipCoordinate = kMaxCoordinate;
+constexpr double kMaxClippedVertex = kMaxCoordinate + 1e-6;
+// A bounded set's vertex is the crossing of two of its edges, and a set's
+// edges lie within kMaxCoordinate of the origin, but two edges at a sharp
+// corner cross farther: a valid scenario's set of half-planes reaches
+// 5e17 m. Polytope::vertices_2d() takes two edges as parallel when the sine
+// of their angle is at most kEps, so a crossing lies within
+// 2·kMaxCoordinate/kEps + kMaxCoordinate ≈ 9.007e21 m; 1e22 is above that.
+constexpr double kMaxBoundedSetVertex = 1e22;
+static_assert(kMaxBoundedSetVertex > kMaxCoordinate + 2.0 * kMaxCoordinate / kEps);
+
+// "|x| <= 1000000.000001 m".
+std::string at_most(std::string_view what, std::string_view limit) {
+  return "|" + std::string(what) + "| <= " + std::string(limit) + " m";
+}
+// The limits as the messages write them (each reads back as the limit).
+constexpr std::string_view kMaxRobotCoordinateText = "1000000.000001";
+constexpr std::string_view kMaxCoordinateText = "1e6";
+constexpr std::string_view kMaxBoundedSetVertexText = "1e22";
+
+void check_robot_coordinate(double v, const std::string& text, const std::string& file, int line,
+                            std::string_view field) {
+  if (std::abs(v) <= kMaxRobotCoordinate) return;
+  throw OutputError(file + ":" + std::to_string(line) + ": field '" + std::string(field) + "' is '" + text +
+                    "', beyond the coordinate range; allowed: " + at_most(field, kMaxRobotCoordinateText) +
+                    " (kMaxCoordinate = 1e6 m, and 1e-6 m of rounding a robot's step may add)");
+}
+
+// A set's clip box and vertices against the ranges above; `where` is
+// "FILE: set K (robot 'R', behavior 'B')".
+void check_set_coordinates(const SetSnapshot& s, const std::string& where) {
+  const double clip[] = {s.clip.x_min, s.clip.y_min, s.clip.x_max, s.clip.y_max};
+  for (int k = 0; k < 4; ++k) {
+    if (std::abs(clip[k]) <= kMaxClipCoordinate) continue;
+    throw OutputError(where + ": 'clip'[" + std::to_string(k) + "] is " + format_exact(clip[k]) +
+                      ", beyond the coordinate range; allowed: " + at_most("value", kMaxCoordinateText) +
+                      " (kMaxCoordinate: the drawing box an unbounded set is clipped to lies within it)");
+  }
+  const double limit = s.unbounded ? kMaxClippedVertex : kMaxBoundedSetVertex;
+  const std::string_view limit_text = s.unbounded ? kMaxRobotCoordinateText : kMaxBoundedSetVertexText;
+  for (std::size_t i = 0; i < s.vertices.size(); ++i) {
+    for (int k = 0; k < 2; ++k) {
+      const double v = s.vertices[i][k];
+      if (std::abs(v) <= limit) continue;
+      throw OutputError(
+          where + ": 'vertices'[" + std::to_string(i) + "][" + std::to_string(k) + "] is " + format_exact(v) +
+          ", beyond what a set of viabot's can reach; allowed: " + at_most(k == 0 ? "x" : "y", limit_text) +
+          (s.unbounded ? " for an unbounded set (its part within its clip box, which lies within kMaxCoordinate "
+                         "= 1e6 m, and 1e-6 m of rounding)"
+                       : " for a bounded set (the farthest that two of its edges, each within kMaxCoordinate = "
+                         "1e6 m of the origin, can cross)"));
+    }
+  }
+}
 
 std::vector<CsvRecord> read_csv(const fs::path& file, std::string_view header, std::size_t fields) {
   const std::string name = file.string();
@@ -63,7 +135,9 @@ std::vector<TrajectoryRow> read_trajectory_csv(const fs::path& file) {
     row.t = parse_double(f[0], name, line, "t");
     row.robot = f[1];
     row.x = parse_double(f[2], name, line, "x");
+    check_robot_coordinate(row.x, f[2], name, line, "x");
     row.y = parse_double(f[3], name, line, "y");
+    check_robot_coordinate(row.y, f[3], name, line, "y");
     row.theta = parse_double(f[4], name, line, "theta");
     row.v = parse_double(f[5], name, line, "v");
     row.w = parse_double(f[6], name, line, "w");
@@ -110,8 +184,12 @@ SetsFile read_sets_json(const fs::path& file) {
   if (!j.contains("sets") || !j["sets"].is_array()) throw OutputError(name + ": 'sets' must be an array");
   const auto& sets = j["sets"];
   out.sets.reserve(sets.size());
-  for (std::size_t i = 0; i < sets.size(); ++i)
+  for (std::size_t i = 0; i < sets.size(); ++i) {
     out.sets.push_back(output_format::set_from_json(sets[i], name + ": set " + std::to_string(i)));
+    const SetSnapshot& s = out.sets.back();
+    check_set_coordinates(s, name + ": set " + std::to_string(i) + " (robot '" + s.robot + "', behavior '" +
+                                 s.behavior + "')");
+  }
   if (j.contains("scene")) out.scene = output_format::scene_from_json(j["scene"], name + ": scene");
   return out;
 }

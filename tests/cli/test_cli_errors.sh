@@ -103,6 +103,29 @@ expect_status bad_out_link 2
 expect_stderr bad_out_link "output directory 'a_link/sub' cannot be used: 'a_link' is a symbolic link to nothing"
 rm a_file a_link sweep.yaml
 
+# A tampered output folder: `viabot plot` and `viabot replay` refuse a
+# coordinate no run writes, naming the file, the line or set, the field and
+# what is allowed (exit 2). Before, a vertex of 1e308 failed in the drawing
+# library with its own message (exit 1), and x = 1e308 was drawn.
+run_viabot tamper_run run "$good" --out tampered -q
+expect_status tamper_run 0
+cp -r tampered tampered_sets
+sed -i -E '3s/"vertices":\[\[[^]]*\]/"vertices":[[1e308,1e308],[-1e308,0],[0,-1e308]/' tampered_sets/sets.json
+grep -q '1e308,1e308' tampered_sets/sets.json || fail "the test did not tamper sets.json"
+run_viabot tamper_sets plot tampered_sets
+expect_status tamper_sets 2
+expect_stderr tamper_sets "^viabot: tampered_sets/sets.json: set 0 \(robot 'robot', behavior 'elliptic'\): 'vertices'\[0\]\[0\] is 1e\+308, beyond what a set of viabot's can reach; allowed: \|x\| <= 1e22 m for a bounded set"
+cp -r tampered tampered_trajectory
+sed -i -E '3s/^([^,]*,[^,]*),[^,]*,/\1,1e308,/' tampered_trajectory/trajectory.csv
+for cmd in plot replay; do
+  run_viabot "tamper_trajectory_$cmd" $cmd tampered_trajectory
+  expect_status "tamper_trajectory_$cmd" 2
+  expect_stderr "tamper_trajectory_$cmd" "^viabot: tampered_trajectory/trajectory.csv:3: field 'x' is '1e308', beyond the coordinate range; allowed: \|x\| <= 1000000.000001 m"
+done
+run_viabot tamper_untouched plot tampered
+expect_status tamper_untouched 0
+rm -r tampered tampered_sets tampered_trajectory
+
 run_viabot help --help
 expect_status help 0
 

@@ -82,6 +82,72 @@ INSTANTIATE_TEST_SUITE_P(
       return n;
     });
 
+class OutputReaderScratch : public testing::ScratchDir {};
+
+// Coordinates beyond what a run can write are refused, naming the file, the
+// line or set, the field and what is allowed. Before, trajectory.csv took
+// x = 1e308 and sets.json a vertex of 1e308, and `viabot plot` then failed
+// in the drawing library with its own message ("invalid value (typically
+// too big) for the size of the input"), or drew unreadable axes.
+TEST_F(OutputReaderScratch, CoordinatesBeyondTheRangeAreRefusedByFileLineAndField) {
+  const std::string header = "t,robot,x,y,theta,v,w,mode,behavior\n";
+  const auto trajectory_refusal = [&](const std::string& row) -> std::string {
+    spit(root_ / "trajectory.csv", header + "0,r,0,0,0,0,0,viable,b\n" + row);
+    try {
+      read_trajectory_csv(root_ / "trajectory.csv");
+    } catch (const OutputError& e) {
+      return e.what();
+    }
+    return "accepted";
+  };
+  const std::string file = (root_ / "trajectory.csv").string();
+  EXPECT_EQ(trajectory_refusal("0.1,r,1e308,0,0,0,0,viable,b\n"),
+            file + ":3: field 'x' is '1e308', beyond the coordinate range; allowed: |x| <= 1000000.000001 m "
+                   "(kMaxCoordinate = 1e6 m, and 1e-6 m of rounding a robot's step may add)");
+  EXPECT_CONTAINS(trajectory_refusal("0.1,r,0,-1000000.0000011,0,0,0,viable,b\n"),
+                  ":3: field 'y' is '-1000000.0000011', beyond the coordinate range; allowed: |y| <= 1000000.000001 m");
+  // What a run can write is read: a robot at the edge, and a micrometre past
+  // it (a step's rounding).
+  EXPECT_EQ(trajectory_refusal("0.1,r,1000000.000001,-1000000,1e300,1e300,1e300,viable,b\n"), "accepted");
+
+  const auto sets_refusal = [&](const std::string& set) -> std::string {
+    spit(root_ / "sets.json", "{\"format\": \"viabot-sets\", \"version\": 1,\n\"sets\": [\n" + set + "\n]}\n");
+    try {
+      read_sets_json(root_ / "sets.json");
+    } catch (const OutputError& e) {
+      return e.what();
+    }
+    return "accepted";
+  };
+  const std::string sets = (root_ / "sets.json").string();
+  const auto set = [](const std::string& vertices, bool unbounded, const std::string& clip) {
+    return "{\"behavior\":\"b\",\"clip\":" + clip + ",\"robot\":\"r\",\"role\":\"soft\",\"t\":0.0,"
+           "\"unbounded\":" + (unbounded ? "true" : "false") + ",\"vertices\":" + vertices + "}";
+  };
+  // The tester's tampered vertex.
+  EXPECT_EQ(sets_refusal(set("[[1e308,1e308],[-1e308,0],[0,-1e308]]", false, "[0.0,0.0,0.0,0.0]")),
+            sets + ": set 0 (robot 'r', behavior 'b'): 'vertices'[0][0] is 1e+308, beyond what a set of viabot's "
+                   "can reach; allowed: |x| <= 1e22 m for a bounded set (the farthest that two of its edges, each "
+                   "within kMaxCoordinate = 1e6 m of the origin, can cross)");
+  EXPECT_CONTAINS(sets_refusal(set("[[0,0],[1,0],[0,1e100]]", false, "[0.0,0.0,0.0,0.0]")),
+                  "'vertices'[2][1] is 1e+100, beyond what a set of viabot's can reach; allowed: |y| <= 1e22 m");
+  EXPECT_CONTAINS(sets_refusal(set("[[0,0],[1000000.1,0],[0,1]]", true, "[-1e6,-1e6,1e6,1e6]")),
+                  "'vertices'[1][0] is 1000000.1, beyond what a set of viabot's can reach; allowed: |x| <= "
+                  "1000000.000001 m for an unbounded set");
+  EXPECT_EQ(sets_refusal(set("[[0,0],[1,0],[0,1]]", true, "[-1e6,-1e6,1000000.5,1e6]")),
+            sets + ": set 0 (robot 'r', behavior 'b'): 'clip'[2] is 1000000.5, beyond the coordinate range; "
+                   "allowed: |value| <= 1e6 m (kMaxCoordinate: the drawing box an unbounded set is clipped to "
+                   "lies within it)");
+  // What runs write is read: a needle of a valid scenario's half-planes
+  // (vertex 5e17 m: halfplanes [-1, 0, 0], [0, -1, 0], [2e-12, 1, 1e6]), an
+  // unbounded set clipped to the whole range, a bounded set's empty clip.
+  EXPECT_EQ(sets_refusal(set("[[-0.0,-0.0],[5e+17,-0.0],[-0.0,1000000.0]]", false, "[0.0,0.0,0.0,0.0]")),
+            "accepted");
+  EXPECT_EQ(sets_refusal(set("[[-1000000.0,-1000000.0],[1000000.0,-1000000.0],[1000000.0,1000000.0]]", true,
+                             "[-1000000.0,-1000000.0,1000000.0,1000000.0]")),
+            "accepted");
+}
+
 TEST(OutputReader, MissingFilesAreClearErrors) {
   EXPECT_THROW(read_output_directory(kData / "no_such_run"), OutputError);
   try {
@@ -91,8 +157,6 @@ TEST(OutputReader, MissingFilesAreClearErrors) {
     EXPECT_EQ(std::string(e.what()), "cannot open '" + (kData / "no_such.csv").string() + "' for reading");
   }
 }
-
-class OutputReaderScratch : public testing::ScratchDir {};
 
 TEST_F(OutputReaderScratch, EmptyFileAndCrlfLineEnds) {
   spit(root_ / "empty.csv", "");

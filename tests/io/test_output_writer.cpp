@@ -36,6 +36,14 @@ double random_double(std::mt19937_64& rng) {
   }
 }
 
+// A finite double with random bits and |value| <= kMaxCoordinate.
+double random_coordinate(std::mt19937_64& rng) {
+  for (;;) {
+    const double d = random_double(rng);
+    if (std::abs(d) <= kMaxCoordinate) return d;
+  }
+}
+
 bool same_bits(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
 
 TrajectoryRow sample_row(double t, std::string robot) {
@@ -71,8 +79,10 @@ TEST_F(OutputWriter, TrajectoryRoundTripsBitForBit) {
     TrajectoryRow r;
     r.t = random_double(rng);
     r.robot = i % 3 == 0 ? "leader" : "f\"1,\n";
-    r.x = random_double(rng);
-    r.y = random_double(rng);
+    // A robot's position within the coordinate range (the reader refuses
+    // one beyond it), with every exponent below it.
+    r.x = random_coordinate(rng);
+    r.y = random_coordinate(rng);
     r.theta = random_double(rng);
     r.v = random_double(rng);
     r.w = random_double(rng);
@@ -147,9 +157,11 @@ TEST_F(OutputWriter, SetsAndSceneRoundTrip) {
     s.behavior += std::to_string(i);
     s.role = i % 2 ? SetRole::kHard : SetRole::kSoft;
     s.t = random_double(rng);
-    for (int k = 0; k < i % 7; ++k) s.vertices.push_back(Vector2{random_double(rng), random_double(rng)});
+    // Coordinates within the range, with every exponent below it (the
+    // reader refuses what no run writes).
+    for (int k = 0; k < i % 7; ++k) s.vertices.push_back(Vector2{random_coordinate(rng), random_coordinate(rng)});
     s.unbounded = i % 5 == 0;
-    if (s.unbounded) s.clip = {-random_double(rng), -1, 1, 2};
+    if (s.unbounded) s.clip = {-random_coordinate(rng), -1, 1, 2};
     sets.push_back(s);
   }
   const SceneOverlay scene = sample_scene();

@@ -5,7 +5,14 @@
 // OutputError naming the file and the line (CSV) or the element (JSON) and
 // what was expected: a wrong header, a wrong field count, a number that is
 // not a finite decimal, an unknown mode or role, an unterminated quote,
-// malformed JSON (with its line and column).
+// malformed JSON (with its line and column), and a coordinate beyond what a
+// run can write (with what is allowed): a robot's x or y in trajectory.csv
+// beyond kMaxCoordinate (core/numeric.hpp) by more than the 1e-6 m of
+// rounding a step may add; in sets.json a clip box beyond kMaxCoordinate,
+// a vertex of an unbounded set beyond it by more than 1e-6 m, and a vertex
+// of a bounded set beyond 1e22 m (a sharp corner of a set whose edges are
+// all within the range reaches beyond it; 1e22 m bounds every crossing of
+// two edges that Polytope tells apart).
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <optional>
