@@ -13,7 +13,8 @@ Command add_plot_command(CLI::App& app) {
   auto state = std::make_shared<State>();
   auto* sub = app.add_subcommand("plot", "Draw plot.png and plot.svg again from an output folder");
   sub->add_option("dir", state->dir, "An output folder of `viabot run`")->required();
-  sub->add_flag("--force", state->force, "Also for a folder that no viabot run made");
+  sub->add_flag("--force", state->force,
+                "Also for a folder that no viabot run made, and to replace a plot.png or plot.svg viabot did not write");
   sub->footer("\nReads trajectory.csv, events.csv, sets.json (and scene.json, if present, in\n"
               "place of the scene stored in sets.json) and writes plot.png and plot.svg.");
   return {sub, [state] {

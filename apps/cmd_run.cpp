@@ -93,7 +93,8 @@ Command add_run_command(CLI::App& app) {
   run->add_flag("--plot", state->plot, "Also draw plot.png and plot.svg");
   run->add_flag("--html", state->html, "Also write replay.html, an animated replay (see `viabot replay`)");
   run->add_flag("--force", state->force,
-                "Write into a non-empty folder that no viabot run made (its files of the same names are replaced)");
+                "Write into a non-empty folder that viabot did not make, or start over in a sweep's (files of "
+                "the names written are replaced, other files kept)");
   run->add_option("--format", state->formats,
                   "Also export the trace: mat (trajectory.mat, MATLAB/Octave) and/or json (trajectory.json); "
                   "repeat it or give a comma list. The CSV files are always written")

@@ -3,7 +3,8 @@
 // or MPI ranks, with the same bytes whichever way it was run.
 //
 // The folder (docs/sweeps.md):
-//   .viabot-run     the output marker (io/output_writer.hpp)
+//   .viabot-run     the output marker (io/output_writer.hpp): a sweep's, listing
+//                   the files above, so that no run takes the folder for its own
 //   sweep.yaml      copy of the sweep file;  scenario.yaml  copy of the scenario
 //   runs.log        append-only: a header line, then one record per finished
 //                   run (run_record.hpp), each written with one write(); a
@@ -22,7 +23,9 @@
 //  - Resume: rerunning into a folder whose runs.log belongs to the same sweep
 //    and shard reuses every complete record and runs only the others. A torn
 //    last line (a kill during a write) fails its checksum and is cut off. A
-//    folder of another sweep is refused (OutputError) unless `force`.
+//    folder of another sweep, or of a run, is refused (OutputError) unless
+//    `force`. Only files the marker lists are deleted: a resume keeps
+//    runs.log and a user's files.
 //  - Shard i of n holds the runs k with k mod n = i.
 #include <cstdint>
 #include <filesystem>
