@@ -15,9 +15,6 @@
 namespace viabot {
 namespace {
 
-// A normal shorter than this fraction of the row's largest entry is zero.
-constexpr double kZeroNormalRatio = 1e-12;
-
 template <class Row>
 std::string row_text(const Eigen::MatrixBase<Row>& a, double b) {
   std::string s = "a = [";
@@ -46,17 +43,24 @@ void normalize_row(const Eigen::MatrixBase<Row>& a, double b, int i, double* out
     row_scale = 0x1p-8;
     norm = (a * row_scale).stableNorm();
   }
-  const double biggest = std::max(a.cwiseAbs().maxCoeff(), std::abs(b)) * row_scale;
-  if (norm == 0.0 || norm < kZeroNormalRatio * biggest)
+  if (norm == 0.0)
     throw GeometryError("Polytope: row " + std::to_string(i) + " has a zero normal (" + row_text(a, b) +
                         "); a half-space needs a nonzero normal a");
   // +0.0 turns -0.0 into +0.0, so equal rows are bit-identical.
   for (Eigen::Index k = 0; k < a.size(); ++k) out[k] = a(k) * row_scale / norm + 0.0;
   out_b = b * row_scale / norm + 0.0;
-  if (std::abs(out_b) > kMaxCoordinate)
+  // The offset is checked before anything is said of the normal: a row such
+  // as ([1, 0], 1e17) is a half-space 1e17 m away, not a zero normal (which
+  // is what a test of the normal against the row's largest entry, |b|
+  // included, used to call it). A normal tiny beside its offset is the same
+  // case: ([1e-13, 0], 1) lies at 1e13.
+  if (!(std::abs(out_b) <= kMaxCoordinate)) {
+    const std::string distance =
+        std::isfinite(out_b) ? format_exact(std::abs(out_b)) : "beyond the largest double";
     throw GeometryError("Polytope: row " + std::to_string(i) + " (" + row_text(a, b) + ") lies at distance " +
-                        format_exact(std::abs(out_b)) + " from the origin, beyond kMaxCoordinate = " +
-                        format_value(kMaxCoordinate));
+                        distance + " from the origin, beyond kMaxCoordinate = " + format_value(kMaxCoordinate) +
+                        "; a half-space must lie within that distance of the origin");
+  }
 }
 
 // normalize_row() for a planar row, the per-step case (a supervisor
@@ -69,8 +73,7 @@ void normalize_row(const Eigen::MatrixBase<Row>& a, double b, int i, double* out
 void normalize_planar_row(const Eigen::Vector3d& row, int i, double* out, double& out_b) {
   const double a0 = row[0], a1 = row[1], b = row[2];
   const double norm = std::sqrt(a0 * a0 + a1 * a1);
-  const bool plain = std::isfinite(a0) && std::isfinite(a1) && std::isfinite(b) && std::isfinite(norm) &&
-                     norm >= 1e-150 && norm >= kZeroNormalRatio * std::max(std::max(std::abs(a0), std::abs(a1)), std::abs(b));
+  const bool plain = std::isfinite(a0) && std::isfinite(a1) && std::isfinite(b) && std::isfinite(norm) && norm >= 1e-150;
   if (plain) {
     out[0] = a0 / norm + 0.0;
     out[1] = a1 / norm + 0.0;

@@ -19,6 +19,7 @@
 #include "support/test_seed.hpp"
 #include "support/uniform_draws.hpp"
 #include "viabot/core/error.hpp"
+#include "viabot/core/format.hpp"
 #include "viabot/geometry/polytope.hpp"
 
 namespace viabot {
@@ -191,8 +192,10 @@ TEST(Polytope, FromHalfspacesErrors) {
   expect_error([] { Polytope::from_halfspaces(M(0, 0), Vector(0)); }, {"dimension 0"});
   expect_error([] { Polytope::from_halfspaces(rows({{1, 0}, {0, 0}}), vec({1, 1})); },
                {"row 1 has a zero normal", "a = [0, 0], b = 1"});
+  // A normal tiny beside its offset is a half-plane far away (x <= 1e13),
+  // and is named so.
   expect_error([] { Polytope::from_halfspaces(rows({{1e-13, 0}}), vec({1})); },
-               {"row 0 has a zero normal"});
+               {"row 0 (a = [1e-13, 0], b = 1) lies at distance 1e+13", "kMaxCoordinate = 1e+06"});
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double inf = std::numeric_limits<double>::infinity();
   expect_error([&] { Polytope::from_halfspaces(rows({{1, 0}, {0, 1}, {nan, 1}}), vec({1, 1, 1})); },
@@ -203,6 +206,56 @@ TEST(Polytope, FromHalfspacesErrors) {
                {"row 1", "distance 2e+06", "kMaxCoordinate = 1e+06"});
   // At the limit exactly is allowed.
   EXPECT_NO_THROW(Polytope::from_halfspaces(rows({{1, 0}}), vec({kMaxCoordinate})));
+}
+
+// An offset beyond the coordinate range is named as such however far it is
+// (it used to be called a zero normal from 1e12 on, since the normal was
+// compared with the row's largest entry, b included), and so is a non-finite
+// entry, whichever way the row comes in; the normal is called zero only
+// when it is.
+TEST(Polytope, RowErrorsNameTheRealProblem) {
+  const double inf = std::numeric_limits<double>::infinity();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (const double b : {1.5e6, 1e12, 1e13, 1e17, 1e300, -1e17, std::numeric_limits<double>::max()}) {
+    SCOPED_TRACE(b);
+    const std::string distance = "lies at distance " + format_exact(std::abs(b)) + " from the origin";
+    expect_error([&] { Polytope::from_halfspaces(rows({{0, 1}, {1, 0}}), vec({0, b})); },
+                 {"row 1 (a = [1, 0], b = ", distance.c_str(), "beyond kMaxCoordinate = 1e+06"});
+    const std::vector<Eigen::Vector3d> planar = {{0, 1, 0}, {1, 0, b}};
+    expect_error([&] { Polytope::from_halfplanes(planar); }, {"row 1 (a = [1, 0]", distance.c_str()});
+    Polytope kept = Polytope::box(Vector2(0, 0), Vector2(1, 1));
+    expect_error([&] { kept.assign_halfplanes(planar); }, {"row 1 (a = [1, 0]", distance.c_str()});
+    // Scaled normals: the same half-plane, the same distance.
+    expect_error([&] { Polytope::from_halfspaces(rows({{0, 1}, {1e-200, 0}}), vec({0, b * 1e-200})); },
+                 {"row 1", "beyond kMaxCoordinate"});
+    try {
+      Polytope::from_halfspaces(rows({{0, 1}, {1, 0}}), vec({0, b}));
+    } catch (const GeometryError& e) {
+      EXPECT_EQ(std::string(e.what()).find("zero normal"), std::string::npos) << e.what();
+      EXPECT_EQ(std::string(e.what()).find("non-finite"), std::string::npos) << e.what();
+    }
+  }
+  // A normal tiny beside its offset at a distance beyond any double.
+  expect_error([] { Polytope::from_halfspaces(rows({{1e-300, 0}}), vec({1e300})); },
+               {"row 0", "lies at distance beyond the largest double", "kMaxCoordinate"});
+  // 3-D rows take the same path.
+  expect_error([] { Polytope::from_halfspaces(rows({{0, 0, 1}}), vec({1e17})); },
+               {"row 0 (a = [0, 0, 1], b = 1e+17) lies at distance 1e+17"});
+  // Non-finite entries are named as such, before the offset and the normal.
+  expect_error([&] { Polytope::from_halfspaces(rows({{1, 0}}), vec({inf})); },
+               {"row 0 has a non-finite entry", "b = inf", "every entry must be finite"});
+  expect_error([&] { Polytope::from_halfspaces(rows({{0, 0}}), vec({nan})); },
+               {"row 0 has a non-finite entry"});
+  expect_error([&] { Polytope::from_halfspaces(rows({{inf, 0}}), vec({1})); },
+               {"row 0 has a non-finite entry", "a = [inf, 0]"});
+  // A zero normal is one only when a = 0, whatever b is.
+  expect_error([] { Polytope::from_halfspaces(rows({{0, 0}}), vec({1e17})); }, {"row 0 has a zero normal"});
+  expect_error([] { Polytope::from_halfspaces(rows({{-0.0, 0}}), vec({0})); }, {"row 0 has a zero normal"});
+  // Normals of any nonzero size with an offset in range are fine: subnormal
+  // and huge ones alike.
+  EXPECT_NO_THROW(Polytope::from_halfspaces(rows({{5e-324, 0}}), vec({0})));
+  EXPECT_NO_THROW(Polytope::from_halfspaces(rows({{1e-300, 0}}), vec({1e-295})));
+  EXPECT_NO_THROW(Polytope::from_halfspaces(rows({{1e300, 0}}), vec({1e305})));
 }
 
 TEST(Polytope, FromHalfplanes) {

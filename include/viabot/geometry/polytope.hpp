@@ -54,9 +54,14 @@ class Polytope {
   /// The whole space Rⁿ (no facets). dim ≥ 1.
   explicit Polytope(int dim = 2);
 
-  /// { x : A x ≤ b }. Rows are normalized; a row whose normal has norm below
-  /// 1e-12·max|row| (or zero) throws GeometryError("... row i has a zero
-  /// normal ..."). Non-finite entries throw. A.rows() == b.size().
+  /// { x : A x ≤ b }. Rows are normalized. A.rows() == b.size(). Each row
+  /// throws GeometryError for the first of these that applies to it:
+  ///  - a NaN or an infinity in a or b: "row i has a non-finite entry";
+  ///  - a = 0: "row i has a zero normal";
+  ///  - |b|/‖a‖ > kMaxCoordinate: "row i (a = …, b = …) lies at distance d
+  ///    from the origin, beyond kMaxCoordinate" (so ([1, 0], 1e17) is named
+  ///    by its offset, and so is a normal tiny beside its offset, such as
+  ///    ([1e-13, 0], 1), a half-plane 1e13 m away).
   static Polytope from_halfspaces(const Eigen::Ref<const Matrix>& A, const Eigen::Ref<const Vector>& b);
   /// Convenience for the plane: rows (a1, a2, b) meaning a1 x + a2 y ≤ b.
   static Polytope from_halfplanes(std::span<const Eigen::Vector3d> rows);
