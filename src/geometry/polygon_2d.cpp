@@ -23,6 +23,27 @@ void check_coordinate(const char* who, const std::string& what, double v) {
                         format_value(kMaxCoordinate));
 }
 
+// rotation − n·2π for some whole n, to within 2.5ε rad of the exact value,
+// for 2π < |rotation| ≤ kMaxPolygonRotation (Cody–Waite with 2π in two
+// parts). 2π = kTwoPiHi + kTwoPiLo + O(2.5e-32), kTwoPiHi the double
+// nearest 2π (in [4, 8), so a multiple of 2⁻⁵⁰).
+//  - The first fma is exact: rotation (|rotation| ≥ 4) and n·kTwoPiHi are
+//    multiples of 2⁻⁵⁰, and their difference is below 8 in magnitude (n is
+//    the rounded quotient, off by at most ½ + |q|ε/2 ≤ 0.68 turns for
+//    |q| ≤ 1e16/2π), so it has at most 53 significant bits.
+//  - The second adds one rounding (≤ 2ε at a result below 4.3) and n times
+//    kTwoPiLo's own error (≤ 1.6e15 · 2.5e-32 ≈ 0.2ε).
+// Without it, rotation + 2πk/facets rounded at the rotation's magnitude:
+// at 1e15 (one ulp is 0.125 rad) the rows were off by 0.07, at 1e17 every
+// angle was the same.
+double reduce_rotation(double rotation) {
+  constexpr double kTwoPiHi = 2.0 * std::numbers::pi;
+  constexpr double kTwoPiLo = 2.4492935982947064e-16;  // 2π − kTwoPiHi
+  const double n = std::round(rotation / kTwoPiHi);
+  const double hi = std::fma(-n, kTwoPiHi, rotation);
+  return std::fma(-n, kTwoPiLo, hi);
+}
+
 double cross(const Vector2& o, const Vector2& a, const Vector2& b) {
   return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
 }
@@ -58,9 +79,13 @@ void Polytope::assign_regular_polygon(int facets, double radius, const Vector2& 
   check_coordinate(kWho, "radius", radius);
   check_coordinate(kWho, "center.x", center.x());
   check_coordinate(kWho, "center.y", center.y());
-  if (!std::isfinite(rotation))
-    throw GeometryError(std::string(kWho) + ": rotation = " + format_value(rotation) +
-                        " must be finite");
+  if (!(std::abs(rotation) <= kMaxPolygonRotation))  // NaN fails too
+    throw GeometryError(std::string(kWho) + ": rotation = " + format_exact(rotation) +
+                        " rad must be finite with |rotation| <= " + format_value(kMaxPolygonRotation) +
+                        " rad (reduce it modulo 2*pi first)");
+  // Within one turn either way the angles below are as they always were, bit
+  // for bit; beyond, the rotation is reduced first (reduce_rotation()).
+  const double turned = std::abs(rotation) <= 2.0 * std::numbers::pi ? rotation : reduce_rotation(rotation);
   // Facet k joins vertex k (angle a_k) and vertex k+1: its outward normal
   // points at the mid angle a_k + π/facets, at distance r·cos(π/facets).
   // The rows are gathered in a buffer kept per thread (a moving intercept
@@ -70,7 +95,7 @@ void Polytope::assign_regular_polygon(int facets, double radius, const Vector2& 
   thread_local std::vector<Eigen::Vector3d> rows;
   rows.resize(static_cast<std::size_t>(facets));
   for (int k = 0; k < facets; ++k) {
-    const double mid = 2.0 * std::numbers::pi * k / facets + rotation + half;
+    const double mid = 2.0 * std::numbers::pi * k / facets + turned + half;
     const double a0 = std::cos(mid), a1 = std::sin(mid);
     rows[static_cast<std::size_t>(k)] = Eigen::Vector3d(a0, a1, a0 * center.x() + a1 * center.y() + apothem);
   }

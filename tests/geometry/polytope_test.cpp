@@ -534,6 +534,80 @@ TEST(Polytope, RegularPolygonErrors) {
                {"center.x = 2e+06", "kMaxCoordinate"});
   expect_error([] { Polytope::regular_polygon(4, 1.0, Vector2(0, 0), INFINITY); },
                {"rotation = inf"});
+  expect_error([] { Polytope::regular_polygon(4, 1.0, Vector2(0, 0), std::nan("")); },
+               {"rotation = nan"});
+  // Beyond the documented bound: refused, with the bound, before any change.
+  for (const double rotation : {1e17, -1e17, 1.0000000000000002e16, 1e300}) {
+    expect_error([&] { Polytope::regular_polygon(6, 1.0, Vector2(0, 0), rotation); },
+                 {("rotation = " + format_exact(rotation) + " rad").c_str(), "|rotation| <= 1e+16 rad",
+                  "modulo 2*pi"});
+    Polytope kept = Polytope::box(Vector2(0, 0), Vector2(1, 1));
+    const Polytope before = kept;
+    expect_error([&] { kept.assign_regular_polygon(6, 1.0, Vector2(0, 0), rotation); }, {"|rotation| <= 1e+16"});
+    EXPECT_TRUE(kept == before);
+  }
+  EXPECT_NO_THROW(Polytope::regular_polygon(6, 1.0, Vector2(0, 0), Polytope::kMaxPolygonRotation));
+  EXPECT_NO_THROW(Polytope::regular_polygon(6, 1.0, Vector2(0, 0), -Polytope::kMaxPolygonRotation));
+}
+
+// Property: a regular polygon's rows are those of its vertices for every
+// rotation allowed, up to 1e16 rad, against a closed form that shares
+// nothing with the construction: vertex k at c + r (cos a_k, sin a_k) with
+// cos a_k = cos(rotation) cos(2πk/f) − sin(rotation) sin(2πk/f) (and the
+// same for the sine), in long double, the rotation's own sine and cosine
+// from the C library's long double functions (which reduce their argument
+// exactly). Facet k must pass through vertices k and k+1 within the set's
+// tolerance, and the set must have its f facets, all of them needed. Before
+// the reduction, rotation = 1e15 gave rows off by 0.07, 1e16 only four
+// facets that counted, 1e17 one row repeated (an unbounded half-plane).
+TEST(Polytope, RegularPolygonOfAnyRotationHasTheRowsOfItsVertices) {
+  test::Rng rng(20270311);
+  int large = 0;
+  for (int c = 0; c < 3000; ++c) {
+    const int facets = test::uniform_int(rng, 3, 48);
+    const double radius = std::pow(10.0, test::uniform(rng, -3.0, 5.0));
+    const double reach = 0.7 * kMaxCoordinate - radius;
+    const Vector2 center = reach > 0 ? Vector2(test::uniform(rng, -reach, reach), test::uniform(rng, -reach, reach)) / std::sqrt(2.0)
+                                     : Vector2(0, 0);
+    double rotation = 0;
+    switch (c % 6) {
+      case 0: rotation = test::uniform(rng, -2 * std::numbers::pi, 2 * std::numbers::pi); break;  // the old path
+      case 1: rotation = test::uniform(rng, -30.0, 30.0); break;                               // a few turns
+      case 5: rotation = std::nextafter(Polytope::kMaxPolygonRotation * (rng() % 2 ? 1 : -1), 0.0); break;
+      default: rotation = (rng() % 2 ? 1 : -1) * std::pow(10.0, test::uniform(rng, 0.8, 16.0)); break;
+    }
+    if (std::abs(rotation) > 1e9) ++large;
+    SCOPED_TRACE(testing::Message() << "case " << c << ": facets " << facets << ", radius " << radius << ", centre "
+                                    << center.transpose() << ", rotation " << format_exact(rotation));
+    const Polytope P = Polytope::regular_polygon(facets, radius, center, rotation);
+    ASSERT_EQ(P.num_facets(), facets);
+    const long double cr = std::cos(static_cast<long double>(rotation));
+    const long double sr = std::sin(static_cast<long double>(rotation));
+    const long double two_pi = 6.283185307179586476925286766559005768L;
+    auto vertex = [&](int k) {
+      const long double ak = two_pi * (k % facets) / facets;
+      const long double ca = cr * std::cos(ak) - sr * std::sin(ak);
+      const long double sa = sr * std::cos(ak) + cr * std::sin(ak);
+      return std::array<long double, 2>{center.x() + radius * ca, center.y() + radius * sa};
+    };
+    const double tol = scaled_tolerance(P.scale());
+    double worst = 0;
+    for (int k = 0; k < facets; ++k) {
+      for (int j : {k, k + 1}) {
+        const auto v = vertex(j);
+        const long double off = P.A()(k, 0) * v[0] + P.A()(k, 1) * v[1] - static_cast<long double>(P.b()[k]);
+        worst = std::max(worst, static_cast<double>(std::abs(off)));
+      }
+    }
+    EXPECT_LE(worst, tol) << "a vertex is off its facets";
+    EXPECT_TRUE(P.is_bounded());
+    EXPECT_EQ(P.without_redundant().num_facets(), facets);
+    EXPECT_EQ(P.vertices_2d().size(), static_cast<std::size_t>(facets));
+    Polytope kept = Polytope::box(Vector2(-1, -1), Vector2(1, 1));
+    kept.assign_regular_polygon(facets, radius, center, rotation);
+    EXPECT_TRUE(kept == P);
+  }
+  EXPECT_GT(large, 1000);
 }
 
 TEST(Polytope, ConvexHullDropsInteriorAndDuplicatePoints) {

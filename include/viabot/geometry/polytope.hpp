@@ -87,6 +87,13 @@ class Polytope {
   /// The regular polygon inscribed in the circle of `radius` about `center`:
   /// vertex k at center + radius·(cos a_k, sin a_k), a_k = 2πk/facets +
   /// rotation. facets ≥ 3, radius > 0. Facet k joins vertex k to vertex k+1.
+  /// |rotation| ≤ kMaxPolygonRotation = 1e16 rad; beyond one turn either
+  /// way it is first reduced modulo 2π to within 2.5ε rad of the exact
+  /// value of the double given (so the rows are those of that angle, to
+  /// the tolerance, however many turns it makes). Beyond 1e16 GeometryError:
+  /// that reduction is exact only below ~4e16, and there a double's
+  /// neighbours are already 2 rad apart, so the value fixes no orientation.
+  static constexpr double kMaxPolygonRotation = 1e16;
   static Polytope regular_polygon(int facets, double radius, const Vector2& center = Vector2::Zero(),
                                   double rotation = 0.0);
   /// *this = regular_polygon(…), the same rows, in this polytope's buffer
