@@ -44,8 +44,80 @@ double reduce_rotation(double rotation) {
   return std::fma(-n, kTwoPiLo, hi);
 }
 
-double cross(const Vector2& o, const Vector2& a, const Vector2& b) {
-  return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
+// a + b = s + e exactly (Knuth's two-sum).
+void two_sum(double a, double b, double& s, double& e) {
+  s = a + b;
+  const double b_part = s - a;
+  e = (a - (s - b_part)) + (b - b_part);
+}
+
+// The sign of (a − o) × (b − o): +1 when o, a, b turn counter-clockwise, −1
+// clockwise, 0 on one line; exactly, not as rounding has it. The hull's
+// chain used to take the sign of the rounded product, and kept as a vertex
+// a point C just inside the line through its neighbours B and D (by ~ε·|BD|);
+// when C was close to D, the row of the short edge C → D, a direction fixed
+// only to ~ε|BD|/|CD|, cut the far vertex B off by |BC| times that (found by the
+// property test of the hull's tightness: a corner 3e-9 m outside, 4.4 times
+// the tolerance; Polytope.ConvexHullDecidesTurnsExactly). Shewchuk's orient2d filter decides almost every
+// case from the rounded value; the rest (points on one line to rounding) are
+// summed exactly: each difference as two doubles (two-sum), each product of
+// those as two (fma), the sixteen parts as a nonoverlapping expansion, whose
+// largest part has the sign of the sum. Each difference vector is first
+// scaled by a power of two (which keeps the sign) when it is short, so that
+// the products do not underflow; parts below 2⁻¹⁰²² of |a − o|·|b − o| can
+// still be lost, which moves a point's side by less than 1e-300 of the
+// hull's extent.
+int orientation(const Vector2& o, const Vector2& a, const Vector2& b) {
+  const double left = (a.x() - o.x()) * (b.y() - o.y());
+  const double right = (a.y() - o.y()) * (b.x() - o.x());
+  const double det = left - right;
+  const double magnitude = std::abs(left) + std::abs(right);
+  constexpr double kUnit = 0.5 * kEps;                               // 2⁻⁵³
+  constexpr double kBound = (3.0 + 16.0 * kUnit) * kUnit;            // Shewchuk's ccwerrboundA
+  if (magnitude > 0x1p-900) {  // no product near the subnormal range: the bound holds
+    if (det > kBound * magnitude) return 1;
+    if (-det > kBound * magnitude) return -1;
+  }
+  // The differences exactly, u = a − o and w = b − o, each as hi + lo.
+  double u[4], w[4];  // x hi, x lo, y hi, y lo
+  two_sum(a.x(), -o.x(), u[0], u[1]);
+  two_sum(a.y(), -o.y(), u[2], u[3]);
+  two_sum(b.x(), -o.x(), w[0], w[1]);
+  two_sum(b.y(), -o.y(), w[2], w[3]);
+  for (double* v : {u, w}) {
+    const double longest = std::max(std::abs(v[0]), std::abs(v[2]));
+    if (longest == 0.0) return 0;  // a or b is o
+    if (longest < 1.0) {
+      const int up = -std::ilogb(longest);
+      for (int k = 0; k < 4; ++k) v[k] = std::ldexp(v[k], up);
+    }
+  }
+  // u.x·w.y − u.y·w.x as sixteen parts: (hi + lo)(hi + lo), each product
+  // as p + e.
+  double expansion[17];
+  int size = 0;
+  auto add = [&](double x) {  // Shewchuk's grow-expansion
+    for (int k = 0; k < size; ++k) {
+      double sum, error;
+      two_sum(x, expansion[k], sum, error);
+      expansion[k] = error;
+      x = sum;
+    }
+    expansion[size++] = x;
+  };
+  for (int i = 0; i < 2; ++i) {
+    for (int j = 0; j < 2; ++j) {
+      const double p = u[i] * w[2 + j], q = -(u[2 + i] * w[j]);
+      add(p);
+      add(std::fma(u[i], w[2 + j], -p));
+      add(q);
+      add(std::fma(-u[2 + i], w[j], -q));
+    }
+  }
+  for (int k = size - 1; k >= 0; --k) {
+    if (expansion[k] != 0.0) return expansion[k] > 0.0 ? 1 : -1;
+  }
+  return 0;
 }
 
 }  // namespace
@@ -127,7 +199,8 @@ void Polytope::assign_convex_hull(std::span<const Vector2> points) {
     std::vector<Eigen::Vector3d> rows;
   };
   thread_local Scratch scratch;
-  // Andrew's monotone chain; points on an edge are dropped (cross <= 0 pops).
+  // Andrew's monotone chain; points on an edge are dropped (a turn that is
+  // not counter-clockwise, exactly, pops).
   std::vector<Vector2>& p = scratch.sorted;
   p.assign(points.begin(), points.end());
   std::sort(p.begin(), p.end(), [](const Vector2& a, const Vector2& b) {
@@ -138,11 +211,11 @@ void Polytope::assign_convex_hull(std::span<const Vector2> points) {
   hull.resize(2 * p.size());
   std::size_t k = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {  // lower chain
-    while (k >= 2 && cross(hull[k - 2], hull[k - 1], p[i]) <= 0.0) --k;
+    while (k >= 2 && orientation(hull[k - 2], hull[k - 1], p[i]) <= 0) --k;
     hull[k++] = p[i];
   }
   for (std::size_t i = p.size() - 1, lower = k + 1; i-- > 0;) {  // upper chain
-    while (k >= lower && cross(hull[k - 2], hull[k - 1], p[i]) <= 0.0) --k;
+    while (k >= lower && orientation(hull[k - 2], hull[k - 1], p[i]) <= 0) --k;
     hull[k++] = p[i];
   }
   hull.resize(k > 0 ? k - 1 : 0);  // the last point repeats the first

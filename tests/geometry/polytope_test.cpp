@@ -634,6 +634,35 @@ TEST(Polytope, ConvexHullErrors) {
   expect_error([&] { Polytope::convex_hull(far); }, {"point 2", "3e+06", "kMaxCoordinate"});
 }
 
+// A point on an edge to rounding is not a vertex: the chain decides the
+// turn at it exactly. Here (43524.0, 19318.0) lies between (9287.4,
+// −47429.6) and (43570.1, 19407.9), 101 m from the latter, just inside
+// their line; kept as a vertex because the rounded turn said so, the row
+// of its short edge to (43570.1, 19407.9) cut the far corner (9287.4,
+// −47429.6) off by 3e-9 m, 4.4 times the tolerance (found by
+// the hull's property test).
+TEST(Polytope, ConvexHullDecidesTurnsExactly) {
+  const std::vector<Vector2> cloud = {{-46607.43488644329, 6594.274552628358},
+                                      {9287.4447854262, -47429.579460614135},
+                                      {43523.99861759938, 19317.98134542483},
+                                      {43570.130947575504, 19407.920902872676},
+                                      {-19228.41244243439, 10484.655799541388}};
+  const Polytope P = Polytope::convex_hull(cloud);
+  EXPECT_EQ(P.num_facets(), 3);  // (−19228.4, 10484.7) is inside too
+  for (const Vector2& p : cloud) EXPECT_LE(P.max_violation(p), 0.1 * scaled_tolerance(P.scale())) << p.transpose();
+  // Exactly collinear points, however placed, are one edge; a point a
+  // rounding step off the line (one ulp in y) is a vertex or not by the
+  // exact turn, and either way inside within the tolerance.
+  for (const double scale : {1e-9, 1.0, 1e5}) {
+    std::vector<Vector2> square = {{0, 0}, {4 * scale, 0}, {4 * scale, 4 * scale}, {0, 4 * scale},
+                                   {scale, 0}, {2 * scale, 0}, {3 * scale, 0}};
+    EXPECT_EQ(Polytope::convex_hull(square).num_facets(), 4) << scale;
+    square.push_back({2.5 * scale, -std::nextafter(0.0, 1.0)});
+    const Polytope Q = Polytope::convex_hull(square);
+    for (const Vector2& p : square) EXPECT_LE(Q.max_violation(p), scaled_tolerance(Q.scale())) << scale;
+  }
+}
+
 TEST(Polytope, MaxViolationInHigherDimensions) {
   const Polytope B = Polytope::box(vec({0, 0, 0}), vec({1, 2, 3}));
   EXPECT_DOUBLE_EQ(B.max_violation(vec({0.5, 1, 1})), -0.5);

@@ -105,7 +105,9 @@ class Polytope {
   /// Convex hull of points in the plane. Needs at least three points that are
   /// not collinear (GeometryError "collinear" otherwise). Duplicates and
   /// interior points are allowed and dropped. Facets are in counter-clockwise
-  /// order of the hull.
+  /// order of the hull. Its vertices are the points' extreme points, each
+  /// turn decided exactly (not by the rounded cross product, which kept
+  /// points just inside an edge as vertices).
   static Polytope convex_hull(std::span<const Vector2> points);
   /// *this = convex_hull(points), the same rows, in this polytope's buffer
   /// (no allocation once it, and this thread, have held as many). Throws as
