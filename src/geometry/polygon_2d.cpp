@@ -54,26 +54,27 @@ void two_sum(double a, double b, double& s, double& e) {
 // The sign of (a − o) × (b − o): +1 when o, a, b turn counter-clockwise, −1
 // clockwise, 0 on one line; exactly, not as rounding has it. The hull's
 // chain used to take the sign of the rounded product, and kept as a vertex
-// a point C just inside the line through its neighbours B and D (by ~ε·|BD|);
-// when C was close to D, the row of the short edge C → D, a direction fixed
-// only to ~ε|BD|/|CD|, cut the far vertex B off by |BC| times that (found by the
-// property test of the hull's tightness: a corner 3e-9 m outside, 4.4 times
-// the tolerance; Polytope.ConvexHullDecidesTurnsExactly). Shewchuk's orient2d filter decides almost every
-// case from the rounded value; the rest (points on one line to rounding) are
-// summed exactly: each difference as two doubles (two-sum), each product of
-// those as two (fma), the sixteen parts as a nonoverlapping expansion, whose
-// largest part has the sign of the sum. Each difference vector is first
-// scaled by a power of two (which keeps the sign) when it is short, so that
-// the products do not underflow; parts below 2⁻¹⁰²² of |a − o|·|b − o| can
-// still be lost, which moves a point's side by less than 1e-300 of the
-// hull's extent.
+// a point C just inside the line through its neighbours B and D (by
+// ~ε·|BD|); when C was close to D, the row of the short edge C → D, a
+// direction fixed only to ~ε|BD|/|CD|, cut the far vertex B off by |BC|
+// times that (found by Polytope.ConvexHullOfAnyCloudIsBoundedAndTight: a
+// corner 3e-9 m outside, 4.4 times the tolerance; kept as
+// Polytope.ConvexHullDecidesTurnsExactly). Shewchuk's orient2d filter
+// decides almost every case from the rounded value; the rest (points on
+// one line to rounding) are summed exactly: each difference as two doubles
+// (two-sum), each product of those as two (fma), the sixteen parts as a
+// nonoverlapping expansion, whose largest part has the sign of the sum.
+// Each difference vector is first scaled by a power of two (which keeps the
+// sign) when it is short, so that the products do not underflow; parts
+// below 2⁻¹⁰²² of |a − o|·|b − o| can still be lost, which moves a point's
+// side by less than 1e-300 of the hull's extent.
 int orientation(const Vector2& o, const Vector2& a, const Vector2& b) {
   const double left = (a.x() - o.x()) * (b.y() - o.y());
   const double right = (a.y() - o.y()) * (b.x() - o.x());
   const double det = left - right;
   const double magnitude = std::abs(left) + std::abs(right);
-  constexpr double kUnit = 0.5 * kEps;                               // 2⁻⁵³
-  constexpr double kBound = (3.0 + 16.0 * kUnit) * kUnit;            // Shewchuk's ccwerrboundA
+  constexpr double kUnit = 0.5 * kEps;                     // 2⁻⁵³
+  constexpr double kBound = (3.0 + 16.0 * kUnit) * kUnit;  // Shewchuk's ccwerrboundA
   if (magnitude > 0x1p-900) {  // no product near the subnormal range: the bound holds
     if (det > kBound * magnitude) return 1;
     if (-det > kBound * magnitude) return -1;
@@ -119,6 +120,52 @@ int orientation(const Vector2& o, const Vector2& a, const Vector2& b) {
   }
   return 0;
 }
+
+// u's direction as a unit vector, u ≠ 0: scaled by its largest entry first,
+// so that the squares neither underflow (an edge of 1e-170 m) nor overflow.
+Vector2 unit_direction(const Vector2& u) {
+  const Vector2 w = u / std::max(std::abs(u.x()), std::abs(u.y()));
+  return w / w.norm();
+}
+
+// Whether a convex polygon (its vertices counter-clockwise, at least three,
+// consecutive ones distinct) is at most `limit` wide, i.e. lies in a strip of
+// that width, and its width if so (infinity otherwise). The narrowest strip
+// has one side along an edge, and the farthest vertex from an edge's line
+// moves forward with the edge (rotating calipers), so the height of the
+// vertex so found, for every edge, is O(m) in all. That height is a lower
+// bound (the vertex is a vertex); where rounding stalls the search (heights
+// at rounding level just after the edge, nearly collinear vertices), it may
+// be too low, so an edge whose height is within the limit is measured again
+// over every vertex before the polygon is called that thin. Heights carry
+// an error of about ε times the polygon's extent.
+double width_within(std::span<const Vector2> h, double limit) {
+  const std::size_t m = h.size();
+  std::size_t j = 1;
+  for (std::size_t i = 0; i < m; ++i) {
+    const std::size_t i1 = i + 1 == m ? 0 : i + 1;
+    const Vector2 t = unit_direction(h[i1] - h[i]);
+    auto height = [&](std::size_t k) { return t.x() * (h[k].y() - h[i].y()) - t.y() * (h[k].x() - h[i].x()); };
+    if (j == i) j = i1;
+    for (;;) {
+      const std::size_t next = j + 1 == m ? 0 : j + 1;
+      if (next == i || !(height(next) > height(j))) break;
+      j = next;
+    }
+    if (height(j) > limit) continue;
+    double lo = 0.0, hi = 0.0;
+    for (std::size_t k = 0; k < m; ++k) {
+      lo = std::min(lo, height(k));
+      hi = std::max(hi, height(k));
+    }
+    if (hi - lo <= limit) return hi - lo;
+  }
+  return std::numeric_limits<double>::infinity();
+}
+
+// A hull vertex whose interior angle is below 0.5 rad gets a cap (see
+// assign_convex_hull()): cos 0.5.
+constexpr double kCapCosine = 0.87758256189037276;
 
 }  // namespace
 
@@ -192,10 +239,11 @@ void Polytope::assign_convex_hull(std::span<const Vector2> points) {
   if (points.size() < 3)
     throw GeometryError(std::string(kWho) + ": got " + std::to_string(points.size()) +
                         " points; needs at least 3 points that are not collinear");
-  // The sorted points, the chain and the rows, kept per thread: the
-  // simulator asks for the interceptors' hull at every sample.
+  // The sorted points, the chain, its edges' directions and the rows, kept
+  // per thread: the simulator asks for the interceptors' hull at every
+  // sample.
   struct Scratch {
-    std::vector<Vector2> sorted, chain;
+    std::vector<Vector2> sorted, chain, directions;
     std::vector<Eigen::Vector3d> rows;
   };
   thread_local Scratch scratch;
@@ -222,18 +270,55 @@ void Polytope::assign_convex_hull(std::span<const Vector2> points) {
   if (hull.size() < 3)
     throw GeometryError(std::string(kWho) + ": the " + std::to_string(points.size()) +
                         " points are collinear (or coincide); a hull needs 3 points not on one line");
-  // Facet k joins vertex k to vertex k+1, its outward normal to the right
-  // of that edge (the vertices run counter-clockwise).
+  // Collinear within the tolerance: every point within tol of one line (the
+  // hull at most 2·tol wide). Such points are refused as exactly collinear
+  // ones are: their hull is thinner than the rounding its rows carry, and
+  // with three rows two almost opposite sides could make the stored set a
+  // strip, unbounded (found by testers: [[0, 0], [1, 1], [2, 2.000000000000001]]
+  // held a robot at (100, 100)).
+  double extent = 1.0;
+  for (const Vector2& v : hull) extent = std::max({extent, std::abs(v.x()), std::abs(v.y())});
+  const double tol = scaled_tolerance(extent);
+  const double width = width_within(hull, 2.0 * tol);
+  if (width <= 2.0 * tol)
+    throw GeometryError(std::string(kWho) + ": the " + std::to_string(points.size()) +
+                        " points are collinear within the tolerance " + format_value(tol) + " (all lie within " +
+                        format_value(0.5 * width) + " of one line); a hull needs 3 points not on one line");
   const std::size_t m = hull.size();
-  scratch.rows.resize(m);
+  std::vector<Vector2>& direction = scratch.directions;  // of edge e, from vertex e to e+1
+  direction.resize(m);
+  for (std::size_t e = 0; e < m; ++e) direction[e] = unit_direction(hull[e + 1 == m ? 0 : e + 1] - hull[e]);
+  // Facet e joins vertex e to vertex e+1, its outward normal to the right
+  // of that edge (the vertices run counter-clockwise). Before it, at vertex e
+  // (for vertex 0: after the last facet), a cap if the vertex is sharp.
+  std::vector<Eigen::Vector3d>& rows = scratch.rows;
+  rows.clear();
+  auto add_cap = [&](std::size_t e) {
+    const Vector2& in = direction[e == 0 ? m - 1 : e - 1];
+    const Vector2& out = direction[e];
+    // cos of the interior angle: the directions from the vertex to its two
+    // neighbours are −in and out.
+    if (!(-in.dot(out) > kCapCosine)) return;
+    const Vector2 outward = in - out;  // along the vertex's outward bisector
+    const Vector2& v = hull[e];
+    if (std::abs(outward.x()) >= std::abs(outward.y())) {
+      const double s = outward.x() > 0.0 ? 1.0 : -1.0;
+      rows.emplace_back(s, 0.0, s * v.x());
+    } else {
+      const double s = outward.y() > 0.0 ? 1.0 : -1.0;
+      rows.emplace_back(0.0, s, s * v.y());
+    }
+  };
   for (std::size_t e = 0; e < m; ++e) {
+    if (e > 0) add_cap(e);
     const Vector2& a = hull[e];
-    const Vector2& b = hull[(e + 1) % m];
+    const Vector2& b = hull[e + 1 == m ? 0 : e + 1];
     const Vector2 normal(b.y() - a.y(), a.x() - b.x());
     // The midpoint makes the offset symmetric in the two vertices.
-    scratch.rows[e] = Eigen::Vector3d(normal.x(), normal.y(), normal.dot(0.5 * (a + b)));
+    rows.emplace_back(normal.x(), normal.y(), normal.dot(0.5 * (a + b)));
   }
-  assign_halfplanes(scratch.rows);
+  add_cap(0);
+  assign_halfplanes(rows);
 }
 
 std::vector<Vector2> Polytope::vertices_2d() const {

@@ -567,8 +567,9 @@ TEST(Polytope, RegularPolygonOfAnyRotationHasTheRowsOfItsVertices) {
     const int facets = test::uniform_int(rng, 3, 48);
     const double radius = std::pow(10.0, test::uniform(rng, -3.0, 5.0));
     const double reach = 0.7 * kMaxCoordinate - radius;
-    const Vector2 center = reach > 0 ? Vector2(test::uniform(rng, -reach, reach), test::uniform(rng, -reach, reach)) / std::sqrt(2.0)
-                                     : Vector2(0, 0);
+    const Vector2 center =
+        reach > 0 ? Vector2(test::uniform(rng, -reach, reach), test::uniform(rng, -reach, reach)) / std::sqrt(2.0)
+                  : Vector2(0, 0);
     double rotation = 0;
     switch (c % 6) {
       case 0: rotation = test::uniform(rng, -2 * std::numbers::pi, 2 * std::numbers::pi); break;  // the old path
@@ -634,13 +635,305 @@ TEST(Polytope, ConvexHullErrors) {
   expect_error([&] { Polytope::convex_hull(far); }, {"point 2", "3e+06", "kMaxCoordinate"});
 }
 
+// The reference for the hull tests below, in long double and by brute
+// force over the points themselves (no hull algorithm): distances to the
+// segments and triangles they span, whose union is their hull.
+namespace hull_reference {
+using LD = long double;
+struct Pt {
+  LD x, y;
+};
+Pt pt(const Vector2& p) { return {p.x(), p.y()}; }
+LD segment_distance(Pt p, Pt a, Pt b) {
+  const LD dx = b.x - a.x, dy = b.y - a.y;
+  const LD len2 = dx * dx + dy * dy;
+  LD t = len2 > 0 ? ((p.x - a.x) * dx + (p.y - a.y) * dy) / len2 : 0;
+  t = std::clamp<LD>(t, 0, 1);
+  return std::hypot(p.x - (a.x + t * dx), p.y - (a.y + t * dy));
+}
+LD orient(Pt a, Pt b, Pt c) { return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x); }
+// Distance from p to the points' hull, exact where it is above `enough`
+// (below, any value ≤ enough may be returned).
+LD hull_distance(Pt p, const std::vector<Pt>& q, LD enough) {
+  LD best = std::numeric_limits<LD>::infinity();
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    for (std::size_t j = i; j < q.size(); ++j) best = std::min(best, segment_distance(p, q[i], q[j]));
+  }
+  if (best <= enough) return best;
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    for (std::size_t j = i + 1; j < q.size(); ++j) {
+      for (std::size_t k = j + 1; k < q.size(); ++k) {
+        const LD o1 = orient(q[i], q[j], p), o2 = orient(q[j], q[k], p), o3 = orient(q[k], q[i], p);
+        if ((o1 >= 0 && o2 >= 0 && o3 >= 0) || (o1 <= 0 && o2 <= 0 && o3 <= 0)) return 0;
+      }
+    }
+  }
+  return best;
+}
+// The points' width: the narrowest strip that holds them, whose direction
+// is that of a line through two of them.
+LD width(const std::vector<Pt>& q) {
+  LD best = std::numeric_limits<LD>::infinity();
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    for (std::size_t j = i + 1; j < q.size(); ++j) {
+      const LD dx = q[j].x - q[i].x, dy = q[j].y - q[i].y, len = std::hypot(dx, dy);
+      if (len == 0) continue;
+      LD lo = 0, hi = 0;
+      for (const Pt& r : q) {
+        const LD d = (dx * (r.y - q[i].y) - dy * (r.x - q[i].x)) / len;
+        lo = std::min(lo, d);
+        hi = std::max(hi, d);
+      }
+      best = std::min(best, hi - lo);
+    }
+  }
+  return std::isfinite(best) ? best : 0;  // all points equal
+}
+}  // namespace hull_reference
+
+// The points exactly ("(x, y)", 17 digits), for a failure's trace.
+std::string cloud_text(const std::vector<Vector2>& cloud) {
+  std::string s;
+  for (const Vector2& p : cloud) s += format_point(p.data(), 2) + " ";
+  return s;
+}
+
+// Property: the hull of any cloud is refused as collinear exactly when its
+// points lie within the tolerance of one line, and is otherwise bounded,
+// holds every point and has every vertex within the tolerance of the
+// points' hull, tol = scaled_tolerance(max(1, largest |coordinate|)), all
+// checked in long double against the points themselves
+// (hull_reference): the vertices are every crossing of two rows that the
+// rows hold, and boundedness is that every direction along a row is
+// blocked by another row, by a margin. Clouds: random, wide polygons with
+// points along their edges (collinear to rounding, where the search for
+// the width must not stall), and near-collinear
+// at relative widths from 1e-17 to 0.1 (three-point needles as the testers
+// found, and long slivers of up to 12 points), 1e-4 to 1e6 m long, placed
+// up to 1e6 m from the origin (within the disc of that radius, where no
+// facet can leave the coordinate range). Before the tolerance and the caps,
+// [[0, 0], [1, 1], [2, 2.000000000000001]] built an unbounded strip, and
+// slivers' tips reached tol/angle beyond their vertex.
+TEST(Polytope, ConvexHullOfAnyCloudIsBoundedAndTight) {
+  using namespace hull_reference;
+  test::Rng rng(20270312);
+  int refused = 0, thin = 0, capped = 0, built = 0;
+  const int cases = 7000;
+  for (int c = 0; c < cases; ++c) {
+    const int kind = c % 7;
+    // Where and how long.
+    const double angle = (rng() % 4 == 0) ? static_cast<double>(rng() % 8) * std::numbers::pi / 4  // axes, diagonals
+                                          : test::uniform(rng, -4.0, 4.0);
+    const Vector2 u(std::cos(angle), std::sin(angle));
+    const Vector2 normal(-u.y(), u.x());
+    const double place = rng() % 5 == 0 ? 0.0 : std::pow(10.0, test::uniform(rng, -1.0, 6.0)) * 0.9;
+    const double place_angle = test::uniform(rng, -4.0, 4.0);
+    double length = std::pow(10.0, test::uniform(rng, -4.0, 6.0));
+    length = std::min(length, 2 * (0.99 * kMaxCoordinate - place));  // stays within the disc of radius 1e6
+    const Vector2 centre = place * Vector2(std::cos(place_angle), std::sin(place_angle));
+    const double relative_width = std::pow(10.0, test::uniform(rng, -17.0, -1.0));
+    std::vector<Vector2> cloud;
+    auto add = [&](double along, double across) {
+      const Vector2 p = centre + (along * length) * u + (across * length * relative_width) * normal;
+      cloud.push_back(p);
+    };
+    switch (kind) {
+      case 0: {  // random in a square
+        const int n = test::uniform_int(rng, 3, 12);
+        for (int i = 0; i < n; ++i) {
+          cloud.push_back(centre + 0.5 * length * Vector2(test::uniform(rng, -1, 1), test::uniform(rng, -1, 1)));
+        }
+        break;
+      }
+      case 1:  // the testers' needle: two points on a line, a third just off it
+      case 2:
+        add(-0.5, 0);
+        add(0, 0);
+        add(0.5, kind == 1 ? 1.0 : test::uniform(rng, -1, 1));
+        break;
+      case 3:  // three points, the middle one off the line
+        add(-0.5, 0);
+        add(test::uniform(rng, -0.49, 0.49), test::uniform(rng, -1, 1));
+        add(0.5, 0);
+        break;
+      case 6: {  // a wide polygon with points along its edges, collinear to rounding
+        const int corners = test::uniform_int(rng, 3, 5);
+        std::vector<Vector2> corner;
+        for (int i = 0; i < corners; ++i) {
+          const double a = angle + 2 * std::numbers::pi * (i + test::uniform(rng, -0.2, 0.2)) / corners;
+          corner.push_back(centre + 0.5 * length * Vector2(std::cos(a), std::sin(a)));
+        }
+        for (int i = 0; i < corners; ++i) {
+          const Vector2& a = corner[static_cast<std::size_t>(i)];
+          const Vector2& b = corner[static_cast<std::size_t>((i + 1) % corners)];
+          cloud.push_back(a);
+          for (int k = test::uniform_int(rng, 0, 3); k > 0; --k) {
+            cloud.push_back(a + test::uniform(rng, 0, 1) * (b - a));
+          }
+        }
+        break;
+      }
+      default: {  // a sliver of up to 12 points, ends included, some repeated
+        const int n = test::uniform_int(rng, 3, 12);
+        add(-0.5, test::uniform(rng, -1, 1));
+        add(0.5, test::uniform(rng, -1, 1));
+        for (int i = 2; i < n; ++i) {
+          if (rng() % 6 == 0) {
+            cloud.push_back(cloud[rng() % cloud.size()]);
+          } else {
+            add(test::uniform(rng, -0.5, 0.5), test::uniform(rng, -1, 1));
+          }
+        }
+        break;
+      }
+    }
+    double extent = 1.0;
+    for (const Vector2& p : cloud) extent = std::max({extent, std::abs(p.x()), std::abs(p.y())});
+    const double tol = scaled_tolerance(extent);
+    std::vector<Pt> q;
+    for (const Vector2& p : cloud) q.push_back(pt(p));
+    const LD reference_width = hull_reference::width(q);
+    SCOPED_TRACE(testing::Message() << "case " << c << " (kind " << kind << "), width "
+                                    << static_cast<double>(reference_width) << ", tol " << tol << ", points "
+                                    << cloud_text(cloud));
+    std::optional<Polytope> hull;
+    try {
+      hull = Polytope::convex_hull(cloud);
+    } catch (const GeometryError& e) {
+      const std::string what = e.what();
+      ASSERT_NE(what.find("collinear"), std::string::npos) << what;
+      EXPECT_NE(kind, 6) << "a wide polygon refused: " << what;
+      // Refused only when the points are within tol of one line (to the
+      // rounding of the hull's own width, ~ε times its extent).
+      EXPECT_LE(reference_width, 2 * tol + 16 * kEps * extent) << what;
+      ++refused;
+      continue;
+    }
+    const Polytope& P = *hull;
+    ++built;
+    // Accepted only when they are not (the same rounding the other way).
+    EXPECT_GE(reference_width, 2 * tol - 16 * kEps * extent);
+    if (reference_width < 1e-6 * length) ++thin;
+    const int m = P.num_facets();
+    int axis_rows = 0;
+    for (int i = 0; i < m; ++i) axis_rows += (P.A()(i, 0) == 0 || P.A()(i, 1) == 0);
+    if (axis_rows > 0 && reference_width < 1e-3 * length) ++capped;
+    // Holds every point.
+    for (const Vector2& p : cloud) {
+      LD worst = -std::numeric_limits<LD>::infinity();
+      for (int i = 0; i < m; ++i) {
+        worst = std::max(worst, P.A()(i, 0) * static_cast<LD>(p.x()) + P.A()(i, 1) * static_cast<LD>(p.y()) - P.b()[i]);
+      }
+      EXPECT_LE(static_cast<double>(worst), tol) << "a point outside: " << p.transpose();
+    }
+    // Bounded, by a margin: for every direction d along a row's line, some
+    // row has a·d >= sin(0.25) (its normals leave no gap beyond π − 0.5).
+    EXPECT_TRUE(P.is_bounded());
+    for (int i = 0; i < m; ++i) {
+      for (const LD sign : {1.0L, -1.0L}) {
+        const LD dx = -sign * P.A()(i, 1), dy = sign * P.A()(i, 0);
+        LD best = -2;
+        for (int j = 0; j < m; ++j) best = std::max(best, P.A()(j, 0) * dx + P.A()(j, 1) * dy);
+        EXPECT_GE(static_cast<double>(best), 0.24) << "row " << i << ": a direction with no row ahead";
+      }
+    }
+    // Every vertex (a crossing of two rows that every row holds) within tol
+    // of the points' hull.
+    int vertices = 0;
+    double farthest = 0;
+    for (int i = 0; i < m; ++i) {
+      for (int j = i + 1; j < m; ++j) {
+        const LD a0 = P.A()(i, 0), a1 = P.A()(i, 1), b0 = P.b()[i];
+        const LD c0 = P.A()(j, 0), c1 = P.A()(j, 1), d0 = P.b()[j];
+        const LD det = a0 * c1 - a1 * c0;
+        if (det == 0) continue;
+        const Pt x{(b0 * c1 - a1 * d0) / det, (a0 * d0 - b0 * c0) / det};
+        LD worst = -std::numeric_limits<LD>::infinity();
+        for (int k = 0; k < m; ++k) worst = std::max(worst, P.A()(k, 0) * x.x + P.A()(k, 1) * x.y - P.b()[k]);
+        if (worst > tol / 16) continue;
+        ++vertices;
+        farthest = std::max(farthest, static_cast<double>(hull_distance(x, q, tol / 64)));
+      }
+    }
+    EXPECT_GE(vertices, 3);
+    EXPECT_LE(farthest, tol) << "a vertex off the points' hull";
+    // And the library's own vertices, which are within its tolerance of P.
+    for (const Vector2& v : P.vertices_2d()) {
+      EXPECT_LE(static_cast<double>(hull_distance(pt(v), q, tol)), tol + scaled_tolerance(P.scale())) << v.transpose();
+    }
+  }
+  // Every kind of case came up often.
+  EXPECT_GT(refused, 300);
+  EXPECT_GT(built, 3000);
+  EXPECT_GT(thin, 300);
+  EXPECT_GT(capped, 1000);
+}
+
+// The testers' clouds: the first two within the tolerance of a line,
+// refused as collinear; the last two slivers, bounded, whose tips end at
+// their vertices (a point a metre beyond is outside by the set's own
+// tolerance and by the points' one).
+TEST(Polytope, ConvexHullOfNearlyCollinearPointsIsRefusedOrBoundedAtItsTips) {
+  const std::vector<Vector2> diagonal = {{0, 0}, {1, 1}, {2, 2.000000000000001}};
+  expect_error([&] { Polytope::convex_hull(diagonal); },
+               {"the 3 points are collinear within the tolerance 2.84217e-14", "of one line",
+                "a hull needs 3 points not on one line"});
+  const std::vector<Vector2> flat = {{0, 0}, {1, 0}, {2, 1e-15}};
+  expect_error([&] { Polytope::convex_hull(flat); }, {"collinear within the tolerance"});
+  Polytope kept = Polytope::box(Vector2(0, 0), Vector2(1, 1));
+  const Polytope before = kept;
+  expect_error([&] { kept.assign_convex_hull(diagonal); }, {"collinear within the tolerance"});
+  EXPECT_TRUE(kept == before);
+  struct Sliver {
+    std::vector<Vector2> points;
+    std::vector<Vector2> tips;
+    Vector2 along;
+  };
+  const std::vector<Sliver> slivers = {
+      {{{0, 0}, {1, 0}, {0.5, 1e-13}}, {{0, 0}, {1, 0}}, {1, 0}},
+      {{{0, 0}, {1000, 0}, {2000, 1e-9}}, {{0, 0}, {2000, 1e-9}}, {1, 5e-13}},
+  };
+  for (const Sliver& s : slivers) {
+    const Polytope P = Polytope::convex_hull(s.points);
+    SCOPED_TRACE(P.to_string());
+    EXPECT_TRUE(P.is_bounded());
+    EXPECT_EQ(P.num_facets(), 5);  // three sides and two caps
+    const double tol = std::max(scaled_tolerance(P.scale()), scaled_tolerance(2000));
+    for (const Vector2& p : s.points) EXPECT_TRUE(P.contains(p, scaled_tolerance(P.scale()))) << p.transpose();
+    const Vector2 d = s.along.normalized();
+    for (const double beyond : {1e-6, 1.0, 100.0}) {
+      EXPECT_FALSE(P.contains(s.tips[1] + beyond * d, tol)) << beyond;
+      EXPECT_FALSE(P.contains(s.tips[0] - beyond * d, tol)) << beyond;
+    }
+    EXPECT_FALSE(P.contains(Vector2(100, 100), scaled_tolerance(100)));
+    const std::vector<Vector2> v = P.vertices_2d();
+    EXPECT_GE(v.size(), 2u);
+    for (const Vector2& x : v) {
+      double nearest = std::numeric_limits<double>::infinity();
+      for (const Vector2& p : s.points) nearest = std::min(nearest, (x - p).norm());
+      EXPECT_LE(nearest, tol) << x.transpose();
+    }
+  }
+  // A cap is axis-aligned, so within the coordinate range even where the
+  // line through the tip perpendicular to the sliver is not: this tip's
+  // bisector points at 45°, and that line would lie 1.41e6 m out.
+  const std::vector<Vector2> corner = {{1e6, 1e6}, {0, 0}, {0.5, 0}};
+  const Polytope C = Polytope::convex_hull(corner);
+  EXPECT_TRUE(C.is_bounded());
+  EXPECT_FALSE(C.contains(Vector2(1e6 + 1, 1e6 + 1), scaled_tolerance(2e6)));
+  for (const Vector2& p : corner) EXPECT_TRUE(C.contains(p, scaled_tolerance(1e6)));
+  // An ordinary hull has one row per edge, as before.
+  const std::vector<Vector2> triangle = {{0, 0}, {2, 0}, {1, 1.5}};
+  EXPECT_EQ(Polytope::convex_hull(triangle).num_facets(), 3);
+}
+
 // A point on an edge to rounding is not a vertex: the chain decides the
 // turn at it exactly. Here (43524.0, 19318.0) lies between (9287.4,
 // −47429.6) and (43570.1, 19407.9), 101 m from the latter, just inside
 // their line; kept as a vertex because the rounded turn said so, the row
 // of its short edge to (43570.1, 19407.9) cut the far corner (9287.4,
 // −47429.6) off by 3e-9 m, 4.4 times the tolerance (found by
-// the hull's property test).
+// ConvexHullOfAnyCloudIsBoundedAndTight).
 TEST(Polytope, ConvexHullDecidesTurnsExactly) {
   const std::vector<Vector2> cloud = {{-46607.43488644329, 6594.274552628358},
                                       {9287.4447854262, -47429.579460614135},

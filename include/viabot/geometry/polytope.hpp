@@ -102,16 +102,47 @@ class Polytope {
   /// beyond kMaxCoordinate) the whole plane.
   void assign_regular_polygon(int facets, double radius, const Vector2& center = Vector2::Zero(),
                               double rotation = 0.0);
-  /// Convex hull of points in the plane. Needs at least three points that are
-  /// not collinear (GeometryError "collinear" otherwise). Duplicates and
-  /// interior points are allowed and dropped. Facets are in counter-clockwise
-  /// order of the hull. Its vertices are the points' extreme points, each
-  /// turn decided exactly (not by the rounded cross product, which kept
-  /// points just inside an edge as vertices).
+  /// Convex hull of points in the plane, each coordinate within
+  /// kMaxCoordinate. Duplicates and interior points are allowed and dropped.
+  ///
+  /// Collinear points, exactly or within the tolerance, are refused. Let
+  /// S = max(1, the largest |coordinate|) and tol = scaled_tolerance(S).
+  /// Fewer than three points, or points on one line, throw GeometryError
+  /// "... collinear ..."; points that all lie within tol of one line (the
+  /// hull is at most 2·tol wide) throw "... collinear within the tolerance
+  /// ...". Such a hull is thinner than the rounding its rows carry (their
+  /// offsets are known to ~ε·S): two of its sides could come out opposite,
+  /// the set an unbounded strip, and one ulp more or less in a coordinate
+  /// would decide between collinear and not.
+  ///
+  /// Any wider hull is built, however thin: a sliver is a valid set here,
+  /// and what it can serve for is for the layers above to say (a behavior
+  /// flags a soft set thinner than its robot can enter, kThinSet). The
+  /// result is bounded, its normals leaving no gap wider than π − 0.5 rad;
+  /// it contains every point within tol; each of its vertices lies within
+  /// tol of the points' hull (Polytope.ConvexHullOfAnyCloudIsBoundedAndTight).
+  ///
+  /// Rows: facet k joins hull vertex k to vertex k+1, counter-clockwise from
+  /// the point of least x (then least y). The vertices are the points'
+  /// extreme points, each turn decided exactly (not by the rounded cross
+  /// product, which kept points just inside an edge as vertices). A vertex whose interior angle is
+  /// below 0.5 rad also gets a cap, just before the facet that starts there
+  /// (vertex 0's after the last facet): the axis-aligned supporting line
+  /// through it whose normal is nearest its outward bisector, one of
+  /// x ≤ v.x, −x ≤ −v.x, y ≤ v.y, −y ≤ −v.y (exact, and within the
+  /// coordinate range). Without it, at a tip of angle α, contains(x, tol)
+  /// holds up to tol/α beyond the vertex along the sliver, rounding can move
+  /// the crossing of the two facet lines by ~ε·S/α, and is_bounded() (whose
+  /// linear programs work to 1e-12) calls the set unbounded for α below
+  /// that: [[0, 0], [1000, 0], [2000, 1e-9]] was. A hull without such a
+  /// vertex has exactly one row per edge, in that order.
   static Polytope convex_hull(std::span<const Vector2> points);
   /// *this = convex_hull(points), the same rows, in this polytope's buffer
   /// (no allocation once it, and this thread, have held as many). Throws as
-  /// convex_hull() does, before any change.
+  /// convex_hull() does: before any change, except for a facet beyond
+  /// kMaxCoordinate (a hull near a corner of the coordinate range, where a
+  /// facet can lie up to √2·kMaxCoordinate from the origin), after which
+  /// *this is the whole plane.
   void assign_convex_hull(std::span<const Vector2> points);
 
   int dim() const { return dim_; }
