@@ -73,7 +73,8 @@ void normalize_row(const Eigen::MatrixBase<Row>& a, double b, int i, double* out
 void normalize_planar_row(const Eigen::Vector3d& row, int i, double* out, double& out_b) {
   const double a0 = row[0], a1 = row[1], b = row[2];
   const double norm = std::sqrt(a0 * a0 + a1 * a1);
-  const bool plain = std::isfinite(a0) && std::isfinite(a1) && std::isfinite(b) && std::isfinite(norm) && norm >= 1e-150;
+  const bool plain =
+      std::isfinite(a0) && std::isfinite(a1) && std::isfinite(b) && std::isfinite(norm) && norm >= 1e-150;
   if (plain) {
     out[0] = a0 / norm + 0.0;
     out[1] = a1 / norm + 0.0;

@@ -125,12 +125,12 @@ class Polytope {
   /// Rows: facet k joins hull vertex k to vertex k+1, counter-clockwise from
   /// the point of least x (then least y). The vertices are the points'
   /// extreme points, each turn decided exactly (not by the rounded cross
-  /// product, which kept points just inside an edge as vertices). A vertex whose interior angle is
-  /// below 0.5 rad also gets a cap, just before the facet that starts there
-  /// (vertex 0's after the last facet): the axis-aligned supporting line
-  /// through it whose normal is nearest its outward bisector, one of
-  /// x ≤ v.x, −x ≤ −v.x, y ≤ v.y, −y ≤ −v.y (exact, and within the
-  /// coordinate range). Without it, at a tip of angle α, contains(x, tol)
+  /// product, which kept points just inside an edge as vertices). A vertex
+  /// whose interior angle is below 0.5 rad also gets a cap, just before the
+  /// facet that starts there (vertex 0's after the last facet): the
+  /// axis-aligned supporting line through it whose normal is nearest its
+  /// outward bisector, one of x ≤ v.x, −x ≤ −v.x, y ≤ v.y, −y ≤ −v.y
+  /// (exact, and within the coordinate range). Without it, at a tip of angle α, contains(x, tol)
   /// holds up to tol/α beyond the vertex along the sliver, rounding can move
   /// the crossing of the two facet lines by ~ε·S/α, and is_bounded() (whose
   /// linear programs work to 1e-12) calls the set unbounded for α below
