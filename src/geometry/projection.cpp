@@ -152,6 +152,13 @@ bool solve_projection(const Eigen::Ref<const Polytope::Matrix>& A, const Eigen::
         }
         return false;
       }
+      // A step of infinite length is rounding, not geometry: u_c / r_c
+      // overflows for a rate r_c of 1e-287 (a pair of active rows 1e-12 rad
+      // from opposite, and a row in their span; found by fuzz_polytope), and
+      // then t_full = t_dual = ∞ would admit a dependent row as a full step,
+      // one more active row than dimensions. Such a solve has failed; the
+      // caller's fallback answers it.
+      if (!(std::min(t_full, t_dual) < std::numeric_limits<double>::infinity())) return false;
       if (t_full <= t_dual) {
         for (int k = 0; k < n; ++k) s.x[k] -= t_full * z[k];
         for (int c = 0; c < s.q; ++c) s.u[c] = std::max(0.0, s.u[c] - t_full * r[c]);

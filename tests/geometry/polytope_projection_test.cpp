@@ -453,6 +453,29 @@ TEST(Projection, CyclingOnAlmostOppositeFacetsEnds) {
   EXPECT_LE(S.max_violation(x), 4.0 * scaled_tolerance(S.scale()) + tol_of(S, x)) << x.transpose();
 }
 
+// Two rows 4e-12 rad from opposite, active together with multipliers 6e22,
+// and a third in their span at a rate of 5e-287: found by fuzz_polytope.
+// The dual step u / r overflowed to ∞, equal to the full step's ∞, and the
+// method admitted the dependent row: three active rows in the plane (an
+// internal error). An infinite step now fails the solve, and the fallback
+// answers, within the tolerance.
+TEST(Projection, AnInfiniteStepIsNotTaken) {
+  Polytope::Matrix A(6, 2);
+  Vector b(6);
+  A << 4.0258900909694935e-12, 1, 1, 5.2293069236493506e-108, 0.29189538906282586, 0.95645025058487054,
+      1.8970030045224985e-298, 1, 4.5848278676227938e-47, -1, 0, -1;
+  b << 0, 1.4601663910068328e-98, 5.7994403238106049e-09, 1.889578014199949e-298, -1.0000004617730587,
+      -1.015224238445686;
+  const Polytope S = Polytope::from_halfspaces(A, b);
+  ASSERT_FALSE(S.is_empty());
+  for (const Vector2& y : {Vector2(8.0947715414629834e-320, 0), Vector2(0, 0)}) {
+    const Vector x = S.project(Vector(y));
+    EXPECT_LE(S.max_violation(x), 16.0 * tol_of(S, x)) << x.transpose();
+    const Vector2 x2 = S.project_2d(y);
+    EXPECT_EQ(Vector(x2), x);
+  }
+}
+
 TEST(Projection, EmptySetThrows) {
   const Polytope E = Polytope::from_halfplanes(
       std::vector<Eigen::Vector3d>{{1, 0, 0}, {-1, 0, -1}, {0, 1, 1}});
