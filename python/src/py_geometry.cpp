@@ -256,11 +256,11 @@ the copy may compare unequal (==) to the original.
       .def("__eq__", &equal_or_not_implemented<Polytope>, py::arg("other"),
            "Row-wise equality of the stored representation (bit-identical rows), for another Polytope; False for "
            "anything else.")
-      // The state is (A, b, dim). Unpickling rebuilds the set with
-      // from_halfspaces(), which normalizes the stored (already normalized)
-      // rows again: the same set, but rows can move by an ulp, so
-      // pickle.loads(pickle.dumps(p)) == p is not guaranteed. Polytope has
-      // no public constructor that takes rows as they are stored.
+      // The state is (A, b, dim). Unpickling keeps the stored rows as they
+      // are (from_stored_rows()), so pickle.loads(pickle.dumps(p)) == p bit
+      // for bit; from_halfspaces() would normalize them again and could
+      // move them by an ulp. A state whose rows are not unit normals (not
+      // written by a Polytope) is refused with GeometryError.
       .def(py::pickle(
           [](const Polytope& p) { return py::make_tuple(to_array_2d(p.A()), to_array(Vector(p.b())), p.dim()); },
           [](const py::tuple& t) {
@@ -271,8 +271,8 @@ the copy may compare unequal (==) to the original.
             if (!a || !b) throw InputError(std::string(what) + " with A and b arrays of numbers");
             if (a.size() == 0) return Polytope(dim);
             const Matrix rows = to_matrix(a, "Polytope: the pickled A", dim);
-            return Polytope::from_halfspaces(rows,
-                                             to_vector(b, "Polytope: the pickled b", static_cast<int>(rows.rows())));
+            return Polytope::from_stored_rows(rows,
+                                              to_vector(b, "Polytope: the pickled b", static_cast<int>(rows.rows())));
           }));
 }
 

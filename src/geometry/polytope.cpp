@@ -166,6 +166,36 @@ Polytope Polytope::from_halfspaces(const Eigen::Ref<const Matrix>& A, const Eige
   return P;
 }
 
+Polytope Polytope::from_stored_rows(const Eigen::Ref<const Matrix>& A, const Eigen::Ref<const Vector>& b) {
+  check_dim(static_cast<int>(A.cols()), "Polytope::from_stored_rows");
+  if (A.rows() != b.size())
+    throw GeometryError("Polytope::from_stored_rows: A has " + std::to_string(A.rows()) +
+                        " rows but b has " + std::to_string(b.size()) + " entries; they must agree");
+  // A stored row is a/‖a‖ with each entry rounded once, so its squared norm
+  // is 1 within a few ε; 64 ε says "normalized" without admitting a row that
+  // from_halfspaces() would have changed by more than rounding.
+  constexpr double kUnitNorm = 64.0 * kEps;
+  for (Eigen::Index i = 0; i < A.rows(); ++i) {
+    auto row = [&] {
+      const Eigen::RowVectorXd a = A.row(i);  // exact: such rows differ from unit length in far digits
+      return "Polytope::from_stored_rows: row " + std::to_string(i) + " (a = " + format_point(a.data(), a.size()) +
+             ", b = " + format_exact(b[i]) + ")";
+    };
+    if (!A.row(i).allFinite() || !std::isfinite(b[i]))
+      throw GeometryError(row() + " has a non-finite entry; every entry must be finite");
+    if (!(std::abs(A.row(i).squaredNorm() - 1.0) <= kUnitNorm))
+      throw GeometryError(row() + " has a normal of length " + format_exact(A.row(i).norm()) +
+                          "; a stored row's normal has unit length (use from_halfspaces for any other)");
+    if (!(std::abs(b[i]) <= kMaxCoordinate))
+      throw GeometryError(row() + " lies at distance " + format_exact(std::abs(b[i])) +
+                          " from the origin, beyond kMaxCoordinate = " + format_value(kMaxCoordinate));
+  }
+  Polytope P(A, b);
+  const Eigen::Index entries = (A.cols() + 1) * A.rows();
+  for (Eigen::Index k = 0; k < entries; ++k) P.coefficients_[static_cast<std::size_t>(k)] += 0.0;
+  return P;
+}
+
 void Polytope::assign_halfplanes(std::span<const Eigen::Vector3d> rows) {
   dim_ = 2;
   resize_rows(static_cast<int>(rows.size()));

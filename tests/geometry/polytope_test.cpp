@@ -124,6 +124,51 @@ TEST(Polytope, FromHalfspacesNormalizesRows) {
   for (int i = 0; i < P.num_facets(); ++i) EXPECT_NEAR(P.A().row(i).norm(), 1.0, 1e-15);
 }
 
+// Stored rows read back are the polytope, bit for bit, where normalizing
+// them again is not: over 3000 random sets of every kind (hulls, polygons,
+// half-spaces in 1 … 3 dimensions, rows of any magnitude normalized), and
+// from_halfspaces() of the same rows differs for some of them, which is
+// why from_stored_rows() exists. What is not a stored row is refused.
+TEST(Polytope, StoredRowsReadBackBitForBit) {
+  test::Rng rng(20261223);
+  int renormalized_differs = 0;
+  for (int c = 0; c < 3000; ++c) {
+    const int n = 1 + c % 3;
+    const Polytope p = test::random_mixed_set(rng, n);
+    const Polytope q = Polytope::from_stored_rows(p.A(), p.b());
+    ASSERT_EQ(q, p) << c;
+    ASSERT_EQ(q.scale(), p.scale()) << c;
+    ASSERT_EQ(q.dim(), p.dim()) << c;
+    if (p.num_facets() > 0 && !(Polytope::from_halfspaces(p.A(), p.b()) == p)) ++renormalized_differs;
+  }
+  EXPECT_GT(renormalized_differs, 0);
+  const Polytope odd = Polytope::from_halfspaces(rows({{3, 7}}), vec({1}));
+  EXPECT_EQ(Polytope::from_stored_rows(odd.A(), odd.b()), odd);
+  EXPECT_FALSE(std::signbit(Polytope::from_stored_rows(rows({{-0.0, 1}}), vec({-0.0})).A()(0, 0)));
+  EXPECT_EQ(Polytope::from_stored_rows(Polytope::Matrix(0, 3), Vector(0)), Polytope::whole_space(3));
+
+  auto message = [](const Polytope::Matrix& A, const Vector& b) {
+    try {
+      (void)Polytope::from_stored_rows(A, b);
+    } catch (const GeometryError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(message(rows({{1, 0}, {0, 2}}), vec({1, 1})),
+            "Polytope::from_stored_rows: row 1 (a = (0, 2), b = 1) has a normal of length 2; a stored row's normal "
+            "has unit length (use from_halfspaces for any other)");
+  // Off unit length in the seventh digit, and said so exactly.
+  EXPECT_NE(message(rows({{1, 0}, {0.6, 0.8000001}}), vec({1, 1}))
+                .find("row 1 (a = (0.6, 0.8000001), b = 1) has a normal of length 1.00000008"),
+            std::string::npos);
+  EXPECT_NE(message(rows({{1, 0}}), vec({NAN})).find("row 0 (a = (1, 0), b = nan) has a non-finite entry"),
+            std::string::npos);
+  EXPECT_NE(message(rows({{1, 0}}), vec({1e7})).find("beyond kMaxCoordinate"), std::string::npos);
+  EXPECT_NE(message(rows({{1, 0}}), vec({1, 2})).find("A has 1 rows but b has 2 entries"), std::string::npos);
+  EXPECT_NE(message(Polytope::Matrix(0, 0), Vector(0)).find("dimension 0 is not allowed"), std::string::npos);
+}
+
 TEST(Polytope, NegativeZeroIsStoredAsPositiveZero) {
   const Polytope P = Polytope::from_halfspaces(rows({{-0.0, 1}}), vec({-0.0}));
   EXPECT_FALSE(std::signbit(P.A()(0, 0)));

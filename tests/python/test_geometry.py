@@ -194,14 +194,17 @@ def test_a_tolerance_must_be_a_finite_number_at_least_zero():
     assert p.contains([1.05, 0.5], tol=0.1) and not p.contains([1.05, 0.5])
 
 
-@pytest.mark.xfail(strict=True, reason="needs a C++ constructor from rows stored as they are (not normalized again); "
-                                       "unpickling goes through from_halfspaces, which normalizes the normalized rows "
-                                       "once more and moves them by an ulp")
 def test_pickle_round_trip_is_bit_for_bit():
     import pickle
     for p in (Polytope.from_halfspaces([[1.0, 2.0]], [1.0]), Polytope.from_halfspaces([[3.0, 7.0]], [1.0]),
-              Polytope.regular_polygon(7, 0.3), Polytope.convex_hull([[0, 0], [1, 0.3], [0.2, 1]])):
-        assert pickle.loads(pickle.dumps(p)) == p
+              Polytope.regular_polygon(7, 0.3), Polytope.convex_hull([[0, 0], [1, 0.3], [0.2, 1]]),
+              Polytope.from_halfspaces([[1.0, 0.0, 2.0], [0.0, -3.0, 1.0]], [1.0, 2.0])):
+        q = pickle.loads(pickle.dumps(p))
+        assert q == p
+        assert q.scale == p.scale
+    # A state that no Polytope wrote (rows not of unit length) is refused.
+    with pytest.raises(viabot.GeometryError, match=r"row 0 .* has a normal of length 5; a stored row's normal has unit"):
+        Polytope.__new__(Polytope).__setstate__((np.array([[3.0, 4.0]]), np.array([1.0]), 2))
 
 
 def test_pickle_round_trip_is_the_same_set_and_refuses_a_malformed_state():

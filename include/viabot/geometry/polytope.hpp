@@ -63,6 +63,15 @@ class Polytope {
   ///    by its offset, and so is a normal tiny beside its offset, such as
   ///    ([1e-13, 0], 1), a half-plane 1e13 m away).
   static Polytope from_halfspaces(const Eigen::Ref<const Matrix>& A, const Eigen::Ref<const Vector>& b);
+  /// { x : A x ≤ b } from rows as A() and b() of a polytope give them, kept
+  /// bit for bit (−0.0 becomes +0.0, as every constructor stores it): so a
+  /// polytope written out and read back is == to the one written, which
+  /// from_halfspaces() cannot promise (normalizing a normalized row again
+  /// can move it by an ulp). For serialization. Throws GeometryError for
+  /// the first row that has a non-finite entry, whose normal is not of unit
+  /// length to rounding (|‖a‖² − 1| > 64 ε: "use from_halfspaces"), or that
+  /// lies beyond kMaxCoordinate, and when A.rows() != b.size().
+  static Polytope from_stored_rows(const Eigen::Ref<const Matrix>& A, const Eigen::Ref<const Vector>& b);
   /// Convenience for the plane: rows (a1, a2, b) meaning a1 x + a2 y ≤ b.
   static Polytope from_halfplanes(std::span<const Eigen::Vector3d> rows);
   /// *this = from_halfplanes(rows), bit for bit, in this polytope's own
