@@ -82,7 +82,21 @@ INSTANTIATE_TEST_SUITE_P(
       return n;
     });
 
-class OutputReaderScratch : public testing::ScratchDir {};
+class OutputReaderScratch : public testing::ScratchDir {
+ protected:
+  // Writes `contents` to `path` and reads it back with `read`: the reader's
+  // OutputError message, or "accepted".
+  template <class Read>
+  static std::string refusal_of(const fs::path& path, const std::string& contents, Read read) {
+    spit(path, contents);
+    try {
+      read(path);
+    } catch (const OutputError& e) {
+      return e.what();
+    }
+    return "accepted";
+  }
+};
 
 // Coordinates beyond what a run can write are refused, naming the file, the
 // line or set, the field and what is allowed. Before, trajectory.csv took
@@ -91,14 +105,9 @@ class OutputReaderScratch : public testing::ScratchDir {};
 // too big) for the size of the input"), or drew unreadable axes.
 TEST_F(OutputReaderScratch, CoordinatesBeyondTheRangeAreRefusedByFileLineAndField) {
   const std::string header = "t,robot,x,y,theta,v,w,mode,behavior\n";
-  const auto trajectory_refusal = [&](const std::string& row) -> std::string {
-    spit(root_ / "trajectory.csv", header + "0,r,0,0,0,0,0,viable,b\n" + row);
-    try {
-      read_trajectory_csv(root_ / "trajectory.csv");
-    } catch (const OutputError& e) {
-      return e.what();
-    }
-    return "accepted";
+  const auto trajectory_refusal = [&](const std::string& row) {
+    return refusal_of(root_ / "trajectory.csv", header + "0,r,0,0,0,0,0,viable,b\n" + row,
+                      [](const auto& path) { (void)read_trajectory_csv(path); });
   };
   const std::string file = (root_ / "trajectory.csv").string();
   EXPECT_EQ(trajectory_refusal("0.1,r,1e308,0,0,0,0,viable,b\n"),
@@ -110,14 +119,10 @@ TEST_F(OutputReaderScratch, CoordinatesBeyondTheRangeAreRefusedByFileLineAndFiel
   // it (a step's rounding).
   EXPECT_EQ(trajectory_refusal("0.1,r,1000000.000001,-1000000,1e300,1e300,1e300,viable,b\n"), "accepted");
 
-  const auto sets_refusal = [&](const std::string& set) -> std::string {
-    spit(root_ / "sets.json", "{\"format\": \"viabot-sets\", \"version\": 1,\n\"sets\": [\n" + set + "\n]}\n");
-    try {
-      read_sets_json(root_ / "sets.json");
-    } catch (const OutputError& e) {
-      return e.what();
-    }
-    return "accepted";
+  const auto sets_refusal = [&](const std::string& set) {
+    return refusal_of(root_ / "sets.json",
+                      "{\"format\": \"viabot-sets\", \"version\": 1,\n\"sets\": [\n" + set + "\n]}\n",
+                      [](const auto& path) { (void)read_sets_json(path); });
   };
   const std::string sets = (root_ / "sets.json").string();
   const auto set = [](const std::string& vertices, bool unbounded, const std::string& clip) {
