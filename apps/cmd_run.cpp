@@ -46,24 +46,6 @@ class ProgressBar {
   std::chrono::steady_clock::time_point last_ = start_;
 };
 
-// An error of the computing layers inside the run ("robot 'r' at t = 2 s
-// (supervisor): ...": a set built beyond the coordinate range, a profile
-// that overflows) names the scenario file too, as the loader's errors do;
-// it has no line, since it comes of the run, not of one line. Its type, and
-// so the exit status, stay.
-template <class Run>
-auto run_in_scenario_file(const std::string& file, Run&& run) {
-  try {
-    return run();
-  } catch (const GeometryError& e) {
-    throw GeometryError(file + ": " + e.what());
-  } catch (const ModelError& e) {
-    throw ModelError(file + ": " + e.what());
-  } catch (const BehaviorError& e) {
-    throw BehaviorError(file + ": " + e.what());
-  }
-}
-
 }  // namespace
 
 std::vector<std::string> run_output_names(bool plot, bool html, const std::vector<std::string>& formats) {

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "viabot/core/error.hpp"
 #include "viabot/io/scenario.hpp"
 
 namespace viabot::cli {
@@ -40,6 +41,24 @@ struct RecordOptions {
 /// run_scenario() writes: run_scenario.hpp), for check_output_names().
 /// Throws OutputError for an unknown format, as the run would.
 std::vector<std::string> run_output_names(bool plot, bool html, const std::vector<std::string>& formats);
+
+// An error of the computing layers inside the run ("robot 'r' at t = 2 s
+// (supervisor): ...": a set built beyond the coordinate range, a profile
+// that overflows) names the scenario file too, as the loader's errors do;
+// it has no line, since it comes of the run, not of one line. Its type, and
+// so the exit status, stay.
+template <class Run>
+auto run_in_scenario_file(const std::string& file, Run&& run) {
+  try {
+    return run();
+  } catch (const GeometryError& e) {
+    throw GeometryError(file + ": " + e.what());
+  } catch (const ModelError& e) {
+    throw ModelError(file + ": " + e.what());
+  } catch (const BehaviorError& e) {
+    throw BehaviorError(file + ": " + e.what());
+  }
+}
 
 /// Prints the loader's warnings on stderr.
 void print_warnings(const io::ScenarioSpec& spec);

@@ -126,6 +126,22 @@ run_viabot tamper_untouched plot tampered
 expect_status tamper_untouched 0
 rm -r tampered tampered_sets tampered_trajectory
 
+# A set that only the run builds, beyond the coordinate range: an intercept
+# disk of radius 1e6 m about the intruder's estimate (every number in the
+# file within range). `validate` runs the first step and refuses it with the
+# run's message, naming the file, the robot and the instant; before, it
+# called the file valid and `run` then failed.
+sed 's/radius: 0.05/radius: 1e6/' "$src/scenarios/surveillance/intercept.yaml" >far_disk.yaml
+grep -q 'radius: 1e6' far_disk.yaml || fail "the test did not change the intercept radius"
+for cmd in validate run; do
+  run_viabot "far_disk_$cmd" $cmd far_disk.yaml --out out_far_disk
+  [[ $cmd == validate ]] && run_viabot "far_disk_$cmd" validate far_disk.yaml
+  expect_status "far_disk_$cmd" 2
+  expect_stderr "far_disk_$cmd" "^viabot: far_disk.yaml: robot 'i1' at t = 0 s \(supervisor\): Polytope::regular_polygon: radius = 1082392.265235926 must be finite with \|value\| <= kMaxCoordinate"
+done
+expect_no_complete_run out_far_disk "a run whose first set is out of range"
+rm -rf far_disk.yaml out_far_disk
+
 run_viabot help --help
 expect_status help 0
 
