@@ -285,13 +285,19 @@ struct Simulation::Impl {
   };
 
   // Members in the order of their alignment, flags together. Its name is
-  // stats.name.
+  // stats.name; its state is its snapshot's q (snapshots_[i].q, the one
+  // copy: the supervisor reads it there, and the step moves it there), and
+  // its model the automaton's (the Impl's models_ keep them alive).
   struct Robot {
-    std::shared_ptr<const RobotModel> model;
-    StateVector q;
+    Robot(const RobotModel& model, const Behavior& behavior, double dt, const AutomatonOptions& options)
+        : automaton(model, behavior, dt, options) {}
+    const RobotModel& model() const { return automaton.model(); }
+
+    // In the record, not behind a pointer: no heap block of its own, whose
+    // chunk header and pointer cost 24 bytes per robot of a fleet.
+    BehaviorAutomaton automaton;
     Behavior base;
     std::vector<std::unique_ptr<SupervisorTask>> tasks;
-    std::unique_ptr<BehaviorAutomaton> automaton;
     std::string label;
     // Its only task, when that is robot avoidance: composed in place.
     AvoidRobotsTask* avoid_only = nullptr;
@@ -325,8 +331,8 @@ struct Simulation::Impl {
     bool deadlock_reported = false;
     // The sets in force: the automaton's, the one copy kept (once applied;
     // before, its behavior's own).
-    const Polytope& applied_soft() const { return automaton->behavior().soft_set; }
-    const Polytope& applied_hard() const { return automaton->behavior().hard_set; }
+    const Polytope& applied_soft() const { return automaton.behavior().soft_set; }
+    const Polytope& applied_hard() const { return automaton.behavior().hard_set; }
   };
 
   // The supervisor's view for one block: its own `self`, its own sink.
@@ -361,6 +367,10 @@ struct Simulation::Impl {
   World world_;
   SimulationOptions options_;
   ExecutionOptions execution_;
+  // The robots' models, each once in a row of robots that share it; the
+  // automata point to them, so they are declared before robots_ (and
+  // destroyed after).
+  std::vector<std::shared_ptr<const RobotModel>> models_;
   std::vector<Robot> robots_;
   // Name → index, so that adding N robots checks names in O(N), not O(N²).
   NameIndex index_of_;
@@ -416,22 +426,23 @@ struct Simulation::Impl {
     }
   }
 
-  // A robot's automaton and tasks are allocated one by one, away from its
-  // record, and a fleet's do not fit in the cache; asking for them two robots
-  // ahead hides their fetch behind the work on the robots before (at
-  // N = 10000 a robot-step took 0.85× the time, at N = 1000 the same).
+  // A fleet's records (each with its automaton) and tasks (allocated one by
+  // one, away from the records) do not fit in the cache; asking for them
+  // two robots ahead hides their fetch behind the work on the robots before
+  // (at N = 10000 a robot-step took 0.85× the time, at N = 1000 the same,
+  // when the automata were allocated apart too).
   static void prefetch_bytes(const void* p, std::size_t bytes) {
     const char* c = static_cast<const char*>(p);
     for (std::size_t offset = 0; offset < bytes; offset += 64) __builtin_prefetch(c + offset);
   }
   void prefetch_automaton(std::size_t i) const {
-    prefetch_bytes(robots_[i].automaton.get(), sizeof(BehaviorAutomaton));
+    prefetch_bytes(&robots_[i].automaton, sizeof(BehaviorAutomaton));
   }
   // The profile's terms, on the heap behind the automaton: asked for one
   // robot ahead, when the automaton that points to them, asked for two
   // ahead, is in the cache.
   void prefetch_profile(std::size_t i) const {
-    const auto& terms = robots_[i].automaton->behavior().profile.terms();
+    const auto& terms = robots_[i].automaton.behavior().profile.terms();
     prefetch_bytes(terms.data(), terms.size() * sizeof(VelocityProfile::Term));
   }
   void prefetch_automaton_and_task(std::size_t i) const {
@@ -519,7 +530,7 @@ struct Simulation::Impl {
       sink.event(t, self, "remedy_end", "the behavior's own set is back");
     }
     if (!view.profiles.empty()) {
-      r.automaton->profile_in_force().assign_sum(view.profiles);
+      r.automaton.profile_in_force().assign_sum(view.profiles);
       r.automaton_has_base = false;
       r.profile_is_base = false;
     } else if (!r.profile_is_base) {
@@ -533,7 +544,7 @@ struct Simulation::Impl {
   // (restored first when c sorts elsewhere among base's constants, or the
   // profile was composed otherwise).
   static void add_to_base_profile(Robot& r, const StateVector& c) {
-    VelocityProfile& profile = r.automaton->profile_in_force();
+    VelocityProfile& profile = r.automaton.profile_in_force();
     if (r.automaton_has_base && profile.replace_added_constant(r.automaton_constant, c)) return;
     if (!r.profile_is_base) restore_base_profile(r);
     r.automaton_constant = profile.add_constant(c);
@@ -544,10 +555,10 @@ struct Simulation::Impl {
   // The automaton's profile becomes base.profile again.
   static void restore_base_profile(Robot& r) {
     if (r.automaton_has_base) {
-      r.automaton->profile_in_force().remove_term(r.automaton_constant);
+      r.automaton.profile_in_force().remove_term(r.automaton_constant);
     } else {
       VIABOT_ASSERT(!r.base_profile_in_automaton, "a robot whose base profile is the automaton's composed another");
-      r.automaton->update_profile(r.base.profile);
+      r.automaton.update_profile(r.base.profile);
     }
     r.automaton_has_base = false;
     r.profile_is_base = true;
@@ -591,8 +602,8 @@ struct Simulation::Impl {
     const bool soft_changed = !r.applied || !(soft == r.applied_soft());
     const bool hard_changed = !r.applied || !(hard == r.applied_hard());
     if (soft_changed || hard_changed) {
-      const Vector2 x = RobotModel::position(r.q);
-      const std::uint32_t status = r.automaton->update_sets(soft, hard, t, set_velocity, &x);
+      const Vector2 x = RobotModel::position(snapshots_[static_cast<std::size_t>(self)].q);
+      const std::uint32_t status = r.automaton.update_sets(soft, hard, t, set_velocity, &x);
       report_set_status(r, self, status, t, sink);
       r.applied = true;
       r.applied_is_base = r.applied_soft() == r.base.soft_set && r.applied_hard() == r.base.hard_set;
@@ -617,10 +628,10 @@ struct Simulation::Impl {
   }
 
   void apply_remedy(Robot& r, int self, double t, const Vector2& x, bool record_now, Sink& sink) {
-    const double r_min = r.model->min_reachable_radius(options_.dt);
+    const double r_min = r.model().min_reachable_radius(options_.dt);
     const double radius = options_.remedy.radius > 0
                               ? options_.remedy.radius
-                              : std::max(10.0 * r_min, r.model->max_speed() * options_.automaton.stuck_time);
+                              : std::max(10.0 * r_min, r.model().max_speed() * options_.automaton.stuck_time);
     const double duration = options_.remedy.duration > 0 ? options_.remedy.duration : options_.automaton.stuck_time;
     r.remedy_set = std::make_unique<Polytope>(Polytope::regular_polygon(8, radius, x));
     r.remedy_until = t + duration;
@@ -629,7 +640,7 @@ struct Simulation::Impl {
     detail << "new set C' = octagon of radius " << format_value(radius) << " m about (" << format_value(x.x())
            << ", " << format_value(x.y()) << ") for " << format_value(duration) << " s";
     sink.event(t, self, "remedy", detail.str());
-    r.automaton->update_sets(*r.remedy_set, r.applied_hard(), t, Vector2::Zero());
+    r.automaton.update_sets(*r.remedy_set, r.applied_hard(), t, Vector2::Zero());
     r.applied_is_base = false;
     set_changed(r, self, true, t, record_now, sink);
   }
@@ -668,7 +679,7 @@ struct Simulation::Impl {
       r.stats.time_to_goal = t;
       return;
     }
-    if (d < r.best_goal_distance - r.model->max_speed() * options_.dt) {
+    if (d < r.best_goal_distance - r.model().max_speed() * options_.dt) {
       r.best_goal_distance = d;
       r.last_progress = t;
       r.deadlock_reported = false;
@@ -692,7 +703,7 @@ struct Simulation::Impl {
   void check_interval(Robot& r, const StepResult& s, const StateVector& q, double dt,
                       const std::array<Vector2, kSubSamples>& sub, Vector2* path_out) {
     RobotStats& st = r.stats;
-    const RobotModel& model = *r.model;
+    const RobotModel& model = r.model();
     const Vector2 x0 = RobotModel::position(q);
     path_out[0] = x0;
     for (int k = 0; k < kSubSamples; ++k) path_out[k + 1] = sub[static_cast<std::size_t>(k)];
@@ -730,33 +741,33 @@ struct Simulation::Impl {
   void step_robot(std::size_t i, double t, bool interval, bool record_now, Sink& sink) {
     Robot& r = robots_[i];
     const int self = static_cast<int>(i);
-    const Vector2 x = RobotModel::position(r.q);
-    const StepResult res = r.automaton->step(t, r.q);
+    RobotSnapshot& snap = snapshots_[i];
+    StateVector& q = snap.q;  // the robot's state, moved here at the end
+    const Vector2 x = RobotModel::position(q);
+    const StepResult res = r.automaton.step(t, q);
     handle_status(r, self, res, t, x, record_now, sink);
     track_goal(r, self, t, x, sink);
     if (record_now) {
       if (r.soft_pending) sink.set(r.soft_time, self, r.label, "soft", r.applied_soft());
       if (r.hard_pending) sink.set(r.hard_time, self, r.label, "hard", r.applied_hard());
       r.soft_pending = r.hard_pending = false;
-      if (record_trajectory_) sink.sample(t, self, r.q, res.u, res.mode, &r.label);
+      if (record_trajectory_) sink.sample(t, self, q, res.u, res.mode, &r.label);
     }
     ++r.stats.samples;
     if (res.mode == Mode::kViable) ++r.stats.samples_viable;
-    RobotSnapshot& snap = snapshots_[i];
     snap.u = res.u;
     snap.mode = res.mode;
-    snap.velocity = r.model->velocity(r.q, res.u);
+    snap.velocity = r.model().velocity(q, res.u);
     Vector2* path = &paths_[i * kPathPoints];
     if (interval) {
       std::array<Vector2, kSubSamples> sub;
-      const StateVector next = r.model->advance_sampled(r.q, res.u, options_.dt, sub);
-      check_interval(r, res, r.q, options_.dt, sub, path);
-      r.q = next;
+      const StateVector next = r.model().advance_sampled(q, res.u, options_.dt, sub);
+      check_interval(r, res, q, options_.dt, sub, path);
+      q = next;
     } else {
       for (int m = 0; m < kPathPoints; ++m) path[m] = x;
     }
-    snap.q = r.q;
-    positions_[i] = RobotModel::position(r.q);  // the next step's grid
+    positions_[i] = RobotModel::position(q);  // the next step's grid
   }
 
   // Minimum distance of robot i to the others over the interval, on the
@@ -831,19 +842,17 @@ int Simulation::add_robot(RobotSetup setup) {
     throw InputError(who + ": start position " + format_point(setup.start.data(), 2) +
                      " must lie within [-1e6, 1e6] m in x and y (kMaxCoordinate), as scenario files must");
   }
-  Impl::Robot r;
-  r.stats.name = setup.name;
-  r.model = std::move(setup.model);
-  r.q = setup.start;
-  r.q[2] = wrap_angle(r.q[2]);
-  r.base = std::move(setup.behavior);
-  r.tasks = std::move(setup.tasks);
-  r.label = r.base.name;
+  std::optional<Impl::Robot> built;
   try {
-    r.automaton = std::make_unique<BehaviorAutomaton>(*r.model, r.base, s.options_.dt, s.options_.automaton);
+    built.emplace(*setup.model, setup.behavior, s.options_.dt, s.options_.automaton);
   } catch (const BehaviorError& e) {
     throw BehaviorError(who + ": " + e.what());
   }
+  Impl::Robot& r = *built;
+  r.stats.name = setup.name;
+  r.base = std::move(setup.behavior);
+  r.tasks = std::move(setup.tasks);
+  r.label = r.base.name;
   Impl::Clearances obstacles;
   for (const auto& task : r.tasks) {
     if (const auto* oa = dynamic_cast<const ObstacleAvoidanceTask*>(task.get())) {
@@ -871,14 +880,15 @@ int Simulation::add_robot(RobotSetup setup) {
   }
   r.goal_tolerance = s.options_.deadlock.goal_tolerance > 0
                          ? s.options_.deadlock.goal_tolerance
-                         : std::max(0.1, r.model->max_speed() * s.options_.dt);
+                         : std::max(0.1, r.model().max_speed() * s.options_.dt);
+  RobotSnapshot snap;
+  snap.q = setup.start;
+  snap.q[2] = wrap_angle(snap.q[2]);
+  snap.u = r.model().stop_input(snap.q);
+  snap.velocity = StateVector::Zero(r.model().state_size());
+  if (s.models_.empty() || s.models_.back() != setup.model) s.models_.push_back(std::move(setup.model));
   s.robots_.push_back(std::move(r));
   s.index_of_.insert(static_cast<int>(s.robots_.size() - 1), s.name_of());
-  RobotSnapshot snap;
-  const auto& added = s.robots_.back();
-  snap.q = added.q;
-  snap.u = added.model->stop_input(added.q);
-  snap.velocity = StateVector::Zero(added.model->state_size());
   s.snapshots_.push_back(snap);
   return static_cast<int>(s.robots_.size()) - 1;
 }
@@ -891,7 +901,7 @@ const std::string& Simulation::robot_name(int i) const {
   return impl_->robots_.at(static_cast<std::size_t>(i)).stats.name;
 }
 const RobotModel& Simulation::robot_model(int i) const {
-  return *impl_->robots_.at(static_cast<std::size_t>(i)).model;
+  return impl_->robots_.at(static_cast<std::size_t>(i)).model();
 }
 const World& Simulation::world() const { return impl_->world_; }
 const SimulationOptions& Simulation::options() const { return impl_->options_; }
@@ -933,7 +943,7 @@ RunStats Simulation::run(RunObserver& observer) {
   s.cutoff_ = separation_cutoff();
   const double period = dt * static_cast<double>(every);
   double fastest = 0.0;
-  for (const auto& r : s.robots_) fastest = std::max(fastest, r.model->max_speed());
+  for (const auto& r : s.robots_) fastest = std::max(fastest, r.model().max_speed());
   s.fastest_step_ = fastest * dt;
   // The neighbour lists' skin: a robot at full speed moves half of it in
   // four steps, so the candidates last about that long; at most the
@@ -958,9 +968,9 @@ RunStats Simulation::run(RunObserver& observer) {
             r.base_profile_in_automaton = true;
           }
         }
-        const double reach = r.model->max_speed() * period;
+        const double reach = r.model().max_speed() * period;
         a->bind(reach + 1e-9 * std::max(1.0, reach));
-        const double needed = 2 * a->radius() + (r.model->max_speed() + fastest) * period;
+        const double needed = 2 * a->radius() + (r.model().max_speed() + fastest) * period;
         if (a->range() < needed) {
           warnings.emplace_back(static_cast<int>(i),
                                 "avoid_robots range " + format_value(a->range()) +
@@ -1120,9 +1130,10 @@ RunStats Simulation::run(RunObserver& observer) {
       if (separation_pending) take_separation();
     }
     if (k == 0) {
-      for (auto& r : s.robots_) {
-        r.automaton->reset(0.0, r.q);
-        if (r.automaton->mode() == Mode::kViable) r.stats.time_to_enter = 0.0;
+      for (std::size_t i = 0; i < n; ++i) {
+        auto& r = s.robots_[i];
+        r.automaton.reset(0.0, s.snapshots_[i].q);
+        if (r.automaton.mode() == Mode::kViable) r.stats.time_to_enter = 0.0;
       }
     }
     s.now_ = t;
@@ -1184,7 +1195,7 @@ RunStats Simulation::run(RunObserver& observer) {
       } else {
         observer.on_event(stats.simulated_time, static_cast<int>(i), "goal_not_reached",
                           "robot '" + r.stats.name + "' is " +
-                              format_value((RobotModel::position(r.q) - r.goal).norm()) +
+                              format_value((RobotModel::position(s.snapshots_[i].q) - r.goal).norm()) +
                               " m from its goal at the end of the run");
       }
     }
