@@ -1,7 +1,9 @@
 #include "viabot/sim/simulation.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <deque>
 #include <exception>
 #include <typeinfo>
 #include <functional>
@@ -79,6 +81,34 @@ bool inside_hull(std::span<const Vector2> points, const Vector2& p, Polytope& hu
     throw;
   }
 }
+
+// A robot's supervisor tasks, contiguous for the loops over them: a single
+// task (a fleet robot's robot avoidance) is kept in the list itself, more
+// in a vector. A vector of one pointer is a heap block of 32 bytes per
+// robot of a fleet.
+class TaskList {
+ public:
+  using Task = std::unique_ptr<SupervisorTask>;
+  TaskList() = default;
+  explicit TaskList(std::vector<Task>&& tasks) {
+    if (tasks.size() == 1 && tasks.front() != nullptr) {
+      one_ = std::move(tasks.front());
+    } else {
+      many_ = std::move(tasks);
+    }
+  }
+  std::size_t size() const { return one_ != nullptr ? 1 : many_.size(); }
+  bool empty() const { return size() == 0; }
+  Task* begin() { return one_ != nullptr ? &one_ : many_.data(); }
+  Task* end() { return begin() + size(); }
+  const Task* begin() const { return one_ != nullptr ? &one_ : many_.data(); }
+  const Task* end() const { return begin() + size(); }
+  Task& operator[](std::size_t k) { return begin()[k]; }
+
+ private:
+  Task one_;  // the only task, if there is one; else null, and the tasks are many_
+  std::vector<Task> many_;
+};
 
 // What one block of robots reports, in the order it reports it. Direct mode forwards
 // to the observer at once (one thread); buffered mode keeps the calls until
@@ -296,8 +326,12 @@ struct Simulation::Impl {
     // In the record, not behind a pointer: no heap block of its own, whose
     // chunk header and pointer cost 24 bytes per robot of a fleet.
     BehaviorAutomaton automaton;
-    Behavior base;
-    std::vector<std::unique_ptr<SupervisorTask>> tasks;
+    // The fixed part of its behavior (RobotSetup::behavior), in bases_:
+    // robots added one after another with the same fixed part, whole-plane
+    // sets and no profile of its own (see add_robot()) share one.
+    const Behavior* base_ = nullptr;
+    const Behavior& base() const { return *base_; }
+    TaskList tasks;
     std::string label;
     // Its only task, when that is robot avoidance: composed in place.
     AvoidRobotsTask* avoid_only = nullptr;
@@ -324,7 +358,8 @@ struct Simulation::Impl {
     bool applied_is_base = false;  // applied_soft/hard() equal base.soft_set/hard_set
     bool automaton_has_base = false;
     // base.profile is kept only in the automaton's profile (which is base
-    // or base + a constant), and base.profile itself is empty: see run().
+    // or base + a constant), and base.profile itself is empty: see
+    // add_robot().
     bool base_profile_in_automaton = false;
     bool outside_window = false;
     bool soft_pending = false, hard_pending = false;
@@ -371,6 +406,8 @@ struct Simulation::Impl {
   // automata point to them, so they are declared before robots_ (and
   // destroyed after).
   std::vector<std::shared_ptr<const RobotModel>> models_;
+  // The robots' fixed behaviors (Robot::base_), where their addresses stay.
+  std::deque<Behavior> bases_;
   std::vector<Robot> robots_;
   // Name → index, so that adding N robots checks names in O(N), not O(N²).
   NameIndex index_of_;
@@ -400,6 +437,27 @@ struct Simulation::Impl {
   // Per block: whether every robot's position at the next instant keeps its
   // neighbour candidates (NeighborLists::keeps), found where it moved.
   std::vector<char> block_kept_;
+
+  // A robot's fixed behavior, kept in bases_: the last one kept, if it is
+  // the same and has whole-plane sets and no profile (the same bits: its
+  // name, the sets' scale and the window's ends), else a new one. A
+  // fleet's robots whose profiles live in their automata then share one,
+  // instead of 152 bytes each.
+  const Behavior& keep_base(Behavior&& b) {
+    auto bare = [](const Behavior& x) {
+      return x.profile.is_zero() && x.soft_set.is_whole_space() && x.hard_set.is_whole_space();
+    };
+    auto same_bits = [](double u, double v) { return std::bit_cast<std::uint64_t>(u) == std::bit_cast<std::uint64_t>(v); };
+    if (!bases_.empty() && bare(b) && bare(bases_.back())) {
+      const Behavior& last = bases_.back();
+      if (b.name == last.name && b.soft_set.dim() == last.soft_set.dim() && b.hard_set.dim() == last.hard_set.dim() &&
+          same_bits(b.soft_set.scale(), last.soft_set.scale()) && same_bits(b.hard_set.scale(), last.hard_set.scale()) &&
+          same_bits(b.window.t0, last.window.t0) && same_bits(b.window.t1, last.window.t1)) {
+        return last;
+      }
+    }
+    return bases_.emplace_back(std::move(b));
+  }
 
   const RobotSnapshot& delayed(int j, double delay) const {
     // No task has a link delay: no history is kept, and the snapshot of now
@@ -492,8 +550,8 @@ struct Simulation::Impl {
     VIABOT_ASSERT(!r.base_profile_in_automaton, "a robot whose base profile is the automaton's composed in general");
     Polytope& soft = view.soft;
     Polytope& hard = view.hard;
-    soft = r.base.soft_set;
-    hard = r.base.hard_set;
+    soft = r.base().soft_set;
+    hard = r.base().hard_set;
     auto meet = [&view](Polytope& into, const Polytope& part) {
       if (part.is_whole_space()) return;
       if (into.is_whole_space()) {
@@ -506,14 +564,14 @@ struct Simulation::Impl {
     if (view.outputs.size() < r.tasks.size()) view.outputs.resize(r.tasks.size());
     view.profiles.clear();
     Vector2 set_velocity = Vector2::Zero();
-    const std::string* label = &r.base.name;
+    const std::string* label = &r.base().name;
     for (std::size_t k = 0; k < r.tasks.size(); ++k) {
       TaskOutput& out = view.outputs[k];
       r.tasks[k]->update_into(view, out);
       meet(soft, out.soft);
       meet(hard, out.hard);
       if (!out.profile.is_zero()) {
-        if (view.profiles.empty()) view.profiles.push_back(&r.base.profile);
+        if (view.profiles.empty()) view.profiles.push_back(&r.base().profile);
         view.profiles.push_back(&out.profile);
       }
       if (set_velocity.isZero() && !out.set_velocity.isZero()) set_velocity = out.set_velocity;
@@ -558,7 +616,7 @@ struct Simulation::Impl {
       r.automaton.profile_in_force().remove_term(r.automaton_constant);
     } else {
       VIABOT_ASSERT(!r.base_profile_in_automaton, "a robot whose base profile is the automaton's composed another");
-      r.automaton.update_profile(r.base.profile);
+      r.automaton.update_profile(r.base().profile);
     }
     r.automaton_has_base = false;
     r.profile_is_base = true;
@@ -583,17 +641,17 @@ struct Simulation::Impl {
     // grown already, and the automaton copies them into its own: no
     // allocation at the supervisor's rate, nor in the intersection with a
     // fixed hard set of the robot's own (built in the block's polytope too).
-    const Polytope* hard = &r.base.hard_set;
+    const Polytope* hard = &r.base().hard_set;
     if (!rows.empty()) {
       view.avoidance_rows.assign_halfplanes(rows);
-      if (r.base.hard_set.is_whole_space()) {
+      if (r.base().hard_set.is_whole_space()) {
         hard = &view.avoidance_rows;
       } else {
-        view.composed_hard.assign_intersection(r.base.hard_set, view.avoidance_rows);
+        view.composed_hard.assign_intersection(r.base().hard_set, view.avoidance_rows);
         hard = &view.composed_hard;
       }
     }
-    apply_sets(r, self, r.base.soft_set, *hard, t, Vector2::Zero(), record_now, sink);
+    apply_sets(r, self, r.base().soft_set, *hard, t, Vector2::Zero(), record_now, sink);
   }
 
   // The composed sets come into force if they differ from those applied.
@@ -606,7 +664,7 @@ struct Simulation::Impl {
       const std::uint32_t status = r.automaton.update_sets(soft, hard, t, set_velocity, &x);
       report_set_status(r, self, status, t, sink);
       r.applied = true;
-      r.applied_is_base = r.applied_soft() == r.base.soft_set && r.applied_hard() == r.base.hard_set;
+      r.applied_is_base = r.applied_soft() == r.base().soft_set && r.applied_hard() == r.base().hard_set;
       if (soft_changed) set_changed(r, self, true, t, record_now, sink);
       if (hard_changed) set_changed(r, self, false, t, record_now, sink);
     }
@@ -850,9 +908,8 @@ int Simulation::add_robot(RobotSetup setup) {
   }
   Impl::Robot& r = *built;
   r.stats.name = setup.name;
-  r.base = std::move(setup.behavior);
-  r.tasks = std::move(setup.tasks);
-  r.label = r.base.name;
+  r.tasks = TaskList(std::move(setup.tasks));
+  r.label = setup.behavior.name;
   Impl::Clearances obstacles;
   for (const auto& task : r.tasks) {
     if (const auto* oa = dynamic_cast<const ObstacleAvoidanceTask*>(task.get())) {
@@ -871,13 +928,24 @@ int Simulation::add_robot(RobotSetup setup) {
   if (!obstacles.points.empty() || !obstacles.polygons.empty()) {
     r.clearances = std::make_unique<Impl::Clearances>(std::move(obstacles));
   }
-  for (const auto& term : r.base.profile.terms()) {
+  for (const auto& term : setup.behavior.profile.terms()) {
     if (term.kind == VelocityProfile::Kind::kGoTo) {
       r.goal = term.goal;
       r.stats.has_goal = true;
       break;
     }
   }
+  // A robot whose only task is robot avoidance has a profile that is only
+  // ever base or base + the avoidance constant (supervise_avoiding), so
+  // base need not be kept apart: the automaton's copy serves (144 bytes
+  // less per robot of a fleet), and its fixed part is then often the same
+  // as the previous robot's. Not with remedies, which compose in general.
+  if (r.tasks.size() == 1 && dynamic_cast<const AvoidRobotsTask*>(r.tasks[0].get()) != nullptr &&
+      !s.options_.remedy.enabled) {
+    setup.behavior.profile = VelocityProfile();
+    r.base_profile_in_automaton = true;
+  }
+  r.base_ = &s.keep_base(std::move(setup.behavior));
   r.goal_tolerance = s.options_.deadlock.goal_tolerance > 0
                          ? s.options_.deadlock.goal_tolerance
                          : std::max(0.1, r.model().max_speed() * s.options_.dt);
@@ -957,17 +1025,7 @@ RunStats Simulation::run(RunObserver& observer) {
     for (auto& task : r.tasks) {
       if (auto* a = dynamic_cast<AvoidRobotsTask*>(task.get())) {
         a->set_neighbors(n > kBruteForceRobots ? &s.lists_ : nullptr);
-        if (r.tasks.size() == 1) {
-          r.avoid_only = a;
-          // Such a robot's profile is only ever base or base + a constant
-          // (supervise_avoiding), so base need not be kept apart: the
-          // automaton's copy serves (144 bytes less per robot of a
-          // fleet). Not with remedies, which compose in general.
-          if (!s.options_.remedy.enabled && r.profile_is_base) {
-            r.base.profile = VelocityProfile();
-            r.base_profile_in_automaton = true;
-          }
-        }
+        if (r.tasks.size() == 1) r.avoid_only = a;
         const double reach = r.model().max_speed() * period;
         a->bind(reach + 1e-9 * std::max(1.0, reach));
         const double needed = 2 * a->radius() + (r.model().max_speed() + fastest) * period;
