@@ -308,10 +308,39 @@ std::int64_t SimulationOptions::supervisor_every() const {
 
 struct Simulation::Impl {
   // What a few robots need and most do not: kept apart, so that a fleet's
-  // records stay small (a pointer each instead of 96 bytes).
+  // records stay small (a pointer each instead of 72 bytes, and the
+  // clearances' 24).
   struct Clearances {
     std::vector<DiskObstacle> points;  // everything it avoids
     std::vector<ConvexObstacle> polygons;
+    std::vector<ObstacleClearance> measured;  // RobotStats::clearances: the points', then the polygons'
+  };
+
+  // A robot's counters during the run, RobotStats at its end (stats_of()),
+  // without what every robot has alike or few robots have: the samples
+  // (every robot has one per step of the run) and the clearances (in
+  // Clearances); a time not yet reached is a NaN (the times reached are
+  // finite). 136 bytes instead of 184 per robot of a fleet.
+  struct Counters {
+    static constexpr double kNotYet = std::numeric_limits<double>::quiet_NaN();
+    std::string name;
+    double time_to_enter = kNotYet;
+    double time_to_goal = kNotYet;
+    std::int64_t viability_violations = 0;
+    std::int64_t hard_violations = 0;
+    std::int64_t input_violations = 0;
+    std::int64_t samples_viable = 0;
+    double max_viability_exit = 0.0;
+    double max_hard_exit = 0.0;
+    double min_robot_distance = std::numeric_limits<double>::infinity();
+    double path_length = 0.0;
+    int entries = 0;
+    int exits = 0;
+    int stuck_events = 0;
+    int remedies = 0;
+    int deadlock_events = 0;
+    bool has_goal = false;
+    static bool reached(double time) { return !std::isnan(time); }
   };
 
   // Members in the order of their alignment, flags together. Its name is
@@ -351,7 +380,7 @@ struct Simulation::Impl {
     double goal_tolerance = 0.0;
     double best_goal_distance = std::numeric_limits<double>::infinity();
     double last_progress = 0.0;
-    RobotStats stats;
+    Counters stats;
     std::uint32_t set_status = 0;
     bool applied = false;
     bool profile_is_base = true;   // the automaton's profile is base.profile
@@ -457,6 +486,32 @@ struct Simulation::Impl {
       }
     }
     return bases_.emplace_back(std::move(b));
+  }
+
+  // The robot's RobotStats, after a run of `steps` steps.
+  static RobotStats stats_of(const Robot& r, std::int64_t steps) {
+    const Counters& c = r.stats;
+    RobotStats st;
+    st.name = c.name;
+    if (Counters::reached(c.time_to_enter)) st.time_to_enter = c.time_to_enter;
+    st.entries = c.entries;
+    st.exits = c.exits;
+    st.viability_violations = c.viability_violations;
+    st.max_viability_exit = c.max_viability_exit;
+    st.hard_violations = c.hard_violations;
+    st.max_hard_exit = c.max_hard_exit;
+    st.input_violations = c.input_violations;
+    st.stuck_events = c.stuck_events;
+    st.remedies = c.remedies;
+    st.samples = steps;
+    st.samples_viable = c.samples_viable;
+    if (r.clearances != nullptr) st.clearances = r.clearances->measured;
+    st.min_robot_distance = c.min_robot_distance;
+    st.path_length = c.path_length;
+    if (Counters::reached(c.time_to_goal)) st.time_to_goal = c.time_to_goal;
+    st.deadlock_events = c.deadlock_events;
+    st.has_goal = c.has_goal;
+    return st;
   }
 
   const RobotSnapshot& delayed(int j, double delay) const {
@@ -708,7 +763,7 @@ struct Simulation::Impl {
     if (s.status == StepStatus::kNone && !r.outside_window) return;
     if (s.has(StepStatus::kEnteredSet)) {
       ++r.stats.entries;
-      if (!r.stats.time_to_enter) r.stats.time_to_enter = s.event_time;
+      if (!Counters::reached(r.stats.time_to_enter)) r.stats.time_to_enter = s.event_time;
       sink.event(s.event_time, self, "enter", r.label);
     }
     if (s.has(StepStatus::kLeftSet)) {
@@ -731,7 +786,7 @@ struct Simulation::Impl {
   }
 
   void track_goal(Robot& r, int self, double t, const Vector2& x, Sink& sink) {
-    if (!r.stats.has_goal || r.stats.time_to_goal) return;
+    if (!r.stats.has_goal || Counters::reached(r.stats.time_to_goal)) return;
     const double d = (x - r.goal).norm();
     if (d <= r.goal_tolerance) {
       r.stats.time_to_goal = t;
@@ -760,7 +815,7 @@ struct Simulation::Impl {
   // fills its kPathPoints positions.
   void check_interval(Robot& r, const StepResult& s, const StateVector& q, double dt,
                       const std::array<Vector2, kSubSamples>& sub, Vector2* path_out) {
-    RobotStats& st = r.stats;
+    Counters& st = r.stats;
     const RobotModel& model = r.model();
     const Vector2 x0 = RobotModel::position(q);
     path_out[0] = x0;
@@ -777,18 +832,19 @@ struct Simulation::Impl {
     st.max_hard_exit = std::max(st.max_hard_exit, hard_excess);
     if (!model.input_set().contains(s.u, 1e-12)) ++st.input_violations;
     if (r.clearances != nullptr) {
-      const Clearances& obstacles = *r.clearances;
+      Clearances& obstacles = *r.clearances;
       for (std::size_t i = 0; i < obstacles.points.size(); ++i) {
         const auto& o = obstacles.points[i];
         const double d = min_distance_along_arc(q, s.u, dt, model, o.center, o.safety_distance + reach);
-        st.clearances[i].min_distance = std::min(st.clearances[i].min_distance, d);
-        st.clearances[i].min_clearance = std::min(st.clearances[i].min_clearance, d - o.safety_distance);
+        auto& c = obstacles.measured[i];
+        c.min_distance = std::min(c.min_distance, d);
+        c.min_clearance = std::min(c.min_clearance, d - o.safety_distance);
       }
       for (std::size_t i = 0; i < obstacles.polygons.size(); ++i) {
         const auto& o = obstacles.polygons[i];
         double d = distance_to(o, x0);
         for (const Vector2& x : path) d = std::min(d, distance_to(o, x));
-        auto& c = st.clearances[obstacles.points.size() + i];
+        auto& c = obstacles.measured[obstacles.points.size() + i];
         c.min_distance = std::min(c.min_distance, d);
         c.min_clearance = std::min(c.min_clearance, d - o.safety_distance);
       }
@@ -811,7 +867,6 @@ struct Simulation::Impl {
       r.soft_pending = r.hard_pending = false;
       if (record_trajectory_) sink.sample(t, self, q, res.u, res.mode, &r.label);
     }
-    ++r.stats.samples;
     if (res.mode == Mode::kViable) ++r.stats.samples_viable;
     snap.u = res.u;
     snap.mode = res.mode;
@@ -859,7 +914,7 @@ struct Simulation::Impl {
       for (const std::uint32_t j : lists_.of(i)) pair(j);
     }
     const double d = std::sqrt(best);
-    RobotStats& st = robots_[i].stats;
+    Counters& st = robots_[i].stats;
     st.min_robot_distance = std::min(st.min_robot_distance, d);
     return d;
   }
@@ -919,11 +974,11 @@ int Simulation::add_robot(RobotSetup setup) {
   }
   for (std::size_t i = 0; i < obstacles.points.size(); ++i) {
     const Vector2 c = obstacles.points[i].center;
-    r.stats.clearances.push_back({"point " + std::to_string(i) + " (" + format_value(c.x()) + ", " +
+    obstacles.measured.push_back({"point " + std::to_string(i) + " (" + format_value(c.x()) + ", " +
                                   format_value(c.y()) + ")"});
   }
   for (std::size_t i = 0; i < obstacles.polygons.size(); ++i) {
-    r.stats.clearances.push_back({"polygon " + std::to_string(i)});
+    obstacles.measured.push_back({"polygon " + std::to_string(i)});
   }
   if (!obstacles.points.empty() || !obstacles.polygons.empty()) {
     r.clearances = std::make_unique<Impl::Clearances>(std::move(obstacles));
@@ -1248,7 +1303,7 @@ RunStats Simulation::run(RunObserver& observer) {
     auto& r = s.robots_[i];
     if (r.stats.has_goal) {
       ++stats.robots_with_goal;
-      if (r.stats.time_to_goal) {
+      if (Impl::Counters::reached(r.stats.time_to_goal)) {
         ++stats.robots_at_goal;
       } else {
         observer.on_event(stats.simulated_time, static_cast<int>(i), "goal_not_reached",
@@ -1257,7 +1312,7 @@ RunStats Simulation::run(RunObserver& observer) {
                               " m from its goal at the end of the run");
       }
     }
-    stats.robots.push_back(r.stats);
+    stats.robots.push_back(s.stats_of(r, stats.steps));
   }
   return stats;
 }
