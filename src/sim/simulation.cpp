@@ -307,13 +307,14 @@ std::int64_t SimulationOptions::supervisor_every() const {
 }
 
 struct Simulation::Impl {
-  // What a few robots need and most do not: kept apart, so that a fleet's
-  // records stay small (a pointer each instead of 72 bytes, and the
-  // clearances' 24).
-  struct Clearances {
-    std::vector<DiskObstacle> points;  // everything it avoids
+  // What a few robots need and most do not: the obstacles they avoid and
+  // their clearances, and a remedy's set. Kept apart, so that a fleet's
+  // records stay small (one pointer each instead of 80 bytes).
+  struct Extras {
+    std::vector<DiskObstacle> points;  // every obstacle it avoids
     std::vector<ConvexObstacle> polygons;
     std::vector<ObstacleClearance> measured;  // RobotStats::clearances: the points', then the polygons'
+    std::optional<Polytope> remedy_set;  // the remedy's octagon, from its first remedy on
   };
 
   // A robot's counters during the run, RobotStats at its end (stats_of()),
@@ -364,24 +365,22 @@ struct Simulation::Impl {
     std::string label;
     // Its only task, when that is robot avoidance: composed in place.
     AvoidRobotsTask* avoid_only = nullptr;
-    // Where the constant is in the automaton's profile, when that is
-    // base.profile + a constant (automaton_has_base): then only that term
-    // is rewritten (VelocityProfile::replace_added_constant), or removed to
-    // give base back.
-    std::size_t automaton_constant = 0;
     double remedy_until = -1.0;
-    std::unique_ptr<Polytope> remedy_set;  // the remedy's octagon, from its first remedy on
     // A set changed while output was not being recorded: reported at the
     // next recorded sample, with the time it was set.
     double soft_time = 0.0, hard_time = 0.0;
-    std::unique_ptr<Clearances> clearances;  // only with obstacles to avoid
+    std::unique_ptr<Extras> extras;  // only with obstacles to avoid, or from its first remedy on
     // Deadlock detection (DeadlockOptions).
     Vector2 goal = Vector2::Zero();  // when stats.has_goal
-    double goal_tolerance = 0.0;
     double best_goal_distance = std::numeric_limits<double>::infinity();
     double last_progress = 0.0;
     Counters stats;
     std::uint32_t set_status = 0;
+    // Where the constant is in the automaton's profile, when that is
+    // base.profile + a constant (automaton_has_base): then only that term
+    // is rewritten (VelocityProfile::replace_added_constant), or removed to
+    // give base back. A term's index: 32 bits, beside set_status.
+    std::uint32_t automaton_constant = 0;
     bool applied = false;
     bool profile_is_base = true;   // the automaton's profile is base.profile
     bool applied_is_base = false;  // applied_soft/hard() equal base.soft_set/hard_set
@@ -476,12 +475,15 @@ struct Simulation::Impl {
     auto bare = [](const Behavior& x) {
       return x.profile.is_zero() && x.soft_set.is_whole_space() && x.hard_set.is_whole_space();
     };
-    auto same_bits = [](double u, double v) { return std::bit_cast<std::uint64_t>(u) == std::bit_cast<std::uint64_t>(v); };
+    auto same_bits = [](double u, double v) {
+      return std::bit_cast<std::uint64_t>(u) == std::bit_cast<std::uint64_t>(v);
+    };
     if (!bases_.empty() && bare(b) && bare(bases_.back())) {
       const Behavior& last = bases_.back();
-      if (b.name == last.name && b.soft_set.dim() == last.soft_set.dim() && b.hard_set.dim() == last.hard_set.dim() &&
-          same_bits(b.soft_set.scale(), last.soft_set.scale()) && same_bits(b.hard_set.scale(), last.hard_set.scale()) &&
-          same_bits(b.window.t0, last.window.t0) && same_bits(b.window.t1, last.window.t1)) {
+      if (b.name == last.name && b.soft_set.dim() == last.soft_set.dim() &&
+          b.hard_set.dim() == last.hard_set.dim() && same_bits(b.soft_set.scale(), last.soft_set.scale()) &&
+          same_bits(b.hard_set.scale(), last.hard_set.scale()) && same_bits(b.window.t0, last.window.t0) &&
+          same_bits(b.window.t1, last.window.t1)) {
         return last;
       }
     }
@@ -505,7 +507,7 @@ struct Simulation::Impl {
     st.remedies = c.remedies;
     st.samples = steps;
     st.samples_viable = c.samples_viable;
-    if (r.clearances != nullptr) st.clearances = r.clearances->measured;
+    if (r.extras != nullptr) st.clearances = r.extras->measured;
     st.min_robot_distance = c.min_robot_distance;
     st.path_length = c.path_length;
     if (Counters::reached(c.time_to_goal)) st.time_to_goal = c.time_to_goal;
@@ -637,7 +639,7 @@ struct Simulation::Impl {
     }
     if (label != &r.label && r.label != *label) r.label = *label;
     if (remedy_active) {
-      soft = *r.remedy_set;
+      soft = *r.extras->remedy_set;
     } else if (r.remedy_until >= 0) {
       r.remedy_until = -1.0;  // expired: the task's set returns
       sink.event(t, self, "remedy_end", "the behavior's own set is back");
@@ -660,7 +662,7 @@ struct Simulation::Impl {
     VelocityProfile& profile = r.automaton.profile_in_force();
     if (r.automaton_has_base && profile.replace_added_constant(r.automaton_constant, c)) return;
     if (!r.profile_is_base) restore_base_profile(r);
-    r.automaton_constant = profile.add_constant(c);
+    r.automaton_constant = static_cast<std::uint32_t>(profile.add_constant(c));
     r.automaton_has_base = true;
     r.profile_is_base = false;
   }
@@ -746,14 +748,15 @@ struct Simulation::Impl {
                               ? options_.remedy.radius
                               : std::max(10.0 * r_min, r.model().max_speed() * options_.automaton.stuck_time);
     const double duration = options_.remedy.duration > 0 ? options_.remedy.duration : options_.automaton.stuck_time;
-    r.remedy_set = std::make_unique<Polytope>(Polytope::regular_polygon(8, radius, x));
+    if (r.extras == nullptr) r.extras = std::make_unique<Impl::Extras>();
+    r.extras->remedy_set = Polytope::regular_polygon(8, radius, x);
     r.remedy_until = t + duration;
     ++r.stats.remedies;
     std::ostringstream detail;
     detail << "new set C' = octagon of radius " << format_value(radius) << " m about (" << format_value(x.x())
            << ", " << format_value(x.y()) << ") for " << format_value(duration) << " s";
     sink.event(t, self, "remedy", detail.str());
-    r.automaton.update_sets(*r.remedy_set, r.applied_hard(), t, Vector2::Zero());
+    r.automaton.update_sets(*r.extras->remedy_set, r.applied_hard(), t, Vector2::Zero());
     r.applied_is_base = false;
     set_changed(r, self, true, t, record_now, sink);
   }
@@ -788,11 +791,16 @@ struct Simulation::Impl {
   void track_goal(Robot& r, int self, double t, const Vector2& x, Sink& sink) {
     if (!r.stats.has_goal || Counters::reached(r.stats.time_to_goal)) return;
     const double d = (x - r.goal).norm();
-    if (d <= r.goal_tolerance) {
+    // DeadlockOptions::goal_tolerance, or its default for this robot:
+    // computed here rather than kept in every record.
+    const double step = r.model().max_speed() * options_.dt;
+    const double tolerance =
+        options_.deadlock.goal_tolerance > 0 ? options_.deadlock.goal_tolerance : std::max(0.1, step);
+    if (d <= tolerance) {
       r.stats.time_to_goal = t;
       return;
     }
-    if (d < r.best_goal_distance - r.model().max_speed() * options_.dt) {
+    if (d < r.best_goal_distance - step) {
       r.best_goal_distance = d;
       r.last_progress = t;
       r.deadlock_reported = false;
@@ -831,8 +839,8 @@ struct Simulation::Impl {
     if (hard_excess > options_.viability_tolerance) ++st.hard_violations;
     st.max_hard_exit = std::max(st.max_hard_exit, hard_excess);
     if (!model.input_set().contains(s.u, 1e-12)) ++st.input_violations;
-    if (r.clearances != nullptr) {
-      Clearances& obstacles = *r.clearances;
+    if (r.extras != nullptr) {
+      Extras& obstacles = *r.extras;
       for (std::size_t i = 0; i < obstacles.points.size(); ++i) {
         const auto& o = obstacles.points[i];
         const double d = min_distance_along_arc(q, s.u, dt, model, o.center, o.safety_distance + reach);
@@ -965,7 +973,7 @@ int Simulation::add_robot(RobotSetup setup) {
   r.stats.name = setup.name;
   r.tasks = TaskList(std::move(setup.tasks));
   r.label = setup.behavior.name;
-  Impl::Clearances obstacles;
+  Impl::Extras obstacles;
   for (const auto& task : r.tasks) {
     if (const auto* oa = dynamic_cast<const ObstacleAvoidanceTask*>(task.get())) {
       obstacles.points.insert(obstacles.points.end(), oa->points().begin(), oa->points().end());
@@ -981,7 +989,7 @@ int Simulation::add_robot(RobotSetup setup) {
     obstacles.measured.push_back({"polygon " + std::to_string(i)});
   }
   if (!obstacles.points.empty() || !obstacles.polygons.empty()) {
-    r.clearances = std::make_unique<Impl::Clearances>(std::move(obstacles));
+    r.extras = std::make_unique<Impl::Extras>(std::move(obstacles));
   }
   for (const auto& term : setup.behavior.profile.terms()) {
     if (term.kind == VelocityProfile::Kind::kGoTo) {
@@ -1001,9 +1009,6 @@ int Simulation::add_robot(RobotSetup setup) {
     r.base_profile_in_automaton = true;
   }
   r.base_ = &s.keep_base(std::move(setup.behavior));
-  r.goal_tolerance = s.options_.deadlock.goal_tolerance > 0
-                         ? s.options_.deadlock.goal_tolerance
-                         : std::max(0.1, r.model().max_speed() * s.options_.dt);
   RobotSnapshot snap;
   snap.q = setup.start;
   snap.q[2] = wrap_angle(snap.q[2]);
