@@ -140,7 +140,15 @@ void NeighborLists::fill(std::size_t begin, std::size_t end, int part_index) {
   // Every list is part of its candidates: with room for all of them, the
   // loop writes every candidate and the distance test only decides whether
   // the write stays. No capacity check, and no branch to mispredict on the
-  // candidates near the radius.
+  // candidates near the radius. The room is the candidates' capacity, not
+  // what the vector's own doubling from its last size would give: the
+  // lists never need more, and the doubling held up to twice that (Circle
+  // of 1000, free flow: 12 entries per point for 8 candidates' worth). It
+  // grows, and allocates, only when the candidates' buffer has.
+  if (part.lists.capacity() < part.candidates.size()) {
+    part.lists.clear();  // nothing to copy into the new buffer
+    part.lists.reserve(part.candidates.capacity());
+  }
   part.lists.resize(part.candidates.size());
   std::uint32_t* const out = part.lists.data();
   const std::uint32_t* const candidates = part.candidates.data();
