@@ -362,7 +362,11 @@ struct Simulation::Impl {
     const Behavior* base_ = nullptr;
     const Behavior& base() const { return *base_; }
     TaskList tasks;
-    std::string label;
+    // The behavior column's text: its fixed behavior's name, or the last
+    // label a task gave, copied into own_label (allocated at the first
+    // such label; its buffer stays). 16 bytes instead of a string's 32.
+    const std::string* label = nullptr;
+    std::unique_ptr<std::string> own_label;
     // Its only task, when that is robot avoidance: composed in place.
     AvoidRobotsTask* avoid_only = nullptr;
     double remedy_until = -1.0;
@@ -575,7 +579,7 @@ struct Simulation::Impl {
   void set_changed(Robot& r, int i, bool soft, double t, bool record_now, Sink& sink) {
     if (!record_trajectory_ && t > 0) return;
     if (record_now) {
-      sink.set(t, i, r.label, soft ? "soft" : "hard", soft ? r.applied_soft() : r.applied_hard());
+      sink.set(t, i, *r.label, soft ? "soft" : "hard", soft ? r.applied_soft() : r.applied_hard());
       (soft ? r.soft_pending : r.hard_pending) = false;
     } else {
       (soft ? r.soft_pending : r.hard_pending) = true;
@@ -632,12 +636,18 @@ struct Simulation::Impl {
         view.profiles.push_back(&out.profile);
       }
       if (set_velocity.isZero() && !out.set_velocity.isZero()) set_velocity = out.set_velocity;
-      if (!out.label.empty()) {
-        if (r.label != out.label) r.label = out.label;
-        label = &r.label;
-      }
+      if (!out.label.empty()) label = &out.label;
     }
-    if (label != &r.label && r.label != *label) r.label = *label;
+    if (label == &r.base().name) {
+      r.label = label;
+    } else {
+      if (r.own_label == nullptr) {
+        r.own_label = std::make_unique<std::string>(*label);
+      } else if (*r.own_label != *label) {
+        *r.own_label = *label;
+      }
+      r.label = r.own_label.get();
+    }
     if (remedy_active) {
       soft = *r.extras->remedy_set;
     } else if (r.remedy_until >= 0) {
@@ -767,11 +777,11 @@ struct Simulation::Impl {
     if (s.has(StepStatus::kEnteredSet)) {
       ++r.stats.entries;
       if (!Counters::reached(r.stats.time_to_enter)) r.stats.time_to_enter = s.event_time;
-      sink.event(s.event_time, self, "enter", r.label);
+      sink.event(s.event_time, self, "enter", *r.label);
     }
     if (s.has(StepStatus::kLeftSet)) {
       ++r.stats.exits;
-      sink.event(s.event_time, self, "leave", r.label);
+      sink.event(s.event_time, self, "leave", *r.label);
     }
     if (s.has(StepStatus::kStuck)) {
       ++r.stats.stuck_events;
@@ -783,7 +793,7 @@ struct Simulation::Impl {
     const bool outside = s.has(StepStatus::kOutsideWindow);
     if (outside != r.outside_window) {
       sink.event(t, self, outside ? "outside_window" : "inside_window",
-                 outside ? "the behavior's time window does not cover t: stop" : r.label);
+                 outside ? "the behavior's time window does not cover t: stop" : *r.label);
       r.outside_window = outside;
     }
   }
@@ -870,10 +880,10 @@ struct Simulation::Impl {
     handle_status(r, self, res, t, x, record_now, sink);
     track_goal(r, self, t, x, sink);
     if (record_now) {
-      if (r.soft_pending) sink.set(r.soft_time, self, r.label, "soft", r.applied_soft());
-      if (r.hard_pending) sink.set(r.hard_time, self, r.label, "hard", r.applied_hard());
+      if (r.soft_pending) sink.set(r.soft_time, self, *r.label, "soft", r.applied_soft());
+      if (r.hard_pending) sink.set(r.hard_time, self, *r.label, "hard", r.applied_hard());
       r.soft_pending = r.hard_pending = false;
-      if (record_trajectory_) sink.sample(t, self, q, res.u, res.mode, &r.label);
+      if (record_trajectory_) sink.sample(t, self, q, res.u, res.mode, r.label);
     }
     if (res.mode == Mode::kViable) ++r.stats.samples_viable;
     snap.u = res.u;
@@ -972,7 +982,6 @@ int Simulation::add_robot(RobotSetup setup) {
   Impl::Robot& r = *built;
   r.stats.name = setup.name;
   r.tasks = TaskList(std::move(setup.tasks));
-  r.label = setup.behavior.name;
   Impl::Extras obstacles;
   for (const auto& task : r.tasks) {
     if (const auto* oa = dynamic_cast<const ObstacleAvoidanceTask*>(task.get())) {
@@ -1009,6 +1018,7 @@ int Simulation::add_robot(RobotSetup setup) {
     r.base_profile_in_automaton = true;
   }
   r.base_ = &s.keep_base(std::move(setup.behavior));
+  r.label = &r.base().name;
   RobotSnapshot snap;
   snap.q = setup.start;
   snap.q[2] = wrap_angle(snap.q[2]);
