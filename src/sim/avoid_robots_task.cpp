@@ -160,7 +160,7 @@ AvoidRobotsTask::Liveness AvoidRobotsTask::compute(const SupervisorView& view, s
   const int self = view.self();
   const StateVector& q = robots[static_cast<std::size_t>(self)].q;
   const Vector2 x = RobotModel::position(q);
-  const SinCos h = heading_memo_(q[2]);
+  const SinCos h = view.self_heading_sincos(q[2]);
   const Vector2 heading(h.cos, h.sin);
   const std::uint64_t mine = priority(self);
   const double lookahead = kLookaheadRadii * radius_;
@@ -288,7 +288,7 @@ bool AvoidRobotsTask::update_rows(const SupervisorView& view, StateVector& profi
   if (l.turn == 0 && !(l.brake > 0) && l.drive.isZero()) return false;
   const StateVector& q = view.robots()[static_cast<std::size_t>(view.self())].q;
   profile.setZero(q.size());
-  const SinCos h = heading_memo_(q[2]);
+  const SinCos h = view.self_heading_sincos(q[2]);
   profile[0] = -l.brake * h.cos + l.drive.x();
   profile[1] = -l.brake * h.sin + l.drive.y();
   profile[2] = l.turn;

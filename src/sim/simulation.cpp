@@ -418,6 +418,7 @@ struct Simulation::Impl {
       sink->event(impl->now_, self_index, kind, detail);
     }
     const RobotSnapshot& delayed(int j, double delay) const override { return impl->delayed(j, delay); }
+    void set_self_heading_memo(SinCosMemo& memo) { self_heading_memo_ = &memo; }
     StateVector profile;  // scratch of the composition
     // Scratch of supervise_avoiding(): a robot's avoidance rows, as a list
     // and as a set, and their intersection with a fixed hard set.
@@ -591,6 +592,7 @@ struct Simulation::Impl {
     Robot& r = robots_[i];
     const int self = static_cast<int>(i);
     view.self_index = self;
+    view.set_self_heading_memo(r.automaton.heading_memo());
     const bool remedy_active = t < r.remedy_until;
     if (r.tasks.empty() && r.applied && !remedy_active && r.remedy_until < 0) return;
     if (r.avoid_only != nullptr && !remedy_active && r.remedy_until < 0) return supervise_avoiding(r, self, t, record_now, view, sink);

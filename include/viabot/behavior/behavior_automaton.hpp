@@ -193,6 +193,12 @@ class BehaviorAutomaton {
   Mode mode() const { return mode_; }
   bool is_stuck() const { return stuck_reported_; }
   const Behavior& behavior() const { return behavior_; }
+  /// The memo in which step() looks up the heading's sincos (a SinCosMemo
+  /// returns reduced_sincos()'s bits whether it hits or not): a supervisor
+  /// that asks it for the robot's heading at an instant, before stepping
+  /// the robot there, leaves the entry for step(), and keeps no memo of
+  /// its own (SupervisorView::self_heading_sincos).
+  SinCosMemo& heading_memo() { return heading_memo_; }
   const RobotModel& model() const { return *model_; }
   double dt() const { return dt_; }
   /// The z1 target (DESIGN point 4) currently in force.

@@ -185,8 +185,8 @@ class AvoidRobotsTask final : public SupervisorTask {
   /// The rows of update()'s hard set, (a1, a2, b) meaning a1 x + a2 y ≤ b,
   /// into `rows` (cleared first), and the profile part; allocation-free once
   /// `rows` has grown. `side` ≠ 0 imposes the escape side (update() passes
-  /// its commitment); 0 chooses by the right-hand rule. Like update(), not
-  /// to be called on one task from two threads at once (it keeps a memo).
+  /// its commitment); 0 chooses by the right-hand rule. It reads the
+  /// heading's sincos through the view (self_heading_sincos).
   Liveness compute(const SupervisorView& view, std::vector<Eigen::Vector3d>& rows, int side = 0) const;
 
   /// Rows with slack beyond `reach` [m] are left out (the robot's v_max
@@ -216,10 +216,10 @@ class AvoidRobotsTask final : public SupervisorTask {
   int side_ = 0;
   double rest_time_ = 0.0;
   double last_time_ = 0.0;
-  // The robot's heading sincos: the thread's own memo (heading_sincos) has
-  // served every other robot since this one's last instant, but a robot
-  // driving straight asks for the same heading again.
-  mutable SinCosMemo heading_memo_;
+  // The robot's heading sincos comes from the view
+  // (SupervisorView::self_heading_sincos): in the simulator, the memo of
+  // the robot's automaton, which its step then finds filled. A memo of
+  // the task's own held the same entry (24 bytes per robot of a fleet).
 };
 
 }  // namespace viabot

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "viabot/behavior/behavior_automaton.hpp"
+#include "viabot/core/heading_trig.hpp"
 #include "viabot/sim/world.hpp"
 
 namespace viabot {
@@ -46,6 +47,19 @@ class SupervisorView {
   virtual std::uint64_t seed() const = 0;
   /// Appends an event to events.csv for robot `self`.
   virtual void event(std::string_view kind, std::string detail) const = 0;
+  /// reduced_sincos(θ) of robot self's heading θ (its robots()[self()].q[2]),
+  /// for a task that needs it: the bits of heading_sincos(θ) either way.
+  /// Looked up in self_heading_memo_ when the view has set it (the
+  /// simulator sets the memo of the robot's automaton,
+  /// BehaviorAutomaton::heading_memo(), which its step at the same instant
+  /// then finds filled), else in the thread's memo. Not virtual: robot
+  /// avoidance asks at every instant.
+  SinCos self_heading_sincos(double theta) const {
+    return self_heading_memo_ != nullptr ? (*self_heading_memo_)(theta) : heading_sincos(theta);
+  }
+
+ protected:
+  SinCosMemo* self_heading_memo_ = nullptr;  // robot self's own, if the view has one
 };
 
 /// One task's contribution to a robot's behavior.
