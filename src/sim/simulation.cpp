@@ -84,8 +84,8 @@ bool inside_hull(std::span<const Vector2> points, const Vector2& p, Polytope& hu
 
 // A robot's supervisor tasks, contiguous for the loops over them: a single
 // task (a fleet robot's robot avoidance) is kept in the list itself, more
-// in a vector. A vector of one pointer is a heap block of 32 bytes per
-// robot of a fleet.
+// in a vector of their own. 16 bytes in the record, and no heap block for
+// one task (a vector of one pointer is 24 bytes and a 32-byte block).
 class TaskList {
  public:
   using Task = std::unique_ptr<SupervisorTask>;
@@ -93,21 +93,21 @@ class TaskList {
   explicit TaskList(std::vector<Task>&& tasks) {
     if (tasks.size() == 1 && tasks.front() != nullptr) {
       one_ = std::move(tasks.front());
-    } else {
-      many_ = std::move(tasks);
+    } else if (!tasks.empty()) {
+      many_ = std::make_unique<std::vector<Task>>(std::move(tasks));
     }
   }
-  std::size_t size() const { return one_ != nullptr ? 1 : many_.size(); }
+  std::size_t size() const { return one_ != nullptr ? 1 : many_ != nullptr ? many_->size() : 0; }
   bool empty() const { return size() == 0; }
-  Task* begin() { return one_ != nullptr ? &one_ : many_.data(); }
+  Task* begin() { return one_ != nullptr ? &one_ : many_ != nullptr ? many_->data() : nullptr; }
   Task* end() { return begin() + size(); }
-  const Task* begin() const { return one_ != nullptr ? &one_ : many_.data(); }
+  const Task* begin() const { return one_ != nullptr ? &one_ : many_ != nullptr ? many_->data() : nullptr; }
   const Task* end() const { return begin() + size(); }
   Task& operator[](std::size_t k) { return begin()[k]; }
 
  private:
-  Task one_;  // the only task, if there is one; else null, and the tasks are many_
-  std::vector<Task> many_;
+  Task one_;  // the only task, if there is one; else null
+  std::unique_ptr<std::vector<Task>> many_;  // else the tasks, if there are any
 };
 
 // What one block of robots reports, in the order it reports it. Direct mode forwards
