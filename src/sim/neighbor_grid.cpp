@@ -20,28 +20,28 @@ void NeighborGrid::set_cell_size(double cell) {
 
 void NeighborGrid::build(std::span<const Vector2> points) {
   const std::size_t n = points.size();
-  position_.assign(points.begin(), points.end());
   // 2^k ≥ 2N buckets keep the expected load per bucket below one half.
   const std::uint64_t buckets = std::bit_ceil(std::max<std::uint64_t>(2 * n, 16));
   mask_ = buckets - 1;
   start_.assign(buckets + 1, 0);
-  bucket_.resize(n);
+  slot_.resize(n);
   order_.resize(n);
   sorted_position_.resize(n);
   sorted_cell_.resize(n);
   for (std::size_t j = 0; j < n; ++j) {
     VIABOT_ASSERT(points[j].allFinite(), "neighbor grid points are finite");
-    bucket_[j] = bucket_of(cell_of(points[j]));
-    ++start_[bucket_[j] + 1];
+    slot_[j] = bucket_of(cell_of(points[j]));  // its bucket, for now
+    ++start_[slot_[j] + 1];
   }
   for (std::uint64_t b = 0; b < buckets; ++b) start_[b + 1] += start_[b];
   // Stable placement: within a bucket, points keep their index order. The
   // running cursor of bucket b is start_[b] shifted back afterwards.
   for (std::size_t j = 0; j < n; ++j) {
-    const std::uint32_t k = start_[bucket_[j]]++;
+    const std::uint32_t k = start_[slot_[j]]++;
     order_[k] = static_cast<std::uint32_t>(j);
     sorted_position_[k] = points[j];
     sorted_cell_[k] = cell_of(points[j]);
+    slot_[j] = k;  // its bucket is not needed again
   }
   for (std::uint64_t b = buckets; b > 0; --b) start_[b] = start_[b - 1];
   start_[0] = 0;

@@ -43,9 +43,9 @@ class NeighborGrid {
   /// Rebuilds the grid over `points` (indices 0 … N−1). Coordinates must be
   /// finite. O(N).
   void build(std::span<const Vector2> points);
-  int size() const { return static_cast<int>(position_.size()); }
+  int size() const { return static_cast<int>(slot_.size()); }
   /// The position of point j as given to build().
-  const Vector2& point(int j) const { return position_[static_cast<std::size_t>(j)]; }
+  const Vector2& point(int j) const { return sorted_position_[slot_[static_cast<std::size_t>(j)]]; }
 
   /// Calls f(j, d2) with d2 = ‖p_j − x‖² for every point within `radius`
   /// of x (closed ball), including a point at x itself.
@@ -90,11 +90,13 @@ class NeighborGrid {
   double cell_ = 1.0;
   double inv_cell_ = 1.0;
   std::uint64_t mask_ = 0;
-  std::vector<Vector2> position_;        // by point index
-  std::vector<std::uint32_t> bucket_;    // by point index, then scratch
+  // By point index: its bucket while build() sorts the points, then its
+  // slot k in the sorted order (point j is sorted_position_[slot_[j]]: the
+  // positions are kept once, 16 bytes per point less).
+  std::vector<std::uint32_t> slot_;
   std::vector<std::uint32_t> start_;     // bucket b's points are order_[start_[b] … start_[b+1])
   std::vector<std::uint32_t> order_;     // point indices sorted by bucket (stable: by index within)
-  std::vector<Vector2> sorted_position_; // position_[order_[k]]
+  std::vector<Vector2> sorted_position_; // point order_[k]
   std::vector<Cell> sorted_cell_;        // cell of order_[k]
 };
 
@@ -192,7 +194,7 @@ void NeighborGrid::for_each_slot_in(const CellBlock& block, F&& f) const {
 
 template <class F>
 void NeighborGrid::for_each_within(const Vector2& x, double radius, F&& f) const {
-  if (position_.empty()) return;
+  if (slot_.empty()) return;
   const double r2 = radius * radius;
   for_each_slot_in(cells_meeting(x, radius), [&](std::uint32_t k) {
     const double dx = sorted_position_[k].x() - x.x();
