@@ -315,6 +315,7 @@ struct Simulation::Impl {
     std::vector<ConvexObstacle> polygons;
     std::vector<ObstacleClearance> measured;  // RobotStats::clearances: the points', then the polygons'
     std::optional<Polytope> remedy_set;  // the remedy's octagon, from its first remedy on
+    double remedy_until = -1.0;          // the end of the remedy in force (Robot::in_remedy)
   };
 
   // A robot's counters during the run, RobotStats at its end (stats_of()),
@@ -367,9 +368,6 @@ struct Simulation::Impl {
     // such label; its buffer stays). 16 bytes instead of a string's 32.
     const std::string* label = nullptr;
     std::unique_ptr<std::string> own_label;
-    // Its only task, when that is robot avoidance: composed in place.
-    AvoidRobotsTask* avoid_only = nullptr;
-    double remedy_until = -1.0;
     // A set changed while output was not being recorded: reported at the
     // next recorded sample, with the time it was set.
     double soft_time = 0.0, hard_time = 0.0;
@@ -396,6 +394,12 @@ struct Simulation::Impl {
     bool outside_window = false;
     bool soft_pending = false, hard_pending = false;
     bool deadlock_reported = false;
+    // Its only task is robot avoidance (avoidance()): composed in place.
+    bool avoids_only = false;
+    // A remedy is in force, until extras->remedy_until, or has just ended
+    // (supervise_composed() then reports it).
+    bool in_remedy = false;
+    AvoidRobotsTask& avoidance() const { return static_cast<AvoidRobotsTask&>(*tasks.begin()[0]); }
     // The sets in force: the automaton's, the one copy kept (once applied;
     // before, its behavior's own).
     const Polytope& applied_soft() const { return automaton.behavior().soft_set; }
@@ -567,7 +571,7 @@ struct Simulation::Impl {
   }
   void prefetch_automaton_and_task(std::size_t i) const {
     const Robot& r = robots_[i];
-    if (r.avoid_only != nullptr) prefetch_bytes(r.avoid_only, sizeof(AvoidRobotsTask));
+    if (r.avoids_only) prefetch_bytes(&r.avoidance(), sizeof(AvoidRobotsTask));
     prefetch_automaton(i);
   }
 
@@ -593,9 +597,11 @@ struct Simulation::Impl {
     const int self = static_cast<int>(i);
     view.self_index = self;
     view.set_self_heading_memo(r.automaton.heading_memo());
-    const bool remedy_active = t < r.remedy_until;
-    if (r.tasks.empty() && r.applied && !remedy_active && r.remedy_until < 0) return;
-    if (r.avoid_only != nullptr && !remedy_active && r.remedy_until < 0) return supervise_avoiding(r, self, t, record_now, view, sink);
+    if (!r.in_remedy) {
+      if (r.tasks.empty() && r.applied) return;
+      if (r.avoids_only) return supervise_avoiding(r, self, t, record_now, view, sink);
+    }
+    const bool remedy_active = r.in_remedy && t < r.extras->remedy_until;
     supervise_composed(r, self, t, remedy_active, record_now, view, sink);
   }
 
@@ -652,8 +658,8 @@ struct Simulation::Impl {
     }
     if (remedy_active) {
       soft = *r.extras->remedy_set;
-    } else if (r.remedy_until >= 0) {
-      r.remedy_until = -1.0;  // expired: the task's set returns
+    } else if (r.in_remedy) {
+      r.in_remedy = false;  // expired: the task's set returns
       sink.event(t, self, "remedy_end", "the behavior's own set is back");
     }
     if (!view.profiles.empty()) {
@@ -699,7 +705,7 @@ struct Simulation::Impl {
     // Its label is its behavior's name (robot avoidance gives none), as
     // add_robot() and supervise_robot() leave it: not compared, which cost
     // two cache lines of the record per robot-step.
-    if (r.avoid_only->update_rows(view, view.profile, view.avoidance_row_list)) {
+    if (r.avoidance().update_rows(view, view.profile, view.avoidance_row_list)) {
       add_to_base_profile(r, view.profile);
     } else if (!r.profile_is_base) {
       restore_base_profile(r);
@@ -762,7 +768,8 @@ struct Simulation::Impl {
     const double duration = options_.remedy.duration > 0 ? options_.remedy.duration : options_.automaton.stuck_time;
     if (r.extras == nullptr) r.extras = std::make_unique<Impl::Extras>();
     r.extras->remedy_set = Polytope::regular_polygon(8, radius, x);
-    r.remedy_until = t + duration;
+    r.extras->remedy_until = t + duration;
+    r.in_remedy = true;
     ++r.stats.remedies;
     std::ostringstream detail;
     detail << "new set C' = octagon of radius " << format_value(radius) << " m about (" << format_value(x.x())
@@ -790,7 +797,9 @@ struct Simulation::Impl {
       sink.event(t, self, "stuck",
                  "at rest in z0 for " + format_value(options_.automaton.stuck_time) +
                      " s while the profile asks for motion: only the trivial trajectory is viable");
-      if (options_.remedy.enabled && t >= r.remedy_until) apply_remedy(r, self, t, x, record_now, sink);
+      if (options_.remedy.enabled && (!r.in_remedy || t >= r.extras->remedy_until)) {
+        apply_remedy(r, self, t, x, record_now, sink);
+      }
     }
     const bool outside = s.has(StepStatus::kOutsideWindow);
     if (outside != r.outside_window) {
@@ -1097,7 +1106,7 @@ RunStats Simulation::run(RunObserver& observer) {
     for (auto& task : r.tasks) {
       if (auto* a = dynamic_cast<AvoidRobotsTask*>(task.get())) {
         a->set_neighbors(n > kBruteForceRobots ? &s.lists_ : nullptr);
-        if (r.tasks.size() == 1) r.avoid_only = a;
+        if (r.tasks.size() == 1) r.avoids_only = true;
         const double reach = r.model().max_speed() * period;
         a->bind(reach + 1e-9 * std::max(1.0, reach));
         const double needed = 2 * a->radius() + (r.model().max_speed() + fastest) * period;
