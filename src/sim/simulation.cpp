@@ -373,7 +373,6 @@ struct Simulation::Impl {
     double soft_time = 0.0, hard_time = 0.0;
     std::unique_ptr<Extras> extras;  // only with obstacles to avoid, or from its first remedy on
     // Deadlock detection (DeadlockOptions).
-    Vector2 goal = Vector2::Zero();  // when stats.has_goal
     double best_goal_distance = std::numeric_limits<double>::infinity();
     double last_progress = 0.0;
     Counters stats;
@@ -399,6 +398,19 @@ struct Simulation::Impl {
     // A remedy is in force, until extras->remedy_until, or has just ended
     // (supervise_composed() then reports it).
     bool in_remedy = false;
+    // Its goal, when stats.has_goal: the first go_to term of its fixed
+    // profile, read where that profile is kept (not copied into every
+    // record): in base, or in the automaton's profile, which holds base's
+    // terms in their order (and perhaps a constant) when
+    // base_profile_in_automaton.
+    Vector2 goal() const {
+      const VelocityProfile& fixed = base_profile_in_automaton ? automaton.behavior().profile : base().profile;
+      for (const auto& term : fixed.terms()) {
+        if (term.kind == VelocityProfile::Kind::kGoTo) return term.goal;
+      }
+      VIABOT_ASSERT(false, "a robot with a goal has a go_to term in its fixed profile");
+      return Vector2::Zero();
+    }
     AvoidRobotsTask& avoidance() const { return static_cast<AvoidRobotsTask&>(*tasks.begin()[0]); }
     // The sets in force: the automaton's, the one copy kept (once applied;
     // before, its behavior's own).
@@ -811,7 +823,8 @@ struct Simulation::Impl {
 
   void track_goal(Robot& r, int self, double t, const Vector2& x, Sink& sink) {
     if (!r.stats.has_goal || Counters::reached(r.stats.time_to_goal)) return;
-    const double d = (x - r.goal).norm();
+    const Vector2 goal = r.goal();
+    const double d = (x - goal).norm();
     // DeadlockOptions::goal_tolerance, or its default for this robot:
     // computed here rather than kept in every record.
     const double step = r.model().max_speed() * options_.dt;
@@ -834,8 +847,8 @@ struct Simulation::Impl {
       r.deadlock_reported = true;
       ++r.stats.deadlock_events;
       sink.event(t, self, "deadlock",
-                 "robot '" + r.stats.name + "' has not come closer to its goal (" + format_value(r.goal.x()) + ", " +
-                     format_value(r.goal.y()) + ") for " + format_value(t - r.last_progress) + " s; " +
+                 "robot '" + r.stats.name + "' has not come closer to its goal (" + format_value(goal.x()) + ", " +
+                     format_value(goal.y()) + ") for " + format_value(t - r.last_progress) + " s; " +
                      format_value(d) + " m away");
     }
   }
@@ -1013,7 +1026,6 @@ int Simulation::add_robot(RobotSetup setup) {
   }
   for (const auto& term : setup.behavior.profile.terms()) {
     if (term.kind == VelocityProfile::Kind::kGoTo) {
-      r.goal = term.goal;
       r.stats.has_goal = true;
       break;
     }
@@ -1334,7 +1346,7 @@ RunStats Simulation::run(RunObserver& observer) {
       } else {
         observer.on_event(stats.simulated_time, static_cast<int>(i), "goal_not_reached",
                           "robot '" + r.stats.name + "' is " +
-                              format_value((RobotModel::position(s.snapshots_[i].q) - r.goal).norm()) +
+                              format_value((RobotModel::position(s.snapshots_[i].q) - r.goal()).norm()) +
                               " m from its goal at the end of the run");
       }
     }
