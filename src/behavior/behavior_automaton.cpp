@@ -222,7 +222,6 @@ void BehaviorAutomaton::load_rows(const Polytope& soft, const Polytope& hard) {
   // Grown here, at the supervisor's rate, so that a step on this thread
   // allocates nothing; a step on another thread grows that thread's once.
   constraint_scratch(static_cast<std::size_t>(soft_rows_.size() + hard_rows_.size()));
-  set_scale_ = std::max(soft.scale(), hard.scale());
 }
 
 std::uint32_t BehaviorAutomaton::update_sets(const Polytope& soft, const Polytope& hard, double t,
@@ -303,7 +302,8 @@ void BehaviorAutomaton::update_window(TimeWindow window) {
 }
 
 double BehaviorAutomaton::tolerance_at(const Vector2& x) const {
-  return scaled_tolerance(std::max(set_scale_, std::max(std::abs(x.x()), std::abs(x.y()))));
+  const double set_scale = std::max(behavior_.soft_set.scale(), behavior_.hard_set.scale());
+  return scaled_tolerance(std::max(set_scale, std::max(std::abs(x.x()), std::abs(x.y()))));
 }
 
 Mode BehaviorAutomaton::guard(const PlanarRows& rows, const Vector2& x, Mode from) const {

@@ -219,15 +219,21 @@ class BehaviorAutomaton {
                            PathConstraint*& constraints) const;
   Mode guard_from(double violation, double tolerance, Mode from) const;
 
-  // Members by size and alignment, the flags last, so that there is no
-  // padding between them: 512 bytes (544 in the order of their meaning),
-  // and a fleet has one automaton per robot.
+  // Members by alignment: the 16-byte-aligned vectors first, then the
+  // 8-byte-aligned members, then the flags (three of them bits of one
+  // byte), so that there is no padding between them: 496 bytes (544 in the
+  // order of their meaning), and a fleet has one automaton per robot. The
+  // sets' scale, which the tolerances read, is their own:
+  // max(behavior_.soft_set.scale(), behavior_.hard_set.scale()).
+  Vector2 set_velocity_ = Vector2::Zero();
+  Vector2 target_ = Vector2::Zero();
+  StateVector previous_q_;
+  InputVector previous_u_;
   const RobotModel* model_;
   Behavior behavior_;
   double dt_;
   AutomatonOptions options_;
   PlanarRows soft_rows_, previous_soft_rows_, hard_rows_;
-  double set_scale_ = 1.0;
   double rest_time_ = 0.0;  // at rest in z0 with p ≠ 0 so far (kStuck)
   // The previous sample, for locating crossings inside its interval (with
   // previous_q_, previous_u_ and has_previous_ below), and the time of the
@@ -239,22 +245,17 @@ class BehaviorAutomaton {
   // since this one's last step, but a robot driving straight keeps its
   // heading.
   SinCosMemo heading_memo_;
-  Vector2 set_velocity_ = Vector2::Zero();
-  Vector2 target_ = Vector2::Zero();
-  StateVector previous_q_;
-  InputVector previous_u_;
   StabilizerMemory stabilizer_memory_;
   bool viable_set_empty_ = false;
   bool hard_set_empty_ = false;
   bool soft_bounded_ = false;
   bool target_valid_ = false;
-  bool stuck_reported_ = false;
-  bool has_previous_ = false;
-  bool was_reset_ = false;  // step() before any reset() is refused
   bool sets_jumped_ = false;
+  bool stuck_reported_ : 1 = false;
+  bool has_previous_ : 1 = false;
+  bool was_reset_ : 1 = false;  // step() before any reset() is refused
   Mode mode_ = Mode::kViable;
-  // model_->state_size(), kept for the check of every step()'s state (in
-  // the padding after the flags: the automaton stays 512 bytes).
+  // model_->state_size(), kept for the check of every step()'s state.
   std::uint8_t state_size_ = 0;
 };
 
