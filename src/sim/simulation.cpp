@@ -308,12 +308,14 @@ std::int64_t SimulationOptions::supervisor_every() const {
 
 struct Simulation::Impl {
   // What a few robots need and most do not: the obstacles they avoid and
-  // their clearances, and a remedy's set. Kept apart, so that a fleet's
-  // records stay small (one pointer each instead of 80 bytes).
+  // their clearances, a task's label, and a remedy's set. Kept apart, so
+  // that a fleet's records stay small (one pointer each, allocated for a
+  // robot with obstacles, at its first task label or at its first remedy).
   struct Extras {
     std::vector<DiskObstacle> points;  // every obstacle it avoids
     std::vector<ConvexObstacle> polygons;
     std::vector<ObstacleClearance> measured;  // RobotStats::clearances: the points', then the polygons'
+    std::string label;                   // the last label a task gave (Robot::label())
     std::optional<Polytope> remedy_set;  // the remedy's octagon, from its first remedy on
     double remedy_until = -1.0;          // the end of the remedy in force (Robot::in_remedy)
   };
@@ -363,11 +365,6 @@ struct Simulation::Impl {
     const Behavior* base_ = nullptr;
     const Behavior& base() const { return *base_; }
     TaskList tasks;
-    // The behavior column's text: its fixed behavior's name, or the last
-    // label a task gave, copied into own_label (allocated at the first
-    // such label; its buffer stays). 16 bytes instead of a string's 32.
-    const std::string* label = nullptr;
-    std::unique_ptr<std::string> own_label;
     // A set changed while output was not being recorded: reported at the
     // next recorded sample, with the time it was set.
     double soft_time = 0.0, hard_time = 0.0;
@@ -398,6 +395,7 @@ struct Simulation::Impl {
     // A remedy is in force, until extras->remedy_until, or has just ended
     // (supervise_composed() then reports it).
     bool in_remedy = false;
+    bool label_is_tasks = false;  // label() is extras->label
     // Its goal, when stats.has_goal: the first go_to term of its fixed
     // profile, read where that profile is kept (not copied into every
     // record): in base, or in the automaton's profile, which holds base's
@@ -411,6 +409,9 @@ struct Simulation::Impl {
       VIABOT_ASSERT(false, "a robot with a goal has a go_to term in its fixed profile");
       return Vector2::Zero();
     }
+    // The behavior column's text: its fixed behavior's name, or the last
+    // label a task gave, copied into extras->label (whose buffer stays).
+    const std::string& label() const { return label_is_tasks ? extras->label : base().name; }
     AvoidRobotsTask& avoidance() const { return static_cast<AvoidRobotsTask&>(*tasks.begin()[0]); }
     // The sets in force: the automaton's, the one copy kept (once applied;
     // before, its behavior's own).
@@ -596,7 +597,7 @@ struct Simulation::Impl {
   void set_changed(Robot& r, int i, bool soft, double t, bool record_now, Sink& sink) {
     if (!record_trajectory_ && t > 0) return;
     if (record_now) {
-      sink.set(t, i, *r.label, soft ? "soft" : "hard", soft ? r.applied_soft() : r.applied_hard());
+      sink.set(t, i, r.label(), soft ? "soft" : "hard", soft ? r.applied_soft() : r.applied_hard());
       (soft ? r.soft_pending : r.hard_pending) = false;
     } else {
       (soft ? r.soft_pending : r.hard_pending) = true;
@@ -659,14 +660,11 @@ struct Simulation::Impl {
       if (!out.label.empty()) label = &out.label;
     }
     if (label == &r.base().name) {
-      r.label = label;
+      r.label_is_tasks = false;
     } else {
-      if (r.own_label == nullptr) {
-        r.own_label = std::make_unique<std::string>(*label);
-      } else if (*r.own_label != *label) {
-        *r.own_label = *label;
-      }
-      r.label = r.own_label.get();
+      if (r.extras == nullptr) r.extras = std::make_unique<Impl::Extras>();
+      if (r.extras->label != *label) r.extras->label = *label;
+      r.label_is_tasks = true;
     }
     if (remedy_active) {
       soft = *r.extras->remedy_set;
@@ -798,11 +796,11 @@ struct Simulation::Impl {
     if (s.has(StepStatus::kEnteredSet)) {
       ++r.stats.entries;
       if (!Counters::reached(r.stats.time_to_enter)) r.stats.time_to_enter = s.event_time;
-      sink.event(s.event_time, self, "enter", *r.label);
+      sink.event(s.event_time, self, "enter", r.label());
     }
     if (s.has(StepStatus::kLeftSet)) {
       ++r.stats.exits;
-      sink.event(s.event_time, self, "leave", *r.label);
+      sink.event(s.event_time, self, "leave", r.label());
     }
     if (s.has(StepStatus::kStuck)) {
       ++r.stats.stuck_events;
@@ -816,7 +814,7 @@ struct Simulation::Impl {
     const bool outside = s.has(StepStatus::kOutsideWindow);
     if (outside != r.outside_window) {
       sink.event(t, self, outside ? "outside_window" : "inside_window",
-                 outside ? "the behavior's time window does not cover t: stop" : *r.label);
+                 outside ? "the behavior's time window does not cover t: stop" : r.label());
       r.outside_window = outside;
     }
   }
@@ -904,10 +902,10 @@ struct Simulation::Impl {
     handle_status(r, self, res, t, x, record_now, sink);
     track_goal(r, self, t, x, sink);
     if (record_now) {
-      if (r.soft_pending) sink.set(r.soft_time, self, *r.label, "soft", r.applied_soft());
-      if (r.hard_pending) sink.set(r.hard_time, self, *r.label, "hard", r.applied_hard());
+      if (r.soft_pending) sink.set(r.soft_time, self, r.label(), "soft", r.applied_soft());
+      if (r.hard_pending) sink.set(r.hard_time, self, r.label(), "hard", r.applied_hard());
       r.soft_pending = r.hard_pending = false;
-      if (record_trajectory_) sink.sample(t, self, q, res.u, res.mode, r.label);
+      if (record_trajectory_) sink.sample(t, self, q, res.u, res.mode, &r.label());
     }
     if (res.mode == Mode::kViable) ++r.stats.samples_viable;
     snap.u = res.u;
@@ -1041,7 +1039,6 @@ int Simulation::add_robot(RobotSetup setup) {
     r.base_profile_in_automaton = true;
   }
   r.base_ = &s.keep_base(std::move(setup.behavior));
-  r.label = &r.base().name;
   RobotSnapshot snap;
   snap.q = setup.start;
   snap.q[2] = wrap_angle(snap.q[2]);
