@@ -6,7 +6,9 @@
 // automaton's sets and its per-step rows keep their buffers. Events are output and their
 // text is allocated: steps that report one are not counted. Counted with
 // tests/support/counting_allocator.hpp on one thread (its counters are the
-// calling thread's, and one thread steps every block itself).
+// calling thread's, and one thread steps every block itself), and once on
+// two, where the calling thread's share and the work between the passes
+// are counted.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -60,16 +62,17 @@ class StepAllocations final : public RunObserver {
   bool event_ = false;
 };
 
-// Runs `sim` (dt 0.05 s) on one thread, unrecorded, counting each step's
-// allocations: those of the quiet steps before `warm` seconds (the buffers
+// Runs `sim` (dt 0.05 s) on `threads` threads (every one started, however
+// few robots), unrecorded, counting each step's allocations on the calling
+// thread: those of the quiet steps before `warm` seconds (the buffers
 // growing) and after.
 struct CountedRun {
   RunStats stats;
   std::size_t while_growing = 0, after = 0;
 };
 
-CountedRun run_counted(Simulation& sim, double duration, double warm) {
-  sim.set_execution({1, 1, false});
+CountedRun run_counted(Simulation& sim, double duration, double warm, int threads = 1) {
+  sim.set_execution({threads, 1, false, 1});
   StepAllocations observer(static_cast<std::size_t>(std::llround(duration / 0.05)));
   CountedRun out;
   out.stats = sim.run(observer);
@@ -191,6 +194,19 @@ TEST(FleetAllocations, ComposedTasksAllocateNothingOnceGrown) {
     EXPECT_EQ(r.hard_violations, 0) << r.name;
     EXPECT_EQ(r.samples_viable, r.samples) << r.name << " stays inside its wall";
   }
+  EXPECT_GT(run.while_growing, 0u);
+  EXPECT_EQ(run.after, 0u);
+}
+
+// The same on two threads, where the blocks' reports are buffered and
+// handed over after each phase: a parallel step allocates nothing either.
+TEST(FleetAllocations, TwoThreadsAllocateNothingOnceGrown) {
+  ASSERT_TRUE(testing::counting_allocator_linked());
+  constexpr double kDuration = 120.0;
+  constexpr double kWarm = 20.0;
+  Simulation sim = make_circling_pair(kDuration, /*with_wall=*/true);
+  const CountedRun run = run_counted(sim, kDuration, kWarm, 2);
+  ASSERT_TRUE(run.stats.completed);
   EXPECT_GT(run.while_growing, 0u);
   EXPECT_EQ(run.after, 0u);
 }

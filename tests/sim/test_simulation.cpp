@@ -627,33 +627,59 @@ TEST(SimulationFleet, RefusesAWorldOrAStartOutsideTheCoordinateRange) {
   EXPECT_EQ(sim.robot_count(), 2);
 }
 
+// A task that refuses the instants from `from` on, as a task whose set
+// would be built beyond the coordinate range does.
+class RefusingTask final : public SupervisorTask {
+ public:
+  explicit RefusingTask(double from) : from_(from) {}
+  std::string_view kind() const override { return "refusing"; }
+  TaskOutput update(const SupervisorView& view) override {
+    if (view.time() > from_) throw GeometryError("refused");
+    return {};
+  }
+
+ private:
+  double from_;
+};
+
+// 200 robots r0 … r199, 3 m apart, drifting east through a user's profile
+// for 1 s at dt = 0.1 s, on `threads` threads (every one started). The
+// profiles of the robots `faulty` names return a NaN from t = 0.3 s on; the
+// robot `refusing` names (if any) has a RefusingTask that refuses the same
+// instants.
+Simulation drifting_fleet(int threads, const std::vector<int>& faulty, int refusing = -1) {
+  SimulationOptions options;
+  options.dt = 0.1;
+  options.duration = 1.0;
+  Simulation sim(World{}, options);
+  const auto model = std::make_shared<Unicycle>(0.5, 1.0);
+  for (int i = 0; i < 200; ++i) {
+    RobotSetup setup;
+    setup.name = std::to_string(i).insert(0, 1, 'r');  // "r" + …: GCC 12 warns falsely (-Wrestrict)
+    setup.model = model;
+    setup.start = StateVector(3);
+    setup.start << 3.0 * i, 0.0, 0.0;
+    const bool fails = std::find(faulty.begin(), faulty.end(), i) != faulty.end();
+    setup.behavior.name = "drive";
+    setup.behavior.profile = VelocityProfile::callable("drift", [fails](double t, const StateVector&) {
+      StateVector p(3);
+      p << 0.1, (fails && t > 0.25) ? std::numeric_limits<double>::quiet_NaN() : 0.0, 0.0;
+      return p;
+    });
+    if (i == refusing) setup.tasks.push_back(std::make_unique<RefusingTask>(0.25));
+    sim.add_robot(std::move(setup));
+  }
+  sim.set_execution({threads, 1, true, 1});
+  return sim;
+}
+
 // An error inside a run says which robot, when and in which phase, the
 // same on any number of threads (the lowest failing block's robot): here a
 // user's profile of robot r100 that returns a NaN from t = 0.3 s on, and
 // r140's that fails too, later in the same instant's order.
 TEST(SimulationFleet, AnErrorInsideARunNamesTheRobotAndTheInstant) {
   for (const int threads : {1, 2, 3}) {
-    SimulationOptions options;
-    options.dt = 0.1;
-    options.duration = 1.0;
-    Simulation sim(World{}, options);
-    const auto model = std::make_shared<Unicycle>(0.5, 1.0);
-    for (int i = 0; i < 200; ++i) {
-      RobotSetup setup;
-      setup.name = std::to_string(i).insert(0, 1, 'r');  // "r" + …: GCC 12 warns falsely (-Wrestrict)
-      setup.model = model;
-      setup.start = StateVector(3);
-      setup.start << 3.0 * i, 0.0, 0.0;
-      const bool faulty = i == 100 || i == 140;
-      setup.behavior.name = "drive";
-      setup.behavior.profile = VelocityProfile::callable("drift", [faulty](double t, const StateVector&) {
-        StateVector p(3);
-        p << 0.1, (faulty && t > 0.25) ? std::numeric_limits<double>::quiet_NaN() : 0.0, 0.0;
-        return p;
-      });
-      sim.add_robot(std::move(setup));
-    }
-    sim.set_execution({threads, 1, true, 1});
+    Simulation sim = drifting_fleet(threads, {100, 140});
     RunObserver ignore;
     try {
       sim.run(ignore);
@@ -663,6 +689,27 @@ TEST(SimulationFleet, AnErrorInsideARunNamesTheRobotAndTheInstant) {
                 "robot 'r100' at t = 0.3 s (step): velocity profile 'drift' returned (0.1, nan, 0) at t = 0.3 s; "
                 "every entry must be finite")
           << threads << " threads";
+    }
+  }
+}
+
+// The error that escapes is the one of the phase that comes first, on any
+// number of threads: a supervisor's error at an instant wins over any
+// step's error at that instant, even a lower robot's (here r150's task
+// refuses t = 0.3 s, where r20's profile returns a NaN). A schedule that
+// lets blocks step while others still supervise (docs/fleet.md, the
+// twenty-first session) must keep it.
+TEST(SimulationFleet, ASupervisorsErrorWinsOverAStepsAtTheSameInstantOnAnyThreadCount) {
+  for (const int threads : {1, 2, 3}) {
+    Simulation sim = drifting_fleet(threads, {20}, 150);
+    RunObserver ignore;
+    try {
+      sim.run(ignore);
+      ADD_FAILURE() << "no error on " << threads << " threads";
+    } catch (const GeometryError& e) {
+      EXPECT_EQ(std::string(e.what()), "robot 'r150' at t = 0.3 s (supervisor): refused") << threads << " threads";
+    } catch (const BehaviorError& e) {
+      ADD_FAILURE() << threads << " threads: the step's error escaped: " << e.what();
     }
   }
 }
