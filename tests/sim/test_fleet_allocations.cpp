@@ -7,8 +7,8 @@
 // text is allocated: steps that report one are not counted. Counted with
 // tests/support/counting_allocator.hpp on one thread (its counters are the
 // calling thread's, and one thread steps every block itself), and once on
-// two, where the calling thread's share and the work between the passes
-// are counted.
+// two, where the calling thread's share and the work between a step's two
+// phases are counted.
 #include <gtest/gtest.h>
 
 #include <algorithm>
