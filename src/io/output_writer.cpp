@@ -13,6 +13,7 @@
 #include <optional>
 #include <set>
 #include <system_error>
+#include <vector>
 
 #include "atomic_file.hpp"
 #include "folder_lock.hpp"
@@ -310,10 +311,12 @@ struct OutputDirectory::State {
   // one that was reopened with force: what is written there is the user's.
   std::optional<FolderMarker> marker;
   std::mutex marker_mutex;  // one rewrite of the marker at a time
-  // Rule 8: a run in a folder that existed without a marker takes back, if
-  // it does not finish, the files it wrote where `found` had none.
+  // Rule 8: a run in a folder that was new or existed without a marker
+  // takes back, if it does not finish, the files it wrote where `found` had
+  // none, its marker, and the folders it created (`created`, deepest first).
   bool tidy_up_unless_finished = false;
   std::set<std::string> found;
+  std::vector<fs::path> created;
   bool finished = false;
   std::pair<dev_t, ino_t> id{};
 
@@ -365,6 +368,9 @@ OutputDirectory::State::~State() {
     for (const auto& name : marker->files)
       if (!found.contains(name)) ::unlink((dir / name).c_str());
     ::unlink((dir / std::string(kMarkerName)).c_str());
+    // rmdir() takes only an empty folder: whatever another hand put there
+    // meanwhile stays, and so do the folders above it.
+    for (const auto& folder : created) ::rmdir(folder.c_str());
   }
   Open& folders = open_folders();
   const std::lock_guard<std::mutex> guard(folders.mutex);
@@ -424,7 +430,14 @@ OutputDirectory OutputDirectory::create(const fs::path& dir, bool force, OutputK
   FolderMarker marker{wanted, {}, false};
   std::optional<FolderMarker> found_marker;
   std::set<std::string> found;
+  std::vector<fs::path> created;
   if (!exists) {
+    // The folders create_directories() is about to make, as it walks the
+    // path: `dir` and each parent up to the first that exists.
+    for (fs::path p = dir; !p.empty() && !fs::exists(p, ec); p = p.parent_path()) {
+      created.push_back(p);
+      if (p == p.parent_path()) break;
+    }
     fs::create_directories(dir, ec);
     if (ec) refuse_or_fail("cannot create output directory", dir, ec);
     state->lock = FolderLock::acquire(dir);
@@ -464,8 +477,11 @@ OutputDirectory OutputDirectory::create(const fs::path& dir, bool force, OutputK
   // The marker is in place before any file of this command's appears.
   write_folder_marker(dir, marker);
   state->marker = std::move(marker);
-  state->tidy_up_unless_finished = kind == OutputKind::kRun && exists && !found_marker;
-  if (state->tidy_up_unless_finished) state->found = std::move(found);
+  state->tidy_up_unless_finished = kind == OutputKind::kRun && !found_marker;
+  if (state->tidy_up_unless_finished) {
+    state->found = std::move(found);
+    state->created = std::move(created);
+  }
   State::enter(state);
   return OutputDirectory(std::move(state));
 }

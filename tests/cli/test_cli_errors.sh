@@ -140,6 +140,9 @@ for cmd in validate run; do
   expect_stderr "far_disk_$cmd" "^viabot: far_disk.yaml: robot 'i1' at t = 0 s \(supervisor\): Polytope::regular_polygon: radius = 1082392.265235926 must be finite with \|value\| <= kMaxCoordinate"
 done
 expect_no_complete_run out_far_disk "a run whose first set is out of range"
+# The run made the folder and failed: it takes the folder back (rule 8 of
+# output_writer.hpp); before, the folder stayed with only the marker in it.
+[[ -e out_far_disk ]] && fail "the failed run left the folder it created: $(ls -A out_far_disk | tr '\n' ' ')"
 rm -rf far_disk.yaml out_far_disk
 
 run_viabot help --help

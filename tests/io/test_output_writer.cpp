@@ -96,6 +96,7 @@ TEST_F(OutputWriter, TrajectoryRoundTripsBitForBit) {
     for (const auto& r : rows) w.write(r);
     EXPECT_EQ(w.rows_written(), rows.size());
     w.close();
+    dir.write_summary(nlohmann::json::object());  // complete: the folder stays (rule 8)
   }
   const auto back = read_trajectory_csv(root_ / "run" / "trajectory.csv");
   ASSERT_EQ(back.size(), rows.size());
@@ -125,6 +126,7 @@ TEST_F(OutputWriter, EventsQuoteDetailPerRfc4180AndRoundTrip) {
     auto w = dir.open_events();
     for (const auto& e : events) w.write(e);
     w.close();
+    dir.write_summary(nlohmann::json::object());
   }
   EXPECT_EQ(slurp(root_ / "run" / "events.csv"),
             "t,robot,kind,detail\n"
@@ -169,6 +171,7 @@ TEST_F(OutputWriter, SetsAndSceneRoundTrip) {
     auto dir = OutputDirectory::create(root_ / "run");
     dir.write_sets(sets, scene);
     dir.write_scene(scene);
+    dir.write_summary(nlohmann::json::object());
   }
   const SetsFile back = read_sets_json(root_ / "run" / "sets.json");
   ASSERT_EQ(back.sets.size(), sets.size());
@@ -301,7 +304,12 @@ TEST_F(OutputWriter, RefusesAForeignNonEmptyDirectoryUnlessForced) {
 }
 
 TEST_F(OutputWriter, AcceptsNewAndEmptyDirectories) {
-  EXPECT_NO_THROW(OutputDirectory::create(root_ / "a" / "b" / "c"));
+  {
+    auto dir = OutputDirectory::create(root_ / "a" / "b" / "c");
+    EXPECT_TRUE(fs::exists(root_ / "a" / "b" / "c" / ".viabot-run"));
+  }
+  // A run that ends without its summary takes back the folders it created.
+  EXPECT_FALSE(fs::exists(root_ / "a"));
   fs::create_directories(root_ / "empty");
   {
     auto dir = OutputDirectory::create(root_ / "empty");
@@ -459,6 +467,34 @@ TEST_F(OutputWriter, AFailedRunLeavesAUsersFolderAsItFoundIt) {
     traj.close();
   }
   EXPECT_EQ(listing(own), (std::vector<std::string>{".viabot-run", "trajectory.csv"}));
+}
+
+TEST_F(OutputWriter, AFailedRunRemovesTheFoldersItCreatedUnlessSomethingElseIsThere) {
+  // Before, a run that failed left the folder it had made, holding only
+  // its marker (and the files it had written).
+  fs::create_directories(root_ / "kept");
+  const fs::path deep = root_ / "kept" / "new" / "deeper" / "run";
+  {
+    auto dir = OutputDirectory::create(deep);
+    auto traj = dir.open_trajectory();
+    traj.close();
+    dir.write_file("plot.png", "a run's picture");
+    // ... and the run fails here, before its summary.
+  }
+  EXPECT_EQ(listing(root_ / "kept"), std::vector<std::string>{});
+  // A file that someone else put in a created folder meanwhile keeps that
+  // folder, and the ones above it.
+  {
+    auto dir = OutputDirectory::create(deep);
+    auto traj = dir.open_trajectory();
+    traj.close();
+    spit(root_ / "kept" / "new" / "notes.txt", "mine");
+  }
+  EXPECT_FALSE(fs::exists(root_ / "kept" / "new" / "deeper"));
+  EXPECT_EQ(listing(root_ / "kept" / "new"), std::vector<std::string>{"notes.txt"});
+  // A finished run keeps its folder.
+  write_complete_run(deep);
+  EXPECT_TRUE(fs::exists(deep / "summary.json"));
 }
 
 TEST_F(OutputWriter, AnOlderMarkerIsReadAsItsKindWithTheFilesNoOlderThanIt) {
@@ -642,7 +678,9 @@ TEST_F(OutputWriter, FullDiskIsAClearIoFailureAndLeavesNoFile) {
   ASSERT_EQ(::waitpid(pid, &status, 0), pid);
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 0);
-  EXPECT_EQ(listing(run), std::vector<std::string>{".viabot-run"});  // no partial file, no temporary
+  // No partial file, no temporary, and not the folder either: the run made
+  // it and did not finish (rule 8).
+  EXPECT_FALSE(fs::exists(run));
 }
 
 TEST_F(OutputWriter, ReopenAddsFilesWithoutDeletingAndNeedsTheMarker) {

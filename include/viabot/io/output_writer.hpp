@@ -50,11 +50,13 @@
 //     and released by the kernel when the process ends. Another process's
 //     create() or reopen() is refused with OutputError before it changes
 //     anything. A file system without flock() is not guarded.
-//  8. A run that fails in a folder it found existing without a marker (an
-//     empty one, or a user's with `force`) leaves it as it found it, as far
-//     as it can: when the last handle goes without write_summary() having
-//     completed, the files it wrote where there were none are deleted, and
-//     so is the marker. (Files of a user's that it already replaced stay
+//  8. A run that fails in a folder that was not there, or that it found
+//     without a marker (an empty one, or a user's with `force`), leaves it
+//     as it found it, as far as it can: when the last handle goes without
+//     write_summary() having completed, the files it wrote where there were
+//     none are deleted, and so is the marker; a folder it created, and the
+//     parents it created for it, are removed if nothing else is in them
+//     then. (Files of a user's that it already replaced stay
 //     replaced; a process killed outright cannot tidy up, and leaves the
 //     marker listing only what it wrote.) A sweep keeps what it wrote: its
 //     runs.log holds finished runs, which a resume reuses, and the marker
