@@ -42,7 +42,14 @@ static_assert(kMaxBoundedSetVertex > kMaxCoordinate + 2.0 * kMaxCoordinate / kEp
 
 // "|x| <= 1000000.000001 m".
 std::string at_most(std::string_view what, std::string_view limit) {
-  return "|" + std::string(what) + "| <= " + std::string(limit) + " m";
+  // Built piecewise: GCC 12 warns falsely (-Wrestrict) on the one-line
+  // concatenation once this is inlined into check_scene_value().
+  std::string text = "|";
+  text += what;
+  text += "| <= ";
+  text += limit;
+  text += " m";
+  return text;
 }
 // The limits as the messages write them (each reads back as the limit).
 constexpr std::string_view kMaxRobotCoordinateText = "1000000.000001";
@@ -80,6 +87,85 @@ void check_set_coordinates(const SetSnapshot& s, const std::string& where) {
                          "= 1e6 m, and 1e-6 m of rounding)"
                        : " for a bounded set (the farthest that two of its edges, each within kMaxCoordinate = "
                          "1e6 m of the origin, can cross)"));
+    }
+  }
+}
+
+// The scene (scene_from_json's overlay, in sets.json or a user's
+// scene.json) holds what the scenario gave, which the loader keeps within
+// kMaxCoordinate, and what a run computed from it:
+//  - an intruder's true position interpolates its waypoints (to the
+//    micrometre of rounding, as a robot's);
+//  - an estimate is that position plus noise·(z0, z1), with noise <=
+//    kMaxCoordinate and each z at most sqrt(-2 ln 2^-53) < 8.58 in size
+//    (counter_normal_pair: its uniform 1 - u is at least 2^-53), so
+//    within 9.58e6 m; 1e7 is above that;
+//  - an estimate's radius is 3·noise.
+constexpr double kMaxEstimateCoordinate = 1e7;
+static_assert(kMaxEstimateCoordinate > kMaxCoordinate + 8.58 * kMaxCoordinate);
+constexpr double kMaxEstimateRadius = 3.0 * kMaxCoordinate;
+
+// One coordinate or length of the scene; `where` names the entry, `field`
+// its member ("'center'[0]").
+void check_scene_value(double v, double lo, double hi, std::string_view limit_text, const std::string& where,
+                       const std::string& field, std::string_view why) {
+  if (v >= lo && v <= hi) return;
+  std::string allowed = lo < 0 ? at_most("value", limit_text) : "0 <= value <= ";
+  if (lo >= 0) {
+    allowed += limit_text;
+    allowed += " m";
+  }
+  throw OutputError(where + ": " + field + " is " + format_exact(v) + ", beyond what a run of viabot's writes there; "
+                    "allowed: " + allowed + " (" + std::string(why) + ")");
+}
+
+void check_scene_points(const std::vector<Vector2>& points, const std::string& where, const std::string& field) {
+  for (std::size_t i = 0; i < points.size(); ++i)
+    for (int k = 0; k < 2; ++k)
+      check_scene_value(points[i][k], -kMaxCoordinate, kMaxCoordinate, kMaxCoordinateText, where,
+                        field + "[" + std::to_string(i) + "][" + std::to_string(k) + "]",
+                        "kMaxCoordinate: a scenario's points lie within it");
+}
+
+void check_scene_length(double v, const std::string& where, const std::string& field) {
+  check_scene_value(v, 0.0, kMaxCoordinate, kMaxCoordinateText, where, field,
+                    "a scenario's distances are at most kMaxCoordinate");
+}
+
+// `where` is "FILE: scene" for sets.json, "FILE" for scene.json.
+void check_scene_coordinates(const SceneOverlay& scene, const std::string& where) {
+  const auto entry = [&](const char* list, std::size_t i) { return where + ": " + list + "[" + std::to_string(i) + "]"; };
+  for (std::size_t i = 0; i < scene.point_obstacles.size(); ++i) {
+    const PointObstacle& o = scene.point_obstacles[i];
+    check_scene_points({o.center}, entry("point_obstacles", i), "'center'");
+    check_scene_length(o.safety_distance, entry("point_obstacles", i), "'safety_distance'");
+  }
+  for (std::size_t i = 0; i < scene.polygon_obstacles.size(); ++i) {
+    const PolygonObstacle& o = scene.polygon_obstacles[i];
+    check_scene_points(o.vertices, entry("polygon_obstacles", i), "'vertices'");
+    check_scene_length(o.safety_distance, entry("polygon_obstacles", i), "'safety_distance'");
+  }
+  for (std::size_t i = 0; i < scene.routes.size(); ++i) {
+    check_scene_points(scene.routes[i].waypoints, entry("routes", i), "'waypoints'");
+    check_scene_length(scene.routes[i].corridor_width, entry("routes", i), "'corridor_width'");
+  }
+  for (std::size_t i = 0; i < scene.intruders.size(); ++i) {
+    const IntruderTrack& track = scene.intruders[i];
+    for (std::size_t k = 0; k < track.path.size(); ++k)
+      for (int c = 0; c < 2; ++c)
+        check_scene_value(track.path[k].p[c], -kMaxRobotCoordinate, kMaxRobotCoordinate, kMaxRobotCoordinateText,
+                          entry("intruders", i), "'path'[" + std::to_string(k) + "][" + std::to_string(c + 1) + "]",
+                          "an intruder's waypoints lie within kMaxCoordinate = 1e6 m, and 1e-6 m of rounding");
+    for (std::size_t k = 0; k < track.estimates.size(); ++k) {
+      const IntruderEstimate& e = track.estimates[k];
+      const std::string at = "'estimates'[" + std::to_string(k) + "]";
+      for (int c = 0; c < 2; ++c)
+        check_scene_value(e.p[c], -kMaxEstimateCoordinate, kMaxEstimateCoordinate, "1e7", entry("intruders", i),
+                          at + "[" + std::to_string(c + 1) + "]",
+                          "an intruder's position within kMaxCoordinate = 1e6 m plus the sensing noise, at most "
+                          "kMaxCoordinate times a normal draw below 8.58");
+      check_scene_value(e.radius, 0.0, kMaxEstimateRadius, "3e6", entry("intruders", i), at + "[3]",
+                        "3 times the sensing noise, which is at most kMaxCoordinate = 1e6 m");
     }
   }
 }
@@ -190,12 +276,17 @@ SetsFile read_sets_json(const fs::path& file) {
     check_set_coordinates(s, name + ": set " + std::to_string(i) + " (robot '" + s.robot + "', behavior '" +
                                  s.behavior + "')");
   }
-  if (j.contains("scene")) out.scene = output_format::scene_from_json(j["scene"], name + ": scene");
+  if (j.contains("scene")) {
+    out.scene = output_format::scene_from_json(j["scene"], name + ": scene");
+    check_scene_coordinates(out.scene, name + ": scene");
+  }
   return out;
 }
 
 SceneOverlay read_scene_json(const fs::path& file) {
-  return output_format::scene_from_json(read_json_file(file), file.string());
+  SceneOverlay scene = output_format::scene_from_json(read_json_file(file), file.string());
+  check_scene_coordinates(scene, file.string());
+  return scene;
 }
 
 RunOutput read_output_directory(const fs::path& dir) {

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <string>
+
 #include "test_output_support.hpp"
 
 namespace viabot {
@@ -150,6 +153,62 @@ TEST_F(OutputReaderScratch, CoordinatesBeyondTheRangeAreRefusedByFileLineAndFiel
             "accepted");
   EXPECT_EQ(sets_refusal(set("[[-1000000.0,-1000000.0],[1000000.0,-1000000.0],[1000000.0,1000000.0]]", true,
                              "[-1000000.0,-1000000.0,1000000.0,1000000.0]")),
+            "accepted");
+}
+
+// The scene's values are checked as the sets' are. Before, an obstacle's
+// safety distance of 1e300 in sets.json or scene.json was drawn without a
+// word, over axes nobody could read.
+TEST_F(OutputReaderScratch, SceneValuesBeyondWhatARunWritesAreRefused) {
+  const auto scene_refusal = [&](const std::string& scene) {
+    return refusal_of(root_ / "scene.json", scene, [](const auto& path) { (void)read_scene_json(path); });
+  };
+  const std::string file = (root_ / "scene.json").string();
+  EXPECT_EQ(scene_refusal(R"({"point_obstacles": [{"center": [0, 0], "safety_distance": 1e300}]})"),
+            file + ": point_obstacles[0]: 'safety_distance' is 1e+300, beyond what a run of viabot's writes there; "
+                   "allowed: 0 <= value <= 1e6 m (a scenario's distances are at most kMaxCoordinate)");
+  EXPECT_EQ(scene_refusal(R"({"point_obstacles": [{"center": [0, 0], "safety_distance": 1},
+                                                  {"center": [0, -1000000.5], "safety_distance": 1}]})"),
+            file + ": point_obstacles[1]: 'center'[0][1] is -1000000.5, beyond what a run of viabot's writes "
+                   "there; allowed: |value| <= 1e6 m (kMaxCoordinate: a scenario's points lie within it)");
+  EXPECT_CONTAINS(scene_refusal(R"({"polygon_obstacles": [{"vertices": [[0, 0], [1, 0], [0, 2e6]]}]})"),
+                  ": polygon_obstacles[0]: 'vertices'[2][1] is 2e+06, beyond what a run");
+  EXPECT_CONTAINS(scene_refusal(R"({"polygon_obstacles": [{"vertices": [[0, 0]], "safety_distance": -1}]})"),
+                  ": polygon_obstacles[0]: 'safety_distance' is -1, beyond what a run of viabot's writes there; "
+                  "allowed: 0 <= value <= 1e6 m");
+  EXPECT_CONTAINS(scene_refusal(R"({"routes": [{"waypoints": [[0, 0], [3e6, 0]]}]})"),
+                  ": routes[0]: 'waypoints'[1][0] is 3e+06, beyond");
+  EXPECT_CONTAINS(scene_refusal(R"({"routes": [{"waypoints": [[0, 0]], "corridor_width": 1e7}]})"),
+                  ": routes[0]: 'corridor_width' is 1e+07, beyond");
+  EXPECT_CONTAINS(scene_refusal(R"({"intruders": [{"path": [[0, 0, 0], [1, 1000000.01, 0]]}]})"),
+                  ": intruders[0]: 'path'[1][1] is 1000000.01, beyond what a run of viabot's writes there; "
+                  "allowed: |value| <= 1000000.000001 m");
+  EXPECT_CONTAINS(scene_refusal(R"({"intruders": [{"estimates": [[0, 0, -1.5e7, 1]]}]})"),
+                  ": intruders[0]: 'estimates'[0][2] is -1.5e+07, beyond what a run of viabot's writes there; "
+                  "allowed: |value| <= 1e7 m");
+  EXPECT_CONTAINS(scene_refusal(R"({"intruders": [{"estimates": [[0, 0, 0, 4e6]]}]})"),
+                  ": intruders[0]: 'estimates'[0][3] is 4e+06, beyond what a run of viabot's writes there; "
+                  "allowed: 0 <= value <= 3e6 m (3 times the sensing noise");
+  // sets.json's scene is checked alike, named as its part.
+  EXPECT_EQ(refusal_of(root_ / "sets.json",
+                       R"({"format": "viabot-sets", "version": 1, "sets": [],
+                           "scene": {"point_obstacles": [{"center": [0, 0], "safety_distance": 1e300}]}})",
+                       [](const auto& path) { (void)read_sets_json(path); }),
+            (root_ / "sets.json").string() +
+                ": scene: point_obstacles[0]: 'safety_distance' is 1e+300, beyond what a run of viabot's writes "
+                "there; allowed: 0 <= value <= 1e6 m (a scenario's distances are at most kMaxCoordinate)");
+  // What runs can write is read: the edges of the range, a path a
+  // micrometre past it, and the farthest estimate: an intruder at the edge
+  // with the largest noise (1e6 m) and the largest normal draw, whose
+  // radius (from 1 - u >= 2^-53) is below 8.58.
+  const double largest_draw = std::sqrt(-2.0 * std::log(0x1p-53));
+  EXPECT_LT(largest_draw, 8.58);
+  const std::string farthest = std::to_string(1e6 + 1e6 * largest_draw);
+  EXPECT_EQ(scene_refusal(R"({"point_obstacles": [{"center": [1e6, -1e6], "safety_distance": 1e6}],
+                              "polygon_obstacles": [{"vertices": [[0, 0], [1e6, 0], [0, -1e6]], "safety_distance": 0}],
+                              "routes": [{"waypoints": [[-1e6, 1e6]], "corridor_width": 1e6}],
+                              "intruders": [{"path": [[0, 1000000.000001, -1e6]],
+                                             "estimates": [[0, )" + farthest + ", -" + farthest + R"(, 3e6]]}]})"),
             "accepted");
 }
 
