@@ -29,7 +29,7 @@ Held& held() {
 
 }  // namespace
 
-std::shared_ptr<const FolderLock> FolderLock::acquire(const std::filesystem::path& dir) {
+std::shared_ptr<const FolderLock> FolderLock::acquire(const std::filesystem::path& dir, InProcess in_process) {
   const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
   if (fd < 0) return nullptr;  // what follows reports the folder's own problem
   struct stat st {};
@@ -43,6 +43,11 @@ std::shared_ptr<const FolderLock> FolderLock::acquire(const std::filesystem::pat
   if (auto it = h.locks.find(key); it != h.locks.end()) {
     if (auto shared = it->second.lock()) {
       ::close(fd);
+      if (in_process == InProcess::kRefuse) {
+        throw OutputError("output directory '" + dir.string() +
+                          "' is being written by this process already (a run or a sweep into it that has not "
+                          "finished); wait for it to finish, or choose another folder");
+      }
       return shared;
     }
   }

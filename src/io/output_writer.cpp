@@ -440,9 +440,9 @@ OutputDirectory OutputDirectory::create(const fs::path& dir, bool force, OutputK
     }
     fs::create_directories(dir, ec);
     if (ec) refuse_or_fail("cannot create output directory", dir, ec);
-    state->lock = FolderLock::acquire(dir);
+    state->lock = FolderLock::acquire(dir, FolderLock::InProcess::kRefuse);
   } else {
-    state->lock = FolderLock::acquire(dir);
+    state->lock = FolderLock::acquire(dir, FolderLock::InProcess::kRefuse);
     found_marker = read_folder_marker(dir);
     found = names_in(dir);
     if (!found_marker && !found.empty() && !force)

@@ -698,5 +698,39 @@ TEST_F(OutputWriter, ReopenAddsFilesWithoutDeletingAndNeedsTheMarker) {
   EXPECT_THROW(OutputDirectory::reopen(root_ / "missing"), OutputError);
 }
 
+// Before, a second create() in the same process shared the first one's
+// lock: it deleted the files the first had listed and wrote beside it, the
+// two runs in one folder that the lock keeps apart between processes.
+TEST_F(OutputWriter, ASecondCreateInThisProcessIsRefusedWhileTheFolderIsOpen) {
+  const fs::path run = root_ / "run";
+  write_complete_run(run);
+  {
+    auto first = OutputDirectory::create(run);
+    auto traj = first.open_trajectory();
+    traj.write(sample_row(0.0, "first"));
+    traj.close();
+    for (const bool force : {false, true}) {
+      try {
+        (void)OutputDirectory::create(run, force);
+        ADD_FAILURE() << "a second create() was let in, force = " << force;
+      } catch (const OutputError& e) {
+        EXPECT_EQ(std::string(e.what()), "output directory '" + run.string() +
+                                             "' is being written by this process already (a run or a sweep into "
+                                             "it that has not finished); wait for it to finish, or choose another "
+                                             "folder");
+      }
+    }
+    EXPECT_THROW((void)OutputDirectory::create(run, false, OutputKind::kSweep), OutputError);
+    // The first run's files are untouched, and its own reopen (its plot) is
+    // let in.
+    EXPECT_EQ(read_trajectory_csv(run / "trajectory.csv").at(0).robot, "first");
+    auto plot = OutputDirectory::reopen(run);
+    plot.write_file("plot.png", "the first run's picture");
+    first.write_summary(nlohmann::json::object());
+  }
+  // Once the first has finished, the folder is free again.
+  EXPECT_NO_THROW(write_complete_run(run));
+}
+
 }  // namespace
 }  // namespace viabot

@@ -49,7 +49,9 @@
 //     on it lives (shared among them: a run reopens its folder for its plot)
 //     and released by the kernel when the process ends. Another process's
 //     create() or reopen() is refused with OutputError before it changes
-//     anything. A file system without flock() is not guarded.
+//     anything, and so is a second create() in this process while the
+//     folder is open (two threads running into one folder). A file system
+//     without flock() is not guarded.
 //  8. A run that fails in a folder that was not there, or that it found
 //     without a marker (an empty one, or a user's with `force`), leaves it
 //     as it found it, as far as it can: when the last handle goes without
