@@ -951,7 +951,15 @@ struct Simulation::Impl {
         if (j != i) pair(j);
       }
     } else {
-      for (const std::uint32_t j : lists_.of(i)) pair(j);
+      // Nearest indices first: the list is in index order, and neighbours
+      // in index are mostly neighbours in space (a fleet is written squad by
+      // squad, a Circle robot by robot), so the first pairs set a small best
+      // and the farther ones are skipped. best is a minimum, the same in any
+      // order, and a skip only drops a pair that cannot lower it.
+      const std::span<const std::uint32_t> list = lists_.of(i);
+      const auto split = std::upper_bound(list.begin(), list.end(), static_cast<std::uint32_t>(i));
+      for (auto below = split; below != list.begin();) pair(*--below);
+      for (auto above = split; above != list.end(); ++above) pair(*above);
     }
     const double d = std::sqrt(best);
     Counters& st = robots_[i].stats;
