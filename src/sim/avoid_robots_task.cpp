@@ -189,7 +189,10 @@ AvoidRobotsTask::Liveness AvoidRobotsTask::compute(const SupervisorView& view, s
     const double slack = 0.5 * contact_gap;
     if (slack <= reach_) rows.emplace_back(n.x(), n.y(), n.dot(x) + slack - rounding_margin(x, other));
     const double along = n.dot(heading);
-    if (along > 0 && priority(j) > mine && closing_speed(robots[static_cast<std::size_t>(j)], n) > kRestSpeed)
+    // The closing speed before the priority: in free flow most neighbours
+    // ahead do not close in, and the priority's hash, which the compiler
+    // computes without a branch, cost 16 instructions per neighbour.
+    if (along > 0 && closing_speed(robots[static_cast<std::size_t>(j)], n) > kRestSpeed && priority(j) > mine)
       yield = std::max(yield, std::min(1.0, (range_ - d) / (range_ - 2.0 * radius_)));
     // Beyond the lookahead the urgency below is ≤ 0 (the quotient is ≥ 1),
     // so its division is skipped there: most neighbours are that far.
