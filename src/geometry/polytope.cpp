@@ -250,18 +250,12 @@ double Polytope::max_violation(const Eigen::Ref<const Vector>& x) const {
   // maximum below would drop a NaN row (std::max keeps its first argument)
   // and could call such a point deep inside. (x − x is 0 exactly when x is
   // finite: the planar test is two subtractions on the per-step path.)
+  if (dim() == 2) return max_violation_2d(x[0], x[1]);
   constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
   const int m = static_cast<int>(num_facets());
   const double* a = coefficients_.data();
   const double* offsets = a + std::ptrdiff_t{m} * dim_;
   double worst = -std::numeric_limits<double>::infinity();
-  if (dim() == 2) {
-    const double x0 = x[0], x1 = x[1];
-    if (!((x0 - x0) + (x1 - x1) == 0.0)) [[unlikely]]
-      return kNaN;
-    for (int i = 0; i < m; ++i) worst = std::max(worst, a[2 * i] * x0 + a[2 * i + 1] * x1 - offsets[i]);
-    return worst;
-  }
   if (!x.allFinite()) return kNaN;
   const int n = dim();
   for (int i = 0; i < m; ++i) {

@@ -870,7 +870,12 @@ struct Simulation::Impl {
     }
     if (hard_excess > options_.viability_tolerance) ++st.hard_violations;
     st.max_hard_exit = std::max(st.max_hard_exit, hard_excess);
-    if (!model.input_set().contains(s.u, 1e-12)) ++st.input_violations;
+    // A command of two inputs meets a planar input set inline (the same
+    // bits as contains()).
+    const Polytope& inputs = model.input_set();
+    const bool input_inside = inputs.dim() == 2 && s.u.size() == 2 ? inputs.max_violation_2d(s.u[0], s.u[1]) <= 1e-12
+                                                                   : inputs.contains(s.u, 1e-12);
+    if (!input_inside) ++st.input_violations;
     if (r.extras != nullptr) {
       Extras& obstacles = *r.extras;
       for (std::size_t i = 0; i < obstacles.points.size(); ++i) {

@@ -34,6 +34,8 @@
 // Tolerances: a "tol" argument is absolute (metres); scaled_tolerance(scale())
 // is the default the rest of viabot uses (see core/numeric.hpp).
 #include <Eigen/Core>
+#include <algorithm>
+#include <limits>
 #include <optional>
 #include <span>
 #include <string>
@@ -164,6 +166,20 @@ class Polytope {
   /// facet), ≤ 0 inside. −∞ for the whole space. NaN if x has a NaN or an
   /// infinite coordinate: such a point is in no set.
   double max_violation(const Eigen::Ref<const Vector>& x) const;
+  /// max_violation() of the point (x0, x1) of a planar set (dim() == 2),
+  /// inline for the per-step path, where a fleet checks every command
+  /// against its input set: max_violation() runs this very code for planar
+  /// points, so the bits are the same.
+  double max_violation_2d(double x0, double x1) const {
+    // x − x is 0 exactly when x is finite (max_violation()).
+    if (!((x0 - x0) + (x1 - x1) == 0.0)) [[unlikely]]
+      return std::numeric_limits<double>::quiet_NaN();
+    const double* a = coefficients_.data();
+    const double* offsets = a + std::ptrdiff_t{rows_} * 2;
+    double worst = -std::numeric_limits<double>::infinity();
+    for (int i = 0; i < rows_; ++i) worst = std::max(worst, a[2 * i] * x0 + a[2 * i + 1] * x1 - offsets[i]);
+    return worst;
+  }
   /// max_violation(x) ≤ tol (false for a point that is not finite).
   bool contains(const Eigen::Ref<const Vector>& x, double tol) const;
   /// other ⊆ P within tol: for every row of P, max over `other` of aᵢ·x is
