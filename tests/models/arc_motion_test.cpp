@@ -3,7 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 
 #include "models/model_test_util.hpp"
@@ -53,6 +55,35 @@ TEST(ArcMotion, SmallAngleSincosWithinAnUlpOfLibm) {
     EXPECT_EQ(arc::small_angle_sincos(a).sin, std::sin(a));
     EXPECT_EQ(arc::small_angle_sincos(a).cos, std::cos(a));
   }
+}
+
+// small_angle_sincos() as it was written before its two series were run
+// side by side in the lanes of a pair: one scalar loop each, sine first
+// (for |a| ≤ kSmallAngle; beyond, both are libm's).
+SinCos two_scalar_series(double a) {
+  const double a2 = a * a;
+  const bool tiny = std::abs(a) <= arc::kTinyAngle;
+  double s = 1.0, c = 1.0;
+  for (int j = tiny ? 3 : 0; j <= 6; ++j) s = 1.0 - a2 * (1.0 / ((2.0 * (7 - j)) * (2.0 * (7 - j) + 1.0))) * s;
+  for (int j = tiny ? 4 : 0; j <= 7; ++j) c = 1.0 - a2 * (1.0 / ((2.0 * (8 - j) - 1.0) * (2.0 * (8 - j)))) * c;
+  return {a * s, c};
+}
+
+TEST(ArcMotion, SmallAngleSincosIsTheTwoScalarSeriesBitForBit) {
+  // The factors 1/((2k)(2k+1)) and 1/((2k−1)(2k)), innermost first, as the
+  // header's tables hold them; then 600,000 angles of both series.
+  Rng rng(11);
+  auto check = [](double a) {
+    const SinCos paired = arc::small_angle_sincos(a), scalar = two_scalar_series(a);
+    ASSERT_EQ(std::bit_cast<std::uint64_t>(paired.sin), std::bit_cast<std::uint64_t>(scalar.sin)) << "a = " << a;
+    ASSERT_EQ(std::bit_cast<std::uint64_t>(paired.cos), std::bit_cast<std::uint64_t>(scalar.cos)) << "a = " << a;
+  };
+  for (int i = 0; i < 200000; ++i) check(rng.uniform(-arc::kSmallAngle, arc::kSmallAngle));
+  for (int i = 0; i < 200000; ++i) check(rng.uniform(-2.0 * arc::kTinyAngle, 2.0 * arc::kTinyAngle));
+  for (int i = 0; i < 200000; ++i) check(std::ldexp(rng.uniform(-arc::kSmallAngle, arc::kSmallAngle), -rng.below(60)));
+  for (double a : {0.0, -0.0, 5e-324, 1e-300, arc::kTinyAngle, std::nextafter(arc::kTinyAngle, 1.0), arc::kSmallAngle,
+                   -arc::kSmallAngle})
+    check(a);
 }
 
 TEST(ArcMotion, FrameLiftsMatchTheirDefinition) {

@@ -67,15 +67,27 @@ inline SinCos small_angle_sincos(double a) {
   // 2e-23·|a|) and from 1/56 (cosine, to a⁸; left out a¹⁰/10! ≤ 3e-22).
   constexpr std::size_t kTinyFrom = 3;
   static_assert(kSine[kTinyFrom] == 1.0 / 72.0 && kCosine[kTinyFrom + 1] == 1.0 / 56.0);
-  double s = 1.0, c = 1.0;
-  if (abs_a <= kTinyAngle) {
-    for (std::size_t k = kTinyFrom; k < kSine.size(); ++k) s = 1.0 - a2 * kSine[k] * s;
-    for (std::size_t k = kTinyFrom + 1; k < kCosine.size(); ++k) c = 1.0 - a2 * kCosine[k] * c;
-  } else {
-    for (double k : kSine) s = 1.0 - a2 * k * s;
-    for (double k : kCosine) c = 1.0 - a2 * k * c;
-  }
-  return {a * s, c};
+  // The two series run side by side, the sine in the first lane of a pair
+  // and the cosine in the second: each lane's operations are its own
+  // series' (x = 1 − (a²·k)·x, innermost factor first), separately rounded
+  // as in scalar code (the vector operations are IEEE's, and nothing is
+  // contracted), so the bits are those of the two loops one after the
+  // other, in half the instructions. The cosine has one factor more, taken
+  // alone first. (Test: SmallAngleSincosIsTheTwoScalarSeriesBitForBit.)
+  using Pair = double __attribute__((vector_size(16)));
+  static constexpr Pair kFactors[] = {{kSine[0], kCosine[1]}, {kSine[1], kCosine[2]}, {kSine[2], kCosine[3]},
+                                      {kSine[3], kCosine[4]}, {kSine[4], kCosine[5]}, {kSine[5], kCosine[6]},
+                                      {kSine[6], kCosine[7]}};
+  static_assert(std::size(kFactors) == kSine.size() && kSine.size() + 1 == kCosine.size());
+  constexpr Pair kOne = {1.0, 1.0};
+  const Pair a2_pair = {a2, a2};
+  auto series_from = [&](std::size_t first, Pair sc) {
+    for (std::size_t k = first; k < std::size(kFactors); ++k) sc = kOne - a2_pair * kFactors[k] * sc;
+    return sc;
+  };
+  const Pair sc = abs_a <= kTinyAngle ? series_from(kTinyFrom, kOne)
+                                      : series_from(0, Pair{1.0, 1.0 - a2 * kCosine[0] * 1.0});
+  return {a * sc[0], sc[1]};
 }
 
 /// The trigonometry of one held (ω, dt), shared by every facet. Built by
