@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <limits>
 #include <numbers>
+#include <optional>
 
 #include "viabot/core/error.hpp"
 #include "viabot/core/format.hpp"
@@ -162,7 +163,13 @@ AvoidRobotsTask::Liveness AvoidRobotsTask::compute(const SupervisorView& view, s
   const Vector2 x = RobotModel::position(q);
   const SinCos h = view.self_heading_sincos(q[2]);
   const Vector2 heading(h.cos, h.sin);
-  const std::uint64_t mine = priority(self);
+  // The robot's own priority, hashed when a neighbour first asks for it (in
+  // free flow, none does: the closing speed decides first, below).
+  std::optional<std::uint64_t> mine;
+  auto outranks_me = [&](int j) {
+    if (!mine) mine = priority(self);
+    return priority(j) > *mine;
+  };
   const double lookahead = kLookaheadRadii * radius_;
   // How fast the gap to j shrinks along n, from the snapshot's velocities; a
   // robot without one yet (the first instant) counts as closing in.
@@ -192,7 +199,7 @@ AvoidRobotsTask::Liveness AvoidRobotsTask::compute(const SupervisorView& view, s
     // The closing speed before the priority: in free flow most neighbours
     // ahead do not close in, and the priority's hash, which the compiler
     // computes without a branch, cost 16 instructions per neighbour.
-    if (along > 0 && closing_speed(robots[static_cast<std::size_t>(j)], n) > kRestSpeed && priority(j) > mine)
+    if (along > 0 && closing_speed(robots[static_cast<std::size_t>(j)], n) > kRestSpeed && outranks_me(j))
       yield = std::max(yield, std::min(1.0, (range_ - d) / (range_ - 2.0 * radius_)));
     // Beyond the lookahead the urgency below is ≤ 0 (the quotient is ≥ 1),
     // so its division is skipped there: most neighbours are that far.
