@@ -913,15 +913,15 @@ struct Simulation::Impl {
       if (record_trajectory_) sink.sample(t, self, q, res.u, res.mode, &r.label());
     }
     if (res.mode == Mode::kViable) ++r.stats.samples_viable;
-    snap.u = res.u;
+    assign_small(snap.u, res.u);
     snap.mode = res.mode;
-    snap.velocity = r.model().velocity(q, res.u);
+    assign_small(snap.velocity, r.model().velocity(q, res.u));
     Vector2* path = &paths_[i * kPathPoints];
     if (interval) {
       std::array<Vector2, kSubSamples> sub;
       const StateVector next = r.model().advance_sampled(q, res.u, options_.dt, sub);
       check_interval(r, res, q, options_.dt, sub, path);
-      q = next;
+      assign_small(q, next);
     } else {
       for (int m = 0; m < kPathPoints; ++m) path[m] = x;
     }

@@ -20,6 +20,30 @@ inline constexpr int kMaxInputSize = 4;
 using StateVector = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxStateSize, 1>;
 using InputVector = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxInputSize, 1>;
 
+/// dst = src for a state or an input on the per-step path: the same entries,
+/// copied one by one. Eigen's own copy of these vectors (a vectorised loop
+/// and its remainder, or a memcpy call when src is a temporary) cost 20 to
+/// 35 instructions for the three or two entries of a planar robot; the
+/// switch, one jump and a load and store per entry.
+template <int kMax>
+inline void assign_small(Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kMax, 1>& dst,
+                         const Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kMax, 1>& src) {
+  static_assert(kMax <= 6, "the switch below copies at most six entries");
+  const Eigen::Index n = src.size();
+  dst.resize(n);
+  double* out = dst.data();
+  const double* in = src.data();
+  switch (n) {
+    case 6: out[5] = in[5]; [[fallthrough]];
+    case 5: out[4] = in[4]; [[fallthrough]];
+    case 4: out[3] = in[3]; [[fallthrough]];
+    case 3: out[2] = in[2]; [[fallthrough]];
+    case 2: out[1] = in[1]; [[fallthrough]];
+    case 1: out[0] = in[0]; [[fallthrough]];
+    default: break;
+  }
+}
+
 inline constexpr double kEps = std::numeric_limits<double>::epsilon();
 
 /// Coordinates (positions, offsets of half-planes) must satisfy |c| <= this.
