@@ -485,8 +485,8 @@ StepResult BehaviorAutomaton::step(double t, const StateVector& q) {
       const StateVector p = behavior_.profile.evaluate(t, q);
       // No facet within reach (most steps): the projection itself, which
       // nearest_admissible_input() would return too, without its set-up.
-      out.u = all_constraints.empty() ? model_->project_velocity(q, p)
-                                      : model_->nearest_admissible_input(q, p, dt_, all_constraints).u;
+      assign_small(out.u, all_constraints.empty() ? model_->project_velocity(q, p)
+                                                  : model_->nearest_admissible_input(q, p, dt_, all_constraints).u);
       if (!command_finite(out.u)) [[unlikely]]
         throw_bad_command(behavior_, t, q, out.u);
       // DESIGN point 5: at rest in z0 while the profile asks for motion. The
@@ -520,8 +520,8 @@ StepResult BehaviorAutomaton::step(double t, const StateVector& q) {
 
     has_previous_ = true;
     previous_t_ = t;
-    previous_q_ = q;
-    previous_u_ = out.u;
+    assign_small(previous_q_, q);
+    assign_small(previous_u_, out.u);
     return out;
   } catch (...) {
     mode_ = before;
