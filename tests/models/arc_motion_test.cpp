@@ -86,6 +86,35 @@ TEST(ArcMotion, SmallAngleSincosIsTheTwoScalarSeriesBitForBit) {
     check(a);
 }
 
+TEST(ArcMotion, StepsOfNegligibleTurnsAreTheSeriesBitForBit) {
+  // make_step() skips the half turn's series for a² ≤ kNegligibleHalfTurn2;
+  // what the series and the chord's formula give there, bit for bit, over
+  // 400,000 turns on both sides of the bound (and at it), and the zeros.
+  auto bits = [](double x) { return std::bit_cast<std::uint64_t>(x); };
+  auto check = [&](double omega, double dt) {
+    const arc::ArcStep st = arc::make_step(omega, dt);
+    const double a = 0.5 * omega * dt, a2 = a * a;
+    const SinCos half = arc::small_angle_sincos(a);
+    const double chord = a2 < 1e-8 ? dt * (1.0 - a2 / 6.0 * (1.0 - a2 / 20.0)) : half.sin / (0.5 * omega);
+    ASSERT_EQ(bits(st.sin_half), bits(half.sin)) << omega << " " << dt;
+    ASSERT_EQ(bits(st.cos_half), bits(half.cos)) << omega << " " << dt;
+    ASSERT_EQ(bits(st.chord), bits(chord)) << omega << " " << dt;
+    ASSERT_EQ(bits(st.omega), bits(omega));
+    ASSERT_EQ(bits(st.dt), bits(dt));
+  };
+  Rng rng(13);
+  const double bound = std::sqrt(arc::kNegligibleHalfTurn2);  // |a| at the bound
+  for (int i = 0; i < 400000; ++i) {
+    const double dt = rng.uniform(1e-3, 1.0);
+    const double a = bound * std::ldexp(rng.uniform(0.5, 2.0), -rng.below(4)) * (rng.below(2) ? 1.0 : -1.0);
+    check(2.0 * a / dt, dt);
+  }
+  for (double dt : {0.25, 0.1, 1e-3}) {
+    for (double omega : {0.0, -0.0, 2.0 * bound / dt, std::nextafter(2.0 * bound / dt, 1.0), -2.0 * bound / dt, 5e-324})
+      check(omega, dt);
+  }
+}
+
 TEST(ArcMotion, FrameLiftsMatchTheirDefinition) {
   // lift± = 2 sin²(δ±/2), computed without the half-angle sines.
   Rng rng(9);

@@ -101,10 +101,21 @@ struct ArcStep {
   double chord;     // dt·sinc(ω dt / 2): chord length per unit speed
 };
 
+/// Below this a² (2⁻⁵⁵, |a| ≤ 5.3e-9 rad), every term of the half turn's
+/// series after the first rounds away (make_step()).
+inline constexpr double kNegligibleHalfTurn2 = 0x1p-55;
+
 inline ArcStep make_step(double omega, double dt) {
   const double a = 0.5 * omega * dt;
-  const SinCos half = small_angle_sincos(a);
   const double a2 = a * a;
+  // A turn so slight that the series' bits are known: each of their steps
+  // x = 1 − (a²·k)·x subtracts at most a²/2 ≤ 2⁻⁵⁶ from x = 1, and 1 − y
+  // rounds to 1 for y ≤ 2⁻⁵⁴, so sin = a·1, cos = 1, and the chord's
+  // dt·(1 − a²/6·(1 − a²/20)) is dt·1. A robot driving straight at its goal
+  // turns this little at most steps. (Test:
+  // StepsOfNegligibleTurnsAreTheSeriesBitForBit.)
+  if (a2 <= kNegligibleHalfTurn2) return {dt, omega, a, 1.0, dt};
+  const SinCos half = small_angle_sincos(a);
   const double chord = a2 < 1e-8 ? dt * (1.0 - a2 / 6.0 * (1.0 - a2 / 20.0)) : half.sin / (0.5 * omega);
   return {dt, omega, half.sin, half.cos, chord};
 }
