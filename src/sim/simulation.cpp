@@ -38,7 +38,10 @@ bool is_multiple(double value, double unit) {
 
 // Largest excess of the held motion over max(bᵢ, aᵢ·x(0)) for the facets of
 // `set` that lie within `reach` of the start, at the sub-sampled positions.
-double interval_excess(const Polytope& set, const Vector2& x0, std::span<const Vector2> path, double reach) {
+// Inlined: a free robot's sets (the whole plane) have no facet, and the call
+// cost more than the empty loop.
+[[gnu::always_inline]] inline double interval_excess(const Polytope& set, const Vector2& x0,
+                                                     std::span<const Vector2> path, double reach) {
   double worst = 0.0;
   for (int i = 0; i < set.num_facets(); ++i) {
     const double a0 = set.A()(i, 0), a1 = set.A()(i, 1), b = set.b()[i];
