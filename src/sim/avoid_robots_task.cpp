@@ -278,13 +278,16 @@ void AvoidRobotsTask::update_into(const SupervisorView& view, TaskOutput& out) {
 bool AvoidRobotsTask::update_rows(const SupervisorView& view, StateVector& profile,
                                   std::vector<Eigen::Vector3d>& rows) {
   Liveness l = compute(view, rows, side_);
-  const StateVector& velocity = view.robots()[static_cast<std::size_t>(view.self())].velocity;
-  const double elapsed = view.time() - last_time_;
-  last_time_ = view.time();
+  // The view is asked once per question (its calls are virtual), and for
+  // the robot's velocity only when it is blocked.
+  const double now = view.time();
+  const double elapsed = now - last_time_;
+  last_time_ = now;
   if (l.side == 0) {
     side_ = 0;
     rest_time_ = 0.0;
   } else {
+    const StateVector& velocity = view.robots()[static_cast<std::size_t>(view.self())].velocity;
     // A snapshot without a velocity (none known yet) counts as moving.
     const bool at_rest = velocity.size() >= 2 && Vector2(velocity[0], velocity[1]).norm() < kRestSpeed;
     rest_time_ = at_rest ? rest_time_ + elapsed : 0.0;
