@@ -100,5 +100,38 @@ TEST(PlanarRows, NaNSlackIsVisitedAsInTheScalarTest) {
   for (int i = 0; i < 5; ++i) EXPECT_EQ(got[static_cast<std::size_t>(i)].row, i);
 }
 
+// The rows live in one heap block behind one pointer: a copy has its own
+// (changing the original leaves it), a move takes it, and rows that shrink
+// to the whole plane and grow again read only their new rows.
+TEST(PlanarRows, CopiesOwnTheirRowsAndAssignmentsReplaceThem) {
+  const Polytope pentagon = Polytope::regular_polygon(5, 1.0);
+  const Polytope square = Polytope::box(Vector2(-2, -2), Vector2(2, 2));
+  const Vector2 x(0.25, -0.5);
+  PlanarRows rows(pentagon);
+  const PlanarRows copy(rows);
+  rows.assign(square);
+  EXPECT_EQ(copy.size(), 5);
+  EXPECT_EQ(bits(copy.least_slack(x)), bits(PlanarRows(pentagon).least_slack(x)));
+  EXPECT_EQ(rows.size(), 4);
+  EXPECT_EQ(bits(rows.least_slack(x)), bits(scalar_least(rows, x)));
+
+  PlanarRows assigned;
+  assigned = copy;
+  EXPECT_EQ(assigned.size(), 5);
+  assigned = PlanarRows();  // the whole plane
+  EXPECT_EQ(assigned.size(), 0);
+  EXPECT_EQ(assigned.least_slack(x), std::numeric_limits<double>::infinity());
+
+  PlanarRows moved(std::move(rows));
+  EXPECT_EQ(moved.size(), 4);
+  moved.assign(Polytope::whole_space(2));
+  EXPECT_EQ(moved.size(), 0);
+  EXPECT_EQ(moved.least_slack(x), std::numeric_limits<double>::infinity());
+  EXPECT_TRUE(vector_within(moved, x, 1e300).empty());
+  moved.assign(pentagon);
+  EXPECT_EQ(moved.size(), 5);
+  EXPECT_EQ(bits(moved.least_slack(x)), bits(scalar_least(copy, x)));
+}
+
 }  // namespace
 }  // namespace viabot

@@ -10,10 +10,16 @@
 // row, so that least_slack() runs kLanes independent minima without a
 // remainder loop; a copy changes no minimum. For finite x the result is
 // the minimum of the real rows' slacks, bit for bit, whatever the order.
+//
+// The object is one pointer (8 bytes; an automaton keeps three sets of
+// rows, a fleet one automaton per robot): to a heap block that holds the
+// counts and the columns, or, while no rows have been held, to a shared
+// block of none, so that no reader tests for a null pointer. A copy owns a
+// block of its own.
 #include <algorithm>
 #include <cstdint>
 #include <limits>
-#include <vector>
+#include <utility>
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
@@ -28,24 +34,32 @@ class PlanarRows {
   PlanarRows() = default;
   /// The rows of a planar polytope (dim() == 2), in its own order.
   explicit PlanarRows(const Polytope& p) { assign(p); }
+  PlanarRows(const PlanarRows& other);
+  PlanarRows(PlanarRows&& other) noexcept : block_(std::exchange(other.block_, no_rows())) {}
+  PlanarRows& operator=(const PlanarRows& other);
+  PlanarRows& operator=(PlanarRows&& other) noexcept {
+    PlanarRows(std::move(other)).swap(*this);
+    return *this;
+  }
+  ~PlanarRows() { release(); }
   /// *this = PlanarRows(p), in this object's own buffer: no allocation once
   /// it has held that many rows.
   void assign(const Polytope& p);
 
-  int size() const { return size_; }
-  double a0(int i) const { return columns_[static_cast<std::size_t>(i)]; }
-  double a1(int i) const { return columns_[padded_ + static_cast<std::size_t>(i)]; }
-  double b(int i) const { return columns_[2 * padded_ + static_cast<std::size_t>(i)]; }
+  int size() const { return block_->size; }
+  double a0(int i) const { return columns()[static_cast<std::size_t>(i)]; }
+  double a1(int i) const { return columns()[block_->padded + static_cast<std::size_t>(i)]; }
+  double b(int i) const { return columns()[2 * std::size_t{block_->padded} + static_cast<std::size_t>(i)]; }
   /// sᵢ(x), with the same expression as least_slack().
   double slack(int i, const Vector2& x) const { return b(i) - (a0(i) * x.x() + a1(i) * x.y()); }
 
   /// minᵢ sᵢ(x): the slack of the nearest facet; +∞ without rows.
   double least_slack(const Vector2& x) const {
     constexpr double kInf = std::numeric_limits<double>::infinity();
-    const double* a0 = columns_.data();
-    const double* a1 = a0 + padded_;
-    const double* b = a1 + padded_;
-    const std::size_t n = padded_;  // a multiple of kLanes
+    const std::size_t n = block_->padded;  // a multiple of kLanes
+    const double* a0 = columns();
+    const double* a1 = a0 + n;
+    const double* b = a1 + n;
 #if defined(__SSE2__)
     // Two rows per register, two registers per round: the compiler does not
     // vectorize the minimum by itself (measured: four rows cost 38
@@ -76,11 +90,11 @@ class PlanarRows {
   /// many, and a scalar pass costs about ten instructions per row.
   template <class Visit>
   void for_each_within(const Vector2& x, double reach, Visit&& visit) const {
-    const double* a0 = columns_.data();
-    const double* a1 = a0 + padded_;
-    const double* b = a1 + padded_;
-    const std::size_t n = padded_;
-    const std::size_t real = static_cast<std::size_t>(size_);
+    const std::size_t n = block_->padded;
+    const double* a0 = columns();
+    const double* a1 = a0 + n;
+    const double* b = a1 + n;
+    const std::size_t real = static_cast<std::size_t>(block_->size);
 #if defined(__SSE2__)
     const __m128d x0 = _mm_set1_pd(x.x()), x1 = _mm_set1_pd(x.y()), r = _mm_set1_pd(reach);
     alignas(16) double s[kLanes];
@@ -107,20 +121,33 @@ class PlanarRows {
   /// maxᵢ aᵢ·x − bᵢ, the largest violation; −∞ without rows.
   double violation(const Vector2& x) const { return -least_slack(x); }
 
-  void swap(PlanarRows& other) noexcept {
-    columns_.swap(other.columns_);
-    std::swap(padded_, other.padded_);
-    std::swap(size_, other.size_);
-  }
+  void swap(PlanarRows& other) noexcept { std::swap(block_, other.block_); }
 
  private:
   static constexpr std::size_t kLanes = 4;  // least_slack() keeps four minima
-  // a₀, then a₁, then b, each padded_ long (a multiple of kLanes), in one
-  // buffer: one allocation instead of three, and 32 bytes instead of 80
-  // (an automaton keeps three sets of rows).
-  std::vector<double> columns_;
-  std::uint32_t padded_ = 0;
-  int size_ = 0;  // the real rows
+  // The start of a block; a₀, then a₁, then b follow it, each `padded`
+  // long (a multiple of kLanes), in room for 3·capacity doubles. 16 bytes,
+  // so that the columns after it are as aligned as the block.
+  struct Header {
+    std::uint32_t padded = 0;
+    std::int32_t size = 0;  // the real rows
+    std::uint32_t capacity = 0;
+    std::uint32_t unused = 0;
+  };
+  static_assert(sizeof(Header) == 16);
+  // The block of every PlanarRows that has held no rows: never written
+  // (assign() leaves it for a block of its own before writing any count).
+  static Header* no_rows() {
+    static constinit Header none{};
+    return &none;
+  }
+  const double* columns() const { return reinterpret_cast<const double*>(block_ + 1); }
+  double* columns() { return reinterpret_cast<double*>(block_ + 1); }
+  // A block with room for `capacity` padded rows, its counts zero.
+  static Header* allocate(std::uint32_t capacity);
+  void release() noexcept;
+
+  Header* block_ = no_rows();
 };
 
 }  // namespace viabot
