@@ -210,8 +210,6 @@ BehaviorAutomaton::BehaviorAutomaton(const RobotModel& model, Behavior behavior,
       throw BehaviorError(msg.str());
     }
   }
-  previous_q_ = StateVector::Zero(model.state_size());
-  previous_u_ = InputVector::Zero(model.input_size());
   update_sets(behavior_.soft_set, behavior_.hard_set, 0.0);
   sets_jumped_ = false;
 }
@@ -363,8 +361,10 @@ double BehaviorAutomaton::locate_crossing(const PlanarRows& rows) const {
   // First instant s ∈ (0, dt] at which the held motion from the previous
   // sample is inside `rows` (violation ≤ 0); the end of the interval is
   // known to be inside within tolerance.
+  const StateVector q0 = Eigen::Map<const Eigen::VectorXd>(previous_q_.data(), state_size_);
+  const InputVector u0 = Eigen::Map<const Eigen::VectorXd>(previous_u_.data(), model_->input_size());
   auto inside_at = [&](double s) {
-    const StateVector qs = model_->advance(previous_q_, previous_u_, s);
+    const StateVector qs = model_->advance(q0, u0, s);
     return rows.violation(RobotModel::position(qs)) <= 0.0;
   };
   double lo = 0.0, hi = dt_;
@@ -520,8 +520,8 @@ StepResult BehaviorAutomaton::step(double t, const StateVector& q) {
 
     has_previous_ = true;
     previous_t_ = t;
-    assign_small(previous_q_, q);
-    assign_small(previous_u_, out.u);
+    std::copy_n(q.data(), state_size_, previous_q_.data());
+    std::copy_n(out.u.data(), out.u.size(), previous_u_.data());
     return out;
   } catch (...) {
     mode_ = before;

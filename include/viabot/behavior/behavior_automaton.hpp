@@ -74,6 +74,7 @@
 // sliver allocates (Polytope::project_2d) (tests: StepAllocations.
 // SetUpdatesWithChangingRowCountsAllocateNothingOnceGrown,
 // UnboundedSetTargetsAllocateNothingOnceGrown).
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -221,14 +222,18 @@ class BehaviorAutomaton {
 
   // Members by alignment: the 16-byte-aligned vectors first, then the
   // 8-byte-aligned members, then the flags (three of them bits of one
-  // byte), so that there is no padding between them: 496 bytes (544 in the
-  // order of their meaning), and a fleet has one automaton per robot. The
+  // byte), so that there is no padding between them: 392 bytes, 400 with
+  // the type's own padding to 16 (a fleet has one automaton per robot). The
   // sets' scale, which the tolerances read, is their own:
   // max(behavior_.soft_set.scale(), behavior_.hard_set.scale()).
   Vector2 set_velocity_ = Vector2::Zero();
   Vector2 target_ = Vector2::Zero();
-  StateVector previous_q_;
-  InputVector previous_u_;
+  // The previous sample's state and input (see previous_t_ below): their
+  // coefficients alone, state_size_ and the model's input_size() of them,
+  // 80 bytes where a StateVector and an InputVector (each with its size,
+  // and padded to 16 bytes) took 112. Read back only to locate a crossing.
+  std::array<double, kMaxStateSize> previous_q_{};
+  std::array<double, kMaxInputSize> previous_u_{};
   const RobotModel* model_;
   Behavior behavior_;
   double dt_;
