@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <new>
 #include <numeric>
 
 #include "viabot/core/error.hpp"
@@ -104,9 +105,38 @@ Polytope::Polytope(const Eigen::Ref<const Matrix>& A, const Eigen::Ref<const Vec
   update_scale();
 }
 
+namespace {
+// The start of a coefficient block: 16 bytes, so that the entries after it
+// are as aligned as the block.
+struct alignas(16) CoefficientHeader {
+  std::size_t capacity;
+};
+CoefficientHeader* header_of(double* data) { return reinterpret_cast<CoefficientHeader*>(data) - 1; }
+}  // namespace
+
+std::size_t Polytope::Coefficients::capacity() const { return data_ == nullptr ? 0 : header_of(data_)->capacity; }
+
+void Polytope::Coefficients::grow_discarding(std::size_t entries) {
+  void* block = ::operator new(sizeof(CoefficientHeader) + entries * sizeof(double));
+  auto* header = new (block) CoefficientHeader{entries};
+  release();
+  data_ = reinterpret_cast<double*>(header + 1);
+}
+
+void Polytope::Coefficients::release() noexcept {
+  if (data_ != nullptr) ::operator delete(header_of(data_));
+  data_ = nullptr;
+}
+
+Polytope::Polytope(const Polytope& other) : dim_(other.dim_), rows_(other.rows_), scale_(other.scale_) {
+  const std::size_t n = other.entries();
+  if (n == 0) return;  // as a vector's copy: a block of exactly the entries, none for none
+  coefficients_.grow_discarding(n);
+  std::copy_n(other.coefficients_.data(), n, coefficients_.data());
+}
+
 Polytope::Polytope(Polytope&& other) noexcept
     : coefficients_(std::move(other.coefficients_)), dim_(other.dim_), rows_(other.rows_), scale_(other.scale_) {
-  other.coefficients_.clear();
   other.rows_ = 0;
   other.scale_ = 1.0;
 }
@@ -117,7 +147,6 @@ Polytope& Polytope::operator=(Polytope&& other) noexcept {
     dim_ = other.dim_;
     rows_ = other.rows_;
     scale_ = other.scale_;
-    other.coefficients_.clear();
     other.rows_ = 0;
     other.scale_ = 1.0;
   }
@@ -126,8 +155,8 @@ Polytope& Polytope::operator=(Polytope&& other) noexcept {
 
 Polytope& Polytope::operator=(const Polytope& other) {
   if (this != &other) {
-    reserve_entries(other.coefficients_.size());  // the only step that can throw: before any change
-    coefficients_.assign(other.coefficients_.begin(), other.coefficients_.end());
+    reserve_entries(other.entries());  // the only step that can throw: before any change
+    std::copy_n(other.coefficients_.data(), other.entries(), coefficients_.data());
     dim_ = other.dim_;
     rows_ = other.rows_;
     scale_ = other.scale_;
@@ -136,13 +165,12 @@ Polytope& Polytope::operator=(const Polytope& other) {
 }
 
 void Polytope::reserve_entries(std::size_t size) {
-  if (size > coefficients_.capacity()) coefficients_.reserve(std::max(size, 2 * coefficients_.capacity()));
+  const std::size_t capacity = coefficients_.capacity();
+  if (size > capacity) coefficients_.grow_discarding(std::max(size, 2 * capacity));
 }
 
 void Polytope::resize_rows(int m) {
-  const std::size_t size = static_cast<std::size_t>(m) * static_cast<std::size_t>(dim_ + 1);
-  reserve_entries(size);
-  coefficients_.resize(size);
+  reserve_entries(static_cast<std::size_t>(m) * static_cast<std::size_t>(dim_ + 1));
   rows_ = m;
 }
 
@@ -192,7 +220,7 @@ Polytope Polytope::from_stored_rows(const Eigen::Ref<const Matrix>& A, const Eig
   }
   Polytope P(A, b);
   const Eigen::Index entries = (A.cols() + 1) * A.rows();
-  for (Eigen::Index k = 0; k < entries; ++k) P.coefficients_[static_cast<std::size_t>(k)] += 0.0;
+  for (Eigen::Index k = 0; k < entries; ++k) P.coefficients_.data()[k] += 0.0;
   return P;
 }
 
@@ -382,7 +410,8 @@ std::string Polytope::to_string() const {
 
 bool Polytope::operator==(const Polytope& other) const {
   // The buffers hold exactly A and b, in the same layout for the same sizes.
-  return dim() == other.dim() && num_facets() == other.num_facets() && coefficients_ == other.coefficients_;
+  return dim() == other.dim() && num_facets() == other.num_facets() &&
+         std::equal(coefficients_.data(), coefficients_.data() + entries(), other.coefficients_.data());
 }
 
 }  // namespace viabot

@@ -222,7 +222,7 @@ class BehaviorAutomaton {
 
   // Members by alignment: the 16-byte-aligned vectors first, then the
   // 8-byte-aligned members, then the flags (three of them bits of one
-  // byte), so that there is no padding between them: 392 bytes, 400 with
+  // byte), so that there is no padding between them: 360 bytes, 368 with
   // the type's own padding to 16 (a fleet has one automaton per robot). The
   // sets' scale, which the tolerances read, is their own:
   // max(behavior_.soft_set.scale(), behavior_.hard_set.scale()).

@@ -39,6 +39,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "viabot/core/numeric.hpp"
@@ -81,7 +82,7 @@ class Polytope {
   /// from_halfplanes() does, and then leaves *this the whole plane.
   void assign_halfplanes(std::span<const Eigen::Vector3d> rows);
 
-  Polytope(const Polytope&) = default;
+  Polytope(const Polytope& other);
   /// Reuses this polytope's buffer when it is large enough, and otherwise
   /// at least doubles it (a buffer that grows row by row would allocate at
   /// every new largest row count).
@@ -348,8 +349,33 @@ class Polytope {
   double* a_data() { return coefficients_.data(); }
   double* b_data() { return coefficients_.data() + std::ptrdiff_t{rows_} * dim_; }
   void update_scale();
+  std::size_t entries() const { return static_cast<std::size_t>(rows_) * static_cast<std::size_t>(dim_ + 1); }
 
-  std::vector<double> coefficients_;  // A row-major, then b: (dim_ + 1)·rows_ entries
+  // A row-major, then b: entries() of them, in a heap block behind one
+  // pointer, 8 bytes where a vector took 24 (an automaton keeps two
+  // polytopes, and a fleet one automaton per robot). The block starts with
+  // its capacity; no block until a row is held. Growing keeps no contents:
+  // every caller of resize_rows() writes all the rows after it.
+  class Coefficients {
+   public:
+    Coefficients() = default;
+    Coefficients(Coefficients&& other) noexcept : data_(std::exchange(other.data_, nullptr)) {}
+    Coefficients(const Coefficients&) = delete;
+    Coefficients& operator=(const Coefficients&) = delete;
+    ~Coefficients() { release(); }
+    double* data() const { return data_; }
+    std::size_t capacity() const;
+    // Room for `entries` (more than capacity()), its contents unset; throws
+    // std::bad_alloc before any change.
+    void grow_discarding(std::size_t entries);
+    void swap(Coefficients& other) noexcept { std::swap(data_, other.data_); }
+
+   private:
+    void release() noexcept;
+    double* data_ = nullptr;
+  };
+
+  Coefficients coefficients_;
   int dim_ = 2;
   int rows_ = 0;
   double scale_ = 1.0;
