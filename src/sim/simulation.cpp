@@ -1,6 +1,7 @@
 #include "viabot/sim/simulation.hpp"
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cmath>
 #include <deque>
@@ -368,9 +369,6 @@ struct Simulation::Impl {
     const Behavior* base_ = nullptr;
     const Behavior& base() const { return *base_; }
     TaskList tasks;
-    // A set changed while output was not being recorded: reported at the
-    // next recorded sample, with the time it was set.
-    double soft_time = 0.0, hard_time = 0.0;
     std::unique_ptr<Extras> extras;  // only with obstacles to avoid, or from its first remedy on
     // Deadlock detection (DeadlockOptions).
     double best_goal_distance = std::numeric_limits<double>::infinity();
@@ -391,6 +389,8 @@ struct Simulation::Impl {
     // add_robot().
     bool base_profile_in_automaton = false;
     bool outside_window = false;
+    // A set changed while output was not being recorded: reported at the
+    // next recorded sample, with the time it was set (pending_set_times_).
     bool soft_pending = false, hard_pending = false;
     bool deadlock_reported = false;
     // Its only task is robot avoidance (avoidance()): composed in place.
@@ -477,6 +477,11 @@ struct Simulation::Impl {
   double now_ = 0.0;
   bool ran_ = false;
   bool record_trajectory_ = true;
+  // Per robot, the times at which its soft and hard sets changed while
+  // output was not being recorded (Robot::soft_pending, hard_pending). Only
+  // a run that records every few steps has such instants: sized in run()
+  // for it alone, instead of 16 bytes in every record.
+  std::vector<std::array<double, 2>> pending_set_times_;
 
   // Per-step fleet data, laid out for the loops that read them.
   std::vector<Vector2> positions_;  // x_i(t_k), what the grid is built over
@@ -603,8 +608,10 @@ struct Simulation::Impl {
       sink.set(t, i, r.label(), soft ? "soft" : "hard", soft ? r.applied_soft() : r.applied_hard());
       (soft ? r.soft_pending : r.hard_pending) = false;
     } else {
+      VIABOT_ASSERT(static_cast<std::size_t>(i) < pending_set_times_.size(),
+                    "a set is pending only in a run that records every few steps");
       (soft ? r.soft_pending : r.hard_pending) = true;
-      (soft ? r.soft_time : r.hard_time) = t;
+      pending_set_times_[static_cast<std::size_t>(i)][soft ? 0 : 1] = t;
     }
   }
 
@@ -910,8 +917,8 @@ struct Simulation::Impl {
     handle_status(r, self, res, t, x, record_now, sink);
     track_goal(r, self, t, x, sink);
     if (record_now) {
-      if (r.soft_pending) sink.set(r.soft_time, self, r.label(), "soft", r.applied_soft());
-      if (r.hard_pending) sink.set(r.hard_time, self, r.label(), "hard", r.applied_hard());
+      if (r.soft_pending) sink.set(pending_set_times_[i][0], self, r.label(), "soft", r.applied_soft());
+      if (r.hard_pending) sink.set(pending_set_times_[i][1], self, r.label(), "hard", r.applied_hard());
       r.soft_pending = r.hard_pending = false;
       if (record_trajectory_) sink.sample(t, self, q, res.u, res.mode, &r.label());
     }
@@ -1106,6 +1113,8 @@ RunStats Simulation::run(RunObserver& observer) {
   const std::int64_t record_every = s.execution_.record_every;
   s.record_trajectory_ = s.execution_.record_trajectory;
   const std::size_t n = s.robots_.size();
+  // Only such a run leaves a set change unrecorded (set_changed()).
+  if (s.record_trajectory_ && record_every > 1) s.pending_set_times_.assign(n, {0.0, 0.0});
   // Link delays bound how much history the supervisor keeps.
   s.max_delay_ = 0.0;
   for (const auto& r : s.robots_) {
