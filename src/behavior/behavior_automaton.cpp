@@ -347,7 +347,7 @@ void BehaviorAutomaton::reset(double t, const StateVector& q) {
     throw_bad_state(*model_, behavior_.name, "reset", t, q);
   const Vector2 x = RobotModel::position(q);
   mode_ = guard(soft_rows_, x, Mode::kNotViable);
-  stabilizer_memory_ = {};
+  keep_stabilizer_memory({});
   rest_time_ = 0.0;
   stuck_reported_ = false;
   has_previous_ = false;
@@ -503,19 +503,20 @@ StepResult BehaviorAutomaton::step(double t, const StateVector& q) {
       }
     } else {
       if (!target_valid_) compute_target(x);
-      const StabilizerMemory memory_before = stabilizer_memory_;
-      const InputVector u_stab = model_->stabilizing_input(q, target_, set_velocity_, dt_, stabilizer_memory_);
+      // Kept only once the command is known to be finite: a step that
+      // throws leaves the memory as it was.
+      StabilizerMemory memory = stabilizer_memory();
+      const InputVector u_stab = model_->stabilizing_input(q, target_, set_velocity_, dt_, memory);
       out.u = hard_constraints.empty()
                   ? u_stab
                   : model_->nearest_admissible_input(q, model_->velocity(q, u_stab), dt_, hard_constraints).u;
-      if (!command_finite(out.u)) [[unlikely]] {
-        stabilizer_memory_ = memory_before;
+      if (!command_finite(out.u)) [[unlikely]]
         throw_bad_command(behavior_, t, q, out.u);
-      }
+      keep_stabilizer_memory(memory);
       rest_time_ = 0.0;
       stuck_reported_ = false;
     }
-    if (mode_ == Mode::kViable) stabilizer_memory_ = {};
+    if (mode_ == Mode::kViable) keep_stabilizer_memory({});
     out.mode = mode_;
 
     has_previous_ = true;

@@ -219,11 +219,19 @@ class BehaviorAutomaton {
   void gather_within_reach(const PlanarRows& rows, const Vector2& x, double reach, int& count,
                            PathConstraint*& constraints) const;
   Mode guard_from(double violation, double tolerance, Mode from) const;
+  StabilizerMemory stabilizer_memory() const {
+    return {stabilizer_driving_, stabilizer_has_bearing_, stabilizer_bearing_};
+  }
+  void keep_stabilizer_memory(const StabilizerMemory& memory) {
+    stabilizer_driving_ = memory.driving;
+    stabilizer_has_bearing_ = memory.has_bearing;
+    stabilizer_bearing_ = memory.bearing;
+  }
 
   // Members by alignment: the 16-byte-aligned vectors first, then the
-  // 8-byte-aligned members, then the flags (three of them bits of one
-  // byte), so that there is no padding between them: 360 bytes, 368 with
-  // the type's own padding to 16 (a fleet has one automaton per robot). The
+  // 8-byte-aligned members, then the flags (five of them bits of one
+  // byte), so that there is no padding between them: 352 bytes (a fleet
+  // has one automaton per robot). The
   // sets' scale, which the tolerances read, is their own:
   // max(behavior_.soft_set.scale(), behavior_.hard_set.scale()).
   Vector2 set_velocity_ = Vector2::Zero();
@@ -250,7 +258,9 @@ class BehaviorAutomaton {
   // since this one's last step, but a robot driving straight keeps its
   // heading.
   SinCosMemo heading_memo_;
-  StabilizerMemory stabilizer_memory_;
+  // The model's StabilizerMemory for z1 (stabilizer_memory()), its two
+  // flags among the bits below: 8 bytes and two bits instead of 16 bytes.
+  double stabilizer_bearing_ = 0.0;
   bool viable_set_empty_ = false;
   bool hard_set_empty_ = false;
   bool soft_bounded_ = false;
@@ -259,6 +269,8 @@ class BehaviorAutomaton {
   bool stuck_reported_ : 1 = false;
   bool has_previous_ : 1 = false;
   bool was_reset_ : 1 = false;  // step() before any reset() is refused
+  bool stabilizer_driving_ : 1 = false;
+  bool stabilizer_has_bearing_ : 1 = false;
   Mode mode_ = Mode::kViable;
   // model_->state_size(), kept for the check of every step()'s state.
   std::uint8_t state_size_ = 0;
