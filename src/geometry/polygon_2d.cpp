@@ -329,7 +329,7 @@ std::vector<Vector2> Polytope::vertices_2d() const {
     throw GeometryError("Polytope::vertices_2d: the set " + to_string() +
                         " is unbounded; use vertices_2d(clip)");
   const int m = num_facets();
-  const double tol = scaled_tolerance(scale_);
+  const double tol = scaled_tolerance(scale());
   // Facets in counter-clockwise order of their normals' angles; the piece of
   // each facet's line inside P starts at a vertex, so the start points in
   // this order are the vertices in counter-clockwise order.

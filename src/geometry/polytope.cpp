@@ -105,40 +105,31 @@ Polytope::Polytope(const Eigen::Ref<const Matrix>& A, const Eigen::Ref<const Vec
   update_scale();
 }
 
-namespace {
-// The start of a coefficient block: 16 bytes, so that the entries after it
-// are as aligned as the block.
-struct alignas(16) CoefficientHeader {
-  std::size_t capacity;
-};
-CoefficientHeader* header_of(double* data) { return reinterpret_cast<CoefficientHeader*>(data) - 1; }
-}  // namespace
-
-std::size_t Polytope::Coefficients::capacity() const { return data_ == nullptr ? 0 : header_of(data_)->capacity; }
-
 void Polytope::Coefficients::grow_discarding(std::size_t entries) {
-  void* block = ::operator new(sizeof(CoefficientHeader) + entries * sizeof(double));
-  auto* header = new (block) CoefficientHeader{entries};
+  void* block = ::operator new(sizeof(Header) + entries * sizeof(double));
+  auto* header = new (block) Header{entries, 1.0};
   release();
   data_ = reinterpret_cast<double*>(header + 1);
 }
 
 void Polytope::Coefficients::release() noexcept {
-  if (data_ != nullptr) ::operator delete(header_of(data_));
+  if (data_ != nullptr) ::operator delete(header());
   data_ = nullptr;
 }
 
-Polytope::Polytope(const Polytope& other) : dim_(other.dim_), rows_(other.rows_), scale_(other.scale_) {
+Polytope::Polytope(const Polytope& other) : dim_(other.dim_), rows_(other.rows_) {
   const std::size_t n = other.entries();
   if (n == 0) return;  // as a vector's copy: a block of exactly the entries, none for none
   coefficients_.grow_discarding(n);
   std::copy_n(other.coefficients_.data(), n, coefficients_.data());
+  if (rows_ > 0) coefficients_.set_scale(other.scale());
 }
 
+// The scale travels with the block; the source, left without rows, has the
+// whole space's.
 Polytope::Polytope(Polytope&& other) noexcept
-    : coefficients_(std::move(other.coefficients_)), dim_(other.dim_), rows_(other.rows_), scale_(other.scale_) {
+    : coefficients_(std::move(other.coefficients_)), dim_(other.dim_), rows_(other.rows_) {
   other.rows_ = 0;
-  other.scale_ = 1.0;
 }
 
 Polytope& Polytope::operator=(Polytope&& other) noexcept {
@@ -146,9 +137,7 @@ Polytope& Polytope::operator=(Polytope&& other) noexcept {
     coefficients_.swap(other.coefficients_);  // the source keeps this one's buffer for its next use
     dim_ = other.dim_;
     rows_ = other.rows_;
-    scale_ = other.scale_;
     other.rows_ = 0;
-    other.scale_ = 1.0;
   }
   return *this;
 }
@@ -159,7 +148,7 @@ Polytope& Polytope::operator=(const Polytope& other) {
     std::copy_n(other.coefficients_.data(), other.entries(), coefficients_.data());
     dim_ = other.dim_;
     rows_ = other.rows_;
-    scale_ = other.scale_;
+    if (rows_ > 0) coefficients_.set_scale(other.scale());
   }
   return *this;
 }
@@ -175,9 +164,11 @@ void Polytope::resize_rows(int m) {
 }
 
 void Polytope::update_scale() {
-  scale_ = 1.0;
+  if (rows_ == 0) return;  // the whole space: scale() is 1
+  double scale = 1.0;
   const double* b = b_data();
-  for (int i = 0; i < rows_; ++i) scale_ = std::max(scale_, std::abs(b[i]));
+  for (int i = 0; i < rows_; ++i) scale = std::max(scale, std::abs(b[i]));
+  coefficients_.set_scale(scale);
 }
 
 Polytope Polytope::from_halfspaces(const Eigen::Ref<const Matrix>& A, const Eigen::Ref<const Vector>& b) {
@@ -233,7 +224,6 @@ void Polytope::assign_halfplanes(std::span<const Eigen::Vector3d> rows) {
     }
   } catch (...) {
     resize_rows(0);
-    scale_ = 1.0;
     throw;
   }
   update_scale();

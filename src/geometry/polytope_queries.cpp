@@ -189,7 +189,7 @@ void Polytope::chebyshev_ball(Ball& ball) const {
   // A finite optimum is a convex combination Σλᵢbᵢ ≤ scale() (the dual), so
   // reaching the cap 2·scale() means the radius is unbounded.
   ChebyshevScratch& scratch = chebyshev_scratch();
-  const double cap = 2.0 * scale_;
+  const double cap = 2.0 * scale();
   const LpSolution* sol = &chebyshev_lp(A(), b(), cap, scratch);
   VIABOT_ASSERT(sol->status == LpSolution::Status::kOptimal, "Chebyshev LP is bounded by its cap");
   if (sol->x[n] >= cap * (1.0 - 1e-9)) {
@@ -212,18 +212,18 @@ void Polytope::chebyshev_ball(Ball& ball) const {
   Eigen::Map<Vector> products(scratch.products.data(), num_facets());
   products.noalias() = A() * ball.center;
   ball.radius = std::min(sol->x[n], (b() - products).minCoeff());
-  if (n == 2 && ball_says_empty(ball, scale_)) improve_by_vertex_candidates(A(), b(), ball);
+  if (n == 2 && ball_says_empty(ball, scale())) improve_by_vertex_candidates(A(), b(), ball);
 }
 
 bool Polytope::is_empty() const {
   if (is_whole_space()) return false;
   Ball& ball = chebyshev_scratch().ball;
   chebyshev_ball(ball);
-  return ball_says_empty(ball, scale_);
+  return ball_says_empty(ball, scale());
 }
 
 bool Polytope::is_empty(const Ball& own_ball) const {
-  return !is_whole_space() && ball_says_empty(own_ball, scale_);
+  return !is_whole_space() && ball_says_empty(own_ball, scale());
 }
 
 bool Polytope::contains(const Polytope& other, double tol) const {
@@ -232,7 +232,7 @@ bool Polytope::contains(const Polytope& other, double tol) const {
                         std::to_string(other.dim()) + "); both sets must have the same");
   if (is_whole_space()) return true;
   const Ball ball = other.chebyshev_ball();
-  if (ball_says_empty(ball, other.scale_)) return true;  // other is empty
+  if (ball_says_empty(ball, other.scale())) return true;  // other is empty
   if (other.is_whole_space()) return false;
   for (int i = 0; i < num_facets(); ++i) {
     const Vector c = A().row(i).transpose();
@@ -246,8 +246,8 @@ Polytope Polytope::without_redundant() const {
   if (num_facets() == 0) return *this;
   const Ball ball = chebyshev_ball();
   // An empty set keeps its rows: there is no set for them to be redundant to.
-  if (ball_says_empty(ball, scale_)) return *this;
-  const double tol = scaled_tolerance(scale_);
+  if (ball_says_empty(ball, scale())) return *this;
+  const double tol = scaled_tolerance(scale());
   const int m = num_facets();
   std::vector<char> enabled(m, 1);
   // Row i is redundant if the other rows still kept already imply it:

@@ -230,7 +230,7 @@ class BehaviorAutomaton {
 
   // Members by alignment: the 16-byte-aligned vectors first, then the
   // 8-byte-aligned members, then the flags (five of them bits of one
-  // byte), so that there is no padding between them: 352 bytes (a fleet
+  // byte), so that there is no padding between them: 336 bytes (a fleet
   // has one automaton per robot). The
   // sets' scale, which the tolerances read, is their own:
   // max(behavior_.soft_set.scale(), behavior_.hard_set.scale()).

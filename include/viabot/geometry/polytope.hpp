@@ -331,7 +331,7 @@ class Polytope {
 
   /// The magnitude of the coordinates this set deals in: max(1, max|bᵢ|).
   /// Tolerances scale with it.
-  double scale() const { return scale_; }
+  double scale() const { return rows_ == 0 ? 1.0 : coefficients_.scale(); }
 
   /// Human-readable rows, for messages: "{x + 0 y <= 1, ...}".
   std::string to_string() const;
@@ -354,8 +354,10 @@ class Polytope {
   // A row-major, then b: entries() of them, in a heap block behind one
   // pointer, 8 bytes where a vector took 24 (an automaton keeps two
   // polytopes, and a fleet one automaton per robot). The block starts with
-  // its capacity; no block until a row is held. Growing keeps no contents:
-  // every caller of resize_rows() writes all the rows after it.
+  // its capacity and the scale (scale() of a set with rows; the whole space's
+  // is 1 without one); no block until a row is held. Growing keeps no
+  // contents: every caller of resize_rows() writes all the rows after it,
+  // then the scale (update_scale()).
   class Coefficients {
    public:
     Coefficients() = default;
@@ -364,13 +366,22 @@ class Polytope {
     Coefficients& operator=(const Coefficients&) = delete;
     ~Coefficients() { release(); }
     double* data() const { return data_; }
-    std::size_t capacity() const;
+    std::size_t capacity() const { return data_ == nullptr ? 0 : header()->capacity; }
+    double scale() const { return header()->scale; }  // with a block
+    void set_scale(double scale) { header()->scale = scale; }
     // Room for `entries` (more than capacity()), its contents unset; throws
     // std::bad_alloc before any change.
     void grow_discarding(std::size_t entries);
     void swap(Coefficients& other) noexcept { std::swap(data_, other.data_); }
 
    private:
+    // 16 bytes, so that the entries after it are as aligned as the block.
+    struct Header {
+      std::size_t capacity;
+      double scale;
+    };
+    static_assert(sizeof(Header) == 16);
+    Header* header() const { return reinterpret_cast<Header*>(data_) - 1; }
     void release() noexcept;
     double* data_ = nullptr;
   };
@@ -378,7 +389,6 @@ class Polytope {
   Coefficients coefficients_;
   int dim_ = 2;
   int rows_ = 0;
-  double scale_ = 1.0;
 };
 
 }  // namespace viabot
