@@ -374,31 +374,36 @@ struct Simulation::Impl {
     double best_goal_distance = std::numeric_limits<double>::infinity();
     double last_progress = 0.0;
     Counters stats;
-    std::uint32_t set_status = 0;
     // Where the constant is in the automaton's profile, when that is
     // base.profile + a constant (automaton_has_base): then only that term
     // is rewritten (VelocityProfile::replace_added_constant), or removed to
-    // give base back. A term's index: 32 bits, beside set_status.
+    // give base back. A term's index: 32 bits.
     std::uint32_t automaton_constant = 0;
-    bool applied = false;
-    bool profile_is_base = true;   // the automaton's profile is base.profile
-    bool applied_is_base = false;  // applied_soft/hard() equal base.soft_set/hard_set
-    bool automaton_has_base = false;
+    // The StepStatus bits that update_sets() returned last (kEmptySet and
+    // kThinSet, which fit in 8 bits).
+    std::uint8_t set_status = 0;
+    // The flags, one bit each: with set_status in a byte, the record is 528
+    // bytes, not 544 (a fleet has one record per robot).
+    bool applied : 1 = false;
+    bool profile_is_base : 1 = true;   // the automaton's profile is base.profile
+    bool applied_is_base : 1 = false;  // applied_soft/hard() equal base.soft_set/hard_set
+    bool automaton_has_base : 1 = false;
     // base.profile is kept only in the automaton's profile (which is base
     // or base + a constant), and base.profile itself is empty: see
     // add_robot().
-    bool base_profile_in_automaton = false;
-    bool outside_window = false;
+    bool base_profile_in_automaton : 1 = false;
+    bool outside_window : 1 = false;
     // A set changed while output was not being recorded: reported at the
     // next recorded sample, with the time it was set (pending_set_times_).
-    bool soft_pending = false, hard_pending = false;
-    bool deadlock_reported = false;
+    bool soft_pending : 1 = false;
+    bool hard_pending : 1 = false;
+    bool deadlock_reported : 1 = false;
     // Its only task is robot avoidance (avoidance()): composed in place.
-    bool avoids_only = false;
+    bool avoids_only : 1 = false;
     // A remedy is in force, until extras->remedy_until, or has just ended
     // (supervise_composed() then reports it).
-    bool in_remedy = false;
-    bool label_is_tasks = false;  // label() is extras->label
+    bool in_remedy : 1 = false;
+    bool label_is_tasks : 1 = false;  // label() is extras->label
     // Its goal, when stats.has_goal: the first go_to term of its fixed
     // profile, read where that profile is kept (not copied into every
     // record): in base, or in the automaton's profile, which holds base's
@@ -777,7 +782,8 @@ struct Simulation::Impl {
     if ((r.set_status & StepStatus::kEmptySet) && !(status & StepStatus::kEmptySet)) {
       sink.event(t, self, "set_restored", "soft and hard sets intersect again");
     }
-    r.set_status = status;
+    static_assert(StepStatus::kEmptySet <= 0xff && StepStatus::kThinSet <= 0xff);
+    r.set_status = static_cast<std::uint8_t>(status & (StepStatus::kEmptySet | StepStatus::kThinSet));
   }
 
   void apply_remedy(Robot& r, int self, double t, const Vector2& x, bool record_now, Sink& sink) {
