@@ -135,8 +135,9 @@ class PlanarRows {
     std::uint32_t unused = 0;
   };
   static_assert(sizeof(Header) == 16);
-  // The block of every PlanarRows that has held no rows: never written
-  // (assign() leaves it for a block of its own before writing any count).
+  // The block of every PlanarRows that has never held a row. Never written:
+  // assign() and a copy move to a block of their own before writing any
+  // count, and write none while they have no rows to hold.
   static Header* no_rows() {
     static constinit Header none{};
     return &none;

@@ -354,10 +354,10 @@ class Polytope {
   // A row-major, then b: entries() of them, in a heap block behind one
   // pointer, 8 bytes where a vector took 24 (an automaton keeps two
   // polytopes, and a fleet one automaton per robot). The block starts with
-  // its capacity and the scale (scale() of a set with rows; the whole space's
-  // is 1 without one); no block until a row is held. Growing keeps no
-  // contents: every caller of resize_rows() writes all the rows after it,
-  // then the scale (update_scale()).
+  // its capacity and the scale of the rows it holds (scale() reads it only
+  // when there are rows: the whole space's is 1); no block until a row is
+  // held. Growing keeps no contents: every caller of resize_rows() writes
+  // all the rows after it, then the scale (update_scale()).
   class Coefficients {
    public:
     Coefficients() = default;
