@@ -166,13 +166,17 @@ void VelocityProfile::assign_track(const Vector2& velocity, double turn_rate, do
   t.heading_gain = heading_gain;
 }
 
+VelocityProfile::Term::SharedCallable VelocityProfile::Term::SharedCallable::make(Callable callable) {
+  return SharedCallable(new Shared{{1}, std::move(callable)});
+}
+
 VelocityProfile VelocityProfile::callable(std::string name, Function f) {
   if (name.empty()) throw BehaviorError("velocity profile: a callable profile needs a non-empty name");
   if (!f) throw BehaviorError("velocity profile: callable '" + name + "' is empty");
   VelocityProfile p;
   Term t;
   t.kind = Kind::kCallable;
-  t.callable = std::make_shared<const Term::Callable>(Term::Callable{std::move(name), std::move(f)});
+  t.callable = Term::SharedCallable::make(Term::Callable{std::move(name), std::move(f)});
   p.terms_.push_back(std::move(t));
   return p;
 }

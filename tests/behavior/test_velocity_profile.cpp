@@ -5,9 +5,11 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <numbers>
 #include <random>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "support/random.hpp"
@@ -106,6 +108,38 @@ TEST(VelocityProfile, CallableReceivesTimeAndState) {
     return v;
   });
   EXPECT_EQ(profile.evaluate(2.0, pose(0.5, 0, 0))[2], 2.5);
+}
+
+// A callable term's function is shared, not copied, by every copy of the
+// term, on any thread (the count is atomic), and goes with the last copy:
+// the function's own captures tell when it is destroyed.
+TEST(VelocityProfile, CopiesOfACallableShareItsFunctionOnAnyThreadUntilTheLast) {
+  auto capture = std::make_shared<int>(7);
+  const std::weak_ptr<int> watch = capture;
+  {
+    const auto profile = VelocityProfile::callable("held", [capture](double, const StateVector& q) {
+      StateVector v = StateVector::Zero(q.size());
+      v[0] = *capture;
+      return v;
+    });
+    capture.reset();
+    std::vector<std::thread> threads;
+    for (int k = 0; k < 4; ++k) {
+      threads.emplace_back([&profile] {
+        for (int i = 0; i < 20000; ++i) {
+          VelocityProfile copy = profile;
+          VelocityProfile moved = std::move(copy);
+          copy = moved;
+        }
+      });
+    }
+    for (auto& thread : threads) thread.join();
+    ASSERT_FALSE(watch.expired());
+    const VelocityProfile copy = profile;
+    EXPECT_EQ(&*copy.terms()[0].callable, &*profile.terms()[0].callable);
+    EXPECT_EQ(copy.evaluate(0.0, pose(0, 0, 0))[0], 7.0);
+  }
+  EXPECT_TRUE(watch.expired());
 }
 
 TEST(VelocityProfile, SumIsBitIdenticalInAnyOrder) {

@@ -31,10 +31,11 @@
 // the user's function threw. Every term is Lipschitz in (t, q), as Eq. (5)
 // requires, except goto at its goal, where the heading term is 0 by
 // definition.
+#include <atomic>
 #include <functional>
-#include <memory>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "viabot/core/numeric.hpp"
@@ -58,12 +59,49 @@ class VelocityProfile {
     double slow_radius = 0.0;    // kGoTo [m]
     /// kCallable: the user's function and its name, shared by every copy of
     /// the term. Composition copies terms into robots' profiles, and most
-    /// terms are not callables: a term is 144 bytes instead of 192.
+    /// terms are not callables: a term is 128 bytes (192 with the callable
+    /// in every term, 144 with a std::shared_ptr to it).
     struct Callable {
       std::string name;
       Function function;
     };
-    std::shared_ptr<const Callable> callable;  // kCallable; null otherwise
+    /// A reference-counted, read-only handle to a Callable: one pointer
+    /// (a std::shared_ptr is two), to a block that holds the count beside
+    /// the Callable. Copies on any thread share it (the count is atomic);
+    /// the last one to go deletes it. Null by default.
+    class SharedCallable {
+     public:
+      SharedCallable() = default;
+      static SharedCallable make(Callable callable);
+      SharedCallable(const SharedCallable& other) noexcept : shared_(other.shared_) {
+        if (shared_ != nullptr) shared_->count.fetch_add(1, std::memory_order_relaxed);
+      }
+      SharedCallable(SharedCallable&& other) noexcept : shared_(std::exchange(other.shared_, nullptr)) {}
+      SharedCallable& operator=(const SharedCallable& other) noexcept {
+        SharedCallable(other).swap(*this);
+        return *this;
+      }
+      SharedCallable& operator=(SharedCallable&& other) noexcept {
+        SharedCallable(std::move(other)).swap(*this);
+        return *this;
+      }
+      ~SharedCallable() {
+        if (shared_ != nullptr && shared_->count.fetch_sub(1, std::memory_order_acq_rel) == 1) delete shared_;
+      }
+      void swap(SharedCallable& other) noexcept { std::swap(shared_, other.shared_); }
+      explicit operator bool() const { return shared_ != nullptr; }
+      const Callable& operator*() const { return shared_->callable; }
+      const Callable* operator->() const { return &shared_->callable; }
+
+     private:
+      struct Shared {
+        std::atomic<long> count;
+        const Callable callable;
+      };
+      explicit SharedCallable(Shared* shared) : shared_(shared) {}
+      Shared* shared_ = nullptr;
+    };
+    SharedCallable callable;  // kCallable; null otherwise
   };
 
   /// The zero profile (the identity of the sum).
