@@ -156,7 +156,7 @@ py::dict run_in_memory(Simulation& sim, const std::vector<std::string>& warnings
     py::gil_scoped_release nogil;
     stats = sim.run(observer);
   }
-  py::dict out = observer.to_python([&sim](int i) { return sim.robot_name(i); });
+  py::dict out = observer.to_python([&sim](int i) { return std::string(sim.robot_name(i)); });
   out["stats"] = stats_dict(stats);
   out["warnings"] = warnings;
   // The content of the output folder's summary.json, for scenario runs.

@@ -35,7 +35,7 @@ class FolderObserver final : public RunObserver {
   }
 
   void on_event(double t, int robot, std::string_view kind, const std::string& detail) override {
-    events_.write({t, sim_.robot_name(robot), std::string(kind), detail});
+    events_.write({t, std::string(sim_.robot_name(robot)), std::string(kind), detail});
   }
 
   void on_set(double t, int robot, const std::string& behavior, std::string_view role, const Polytope& set) override {

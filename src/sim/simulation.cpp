@@ -9,6 +9,7 @@
 #include <typeinfo>
 #include <functional>
 #include <sstream>
+#include <string_view>
 
 #include "viabot/core/error.hpp"
 #include "viabot/core/format.hpp"
@@ -72,11 +73,11 @@ bool inside_hull(std::span<const Vector2> points, const Vector2& p, Polytope& hu
 // coordinate range, a user's profile that returned a NaN) then says where
 // it happened. It keeps its type. Anything else, such as an observer's
 // output error (a full disk), passes unchanged.
-[[noreturn]] void rethrow_for_robot(const std::string& robot, double t, const char* phase) {
+[[noreturn]] void rethrow_for_robot(std::string_view robot, double t, const char* phase) {
   try {
     throw;
   } catch (const Error& e) {
-    const std::string text = "robot '" + robot + "' at t = " + format_value(t) + " s (" + phase + "): " + e.what();
+    const std::string text = "robot '" + std::string(robot) + "' at t = " + format_value(t) + " s (" + phase + "): " + e.what();
     const std::type_info& type = typeid(e);
     if (type == typeid(GeometryError)) throw GeometryError(text);
     if (type == typeid(ModelError)) throw ModelError(text);
@@ -327,11 +328,11 @@ struct Simulation::Impl {
   // A robot's counters during the run, RobotStats at its end (stats_of()),
   // without what every robot has alike or few robots have: the samples
   // (every robot has one per step of the run) and the clearances (in
-  // Clearances); a time not yet reached is a NaN (the times reached are
-  // finite). 136 bytes instead of 184 per robot of a fleet.
+  // Clearances) and the name (in Impl::names_); a time not yet reached is
+  // a NaN (the times reached are finite). 104 bytes instead of 184 per robot
+  // of a fleet.
   struct Counters {
     static constexpr double kNotYet = std::numeric_limits<double>::quiet_NaN();
-    std::string name;
     double time_to_enter = kNotYet;
     double time_to_goal = kNotYet;
     std::int64_t viability_violations = 0;
@@ -352,7 +353,7 @@ struct Simulation::Impl {
   };
 
   // Members in the order of their alignment, flags together. Its name is
-  // stats.name; its state is its snapshot's q (snapshots_[i].q, the one
+  // Impl::name(i); its state is its snapshot's q (snapshots_[i].q, the one
   // copy: the supervisor reads it there, and the step moves it there), and
   // its model the automaton's (the Impl's models_ keep them alive).
   struct Robot {
@@ -467,10 +468,20 @@ struct Simulation::Impl {
   // The robots' fixed behaviors (Robot::base_), where their addresses stay.
   std::deque<Behavior> bases_;
   std::vector<Robot> robots_;
+  // The robots' names, one after another: robot i's is
+  // names_[name_ends_[i − 1], name_ends_[i]) (from 0 for robot 0). A few
+  // bytes and an offset per robot, where a std::string in every record was
+  // 32 bytes.
+  std::string names_;
+  std::vector<std::uint32_t> name_ends_;
+  std::string_view name(std::size_t i) const {
+    const std::uint32_t begin = i == 0 ? 0 : name_ends_[i - 1];
+    return std::string_view(names_).substr(begin, name_ends_[i] - begin);
+  }
   // Name → index, so that adding N robots checks names in O(N), not O(N²).
   NameIndex index_of_;
   auto name_of() const {
-    return [this](int i) -> const std::string& { return robots_[static_cast<std::size_t>(i)].stats.name; };
+    return [this](int i) -> std::string_view { return name(static_cast<std::size_t>(i)); };
   }
   std::vector<RobotSnapshot> snapshots_;
   // Snapshots at past supervisor instants, for delayed links: entries
@@ -526,10 +537,11 @@ struct Simulation::Impl {
   }
 
   // The robot's RobotStats, after a run of `steps` steps.
-  static RobotStats stats_of(const Robot& r, std::int64_t steps) {
+  RobotStats stats_of(std::size_t i, std::int64_t steps) const {
+    const Robot& r = robots_[i];
     const Counters& c = r.stats;
     RobotStats st;
-    st.name = c.name;
+    st.name = name(i);
     if (Counters::reached(c.time_to_enter)) st.time_to_enter = c.time_to_enter;
     st.entries = c.entries;
     st.exits = c.exits;
@@ -861,7 +873,7 @@ struct Simulation::Impl {
       r.deadlock_reported = true;
       ++r.stats.deadlock_events;
       sink.event(t, self, "deadlock",
-                 "robot '" + r.stats.name + "' has not come closer to its goal (" + format_value(goal.x()) + ", " +
+                 "robot '" + std::string(name(static_cast<std::size_t>(self))) + "' has not come closer to its goal (" + format_value(goal.x()) + ", " +
                      format_value(goal.y()) + ") for " + format_value(t - r.last_progress) + " s; " +
                      format_value(d) + " m away");
     }
@@ -1007,6 +1019,7 @@ Simulation& Simulation::operator=(Simulation&&) noexcept = default;
 
 void Simulation::reserve(std::size_t robots) {
   impl_->robots_.reserve(robots);
+  impl_->name_ends_.reserve(robots);
   impl_->snapshots_.reserve(robots);
   impl_->index_of_.reserve(robots, impl_->name_of());
 }
@@ -1031,7 +1044,6 @@ int Simulation::add_robot(RobotSetup setup) {
     throw BehaviorError(who + ": " + e.what());
   }
   Impl::Robot& r = *built;
-  r.stats.name = setup.name;
   r.tasks = TaskList(std::move(setup.tasks));
   Impl::Extras obstacles;
   for (const auto& task : r.tasks) {
@@ -1074,6 +1086,11 @@ int Simulation::add_robot(RobotSetup setup) {
   snap.u = r.model().stop_input(snap.q);
   snap.velocity = StateVector::Zero(r.model().state_size());
   if (s.models_.empty() || s.models_.back() != setup.model) s.models_.push_back(std::move(setup.model));
+  if (s.names_.size() + setup.name.size() > std::numeric_limits<std::uint32_t>::max()) {
+    throw InputError(who + ": the robots' names come to more than 4 GiB");
+  }
+  s.names_ += setup.name;
+  s.name_ends_.push_back(static_cast<std::uint32_t>(s.names_.size()));
   s.robots_.push_back(std::move(r));
   s.index_of_.insert(static_cast<int>(s.robots_.size() - 1), s.name_of());
   s.snapshots_.push_back(snap);
@@ -1084,8 +1101,9 @@ int Simulation::robot_count() const { return static_cast<int>(impl_->robots_.siz
 int Simulation::robot_index(const std::string& name) const {
   return impl_->index_of_.find(name, impl_->name_of());
 }
-const std::string& Simulation::robot_name(int i) const {
-  return impl_->robots_.at(static_cast<std::size_t>(i)).stats.name;
+std::string_view Simulation::robot_name(int i) const {
+  (void)impl_->name_ends_.at(static_cast<std::size_t>(i));  // std::out_of_range for a robot that is not there
+  return impl_->name(static_cast<std::size_t>(i));
 }
 const RobotModel& Simulation::robot_model(int i) const {
   return impl_->robots_.at(static_cast<std::size_t>(i)).model();
@@ -1173,7 +1191,7 @@ RunStats Simulation::run(RunObserver& observer) {
   for (std::size_t j = 0; j < s.world_.intruders.size(); ++j) {
     IntruderStats is;
     is.name = s.world_.intruders[j].name;
-    for (int i : interceptors[j]) is.interceptors.push_back(s.robots_[static_cast<std::size_t>(i)].stats.name);
+    for (int i : interceptors[j]) is.interceptors.emplace_back(s.name(static_cast<std::size_t>(i)));
     stats.intruders.push_back(std::move(is));
   }
   std::vector<double> time_after_reached(s.world_.intruders.size(), 0.0);
@@ -1255,7 +1273,7 @@ RunStats Simulation::run(RunObserver& observer) {
         s.supervise_robot(i, t, record_now, view, *view.sink);
       }
     } catch (const Error&) {
-      rethrow_for_robot(s.robots_[i].stats.name, t, "supervisor");
+      rethrow_for_robot(s.name(i), t, "supervisor");
     }
   };
   const std::function<void(int)> step_job = [&](int c) {
@@ -1270,7 +1288,7 @@ RunStats Simulation::run(RunObserver& observer) {
         kept = kept && s.lists_.keeps(i, s.positions_[i]);
       }
     } catch (const Error&) {
-      rethrow_for_robot(s.robots_[i].stats.name, t, "step");
+      rethrow_for_robot(s.name(i), t, "step");
     }
     s.block_kept_[static_cast<std::size_t>(c)] = kept;
   };
@@ -1373,12 +1391,12 @@ RunStats Simulation::run(RunObserver& observer) {
         ++stats.robots_at_goal;
       } else {
         observer.on_event(stats.simulated_time, static_cast<int>(i), "goal_not_reached",
-                          "robot '" + r.stats.name + "' is " +
+                          "robot '" + std::string(s.name(i)) + "' is " +
                               format_value((RobotModel::position(s.snapshots_[i].q) - r.goal()).norm()) +
                               " m from its goal at the end of the run");
       }
     }
-    stats.robots.push_back(s.stats_of(r, stats.steps));
+    stats.robots.push_back(s.stats_of(i, stats.steps));
   }
   return stats;
 }

@@ -253,7 +253,9 @@ class Simulation {
   int robot_count() const;
   /// -1 if there is no such robot.
   int robot_index(const std::string& name) const;
-  const std::string& robot_name(int i) const;
+  /// Robot i's name, valid until the next add_robot(). Throws
+  /// std::out_of_range for an index that is no robot's.
+  std::string_view robot_name(int i) const;
   const RobotModel& robot_model(int i) const;
   const World& world() const;
   const SimulationOptions& options() const;
