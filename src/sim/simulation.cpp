@@ -623,12 +623,17 @@ struct Simulation::Impl {
     if (!record_trajectory_ && t > 0) return;
     if (record_now) {
       sink.set(t, i, r.label(), soft ? "soft" : "hard", soft ? r.applied_soft() : r.applied_hard());
-      (soft ? r.soft_pending : r.hard_pending) = false;
     } else {
       VIABOT_ASSERT(static_cast<std::size_t>(i) < pending_set_times_.size(),
                     "a set is pending only in a run that records every few steps");
-      (soft ? r.soft_pending : r.hard_pending) = true;
       pending_set_times_[static_cast<std::size_t>(i)][soft ? 0 : 1] = t;
+    }
+    // The flags are bit-fields, which a conditional expression cannot name
+    // as one lvalue (clang refuses it): each is set by itself.
+    if (soft) {
+      r.soft_pending = !record_now;
+    } else {
+      r.hard_pending = !record_now;
     }
   }
 
