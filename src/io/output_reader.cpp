@@ -1,6 +1,7 @@
 #include "viabot/io/output_reader.hpp"
 
 #include <cmath>
+#include <optional>
 #include <string_view>
 #include <system_error>
 
@@ -43,7 +44,7 @@ static_assert(kMaxBoundedSetVertex > kMaxCoordinate + 2.0 * kMaxCoordinate / kEp
 // "|x| <= 1000000.000001 m".
 std::string at_most(std::string_view what, std::string_view limit) {
   // Built piecewise: GCC 12 warns falsely (-Wrestrict) on the one-line
-  // concatenation once this is inlined into check_scene_value().
+  // concatenation once this is inlined into the scene's checks.
   std::string text = "|";
   text += what;
   text += "| <= ";
@@ -105,67 +106,85 @@ constexpr double kMaxEstimateCoordinate = 1e7;
 static_assert(kMaxEstimateCoordinate > kMaxCoordinate + 8.58 * kMaxCoordinate);
 constexpr double kMaxEstimateRadius = 3.0 * kMaxCoordinate;
 
-// One coordinate or length of the scene; `where` names the entry, `field`
-// its member ("'center'[0]").
-void check_scene_value(double v, double lo, double hi, std::string_view limit_text, const std::string& where,
-                       const std::string& field, std::string_view why) {
-  if (v >= lo && v <= hi) return;
-  std::string allowed = lo < 0 ? at_most("value", limit_text) : "0 <= value <= ";
-  if (lo >= 0) {
-    allowed += limit_text;
-    allowed += " m";
+// Checks of the scene's values. The names in a refusal are built only when
+// one is thrown: a run's scene holds an estimate per sensing instant.
+class SceneChecks {
+ public:
+  explicit SceneChecks(const std::string& where) : where_(where) {}
+
+  // Both coordinates of `p`, LIST[i]'s MEMBER[j] (its x at tuple index
+  // `first`: 1 after a time), within ±limit.
+  void point(const Vector2& p, double limit, std::string_view limit_text, const char* list, std::size_t i,
+             const char* member, std::size_t j, int first, std::string_view why) const {
+    for (int c = 0; c < 2; ++c) {
+      if (std::abs(p[c]) <= limit) continue;
+      refuse(p[c], at_most("value", limit_text), list, i,
+             std::string(member) + "[" + std::to_string(j) + "][" + std::to_string(first + c) + "]", why);
+    }
   }
-  throw OutputError(where + ": " + field + " is " + format_exact(v) + ", beyond what a run of viabot's writes there; "
-                    "allowed: " + allowed + " (" + std::string(why) + ")");
-}
+  // A point a scenario gave (an obstacle's, a route's), MEMBER[j].
+  void scenario_point(const Vector2& p, const char* list, std::size_t i, const char* member, std::size_t j) const {
+    point(p, kMaxCoordinate, kMaxCoordinateText, list, i, member, j, 0,
+          "kMaxCoordinate: a scenario's points lie within it");
+  }
+  void scenario_points(const std::vector<Vector2>& ps, const char* list, std::size_t i, const char* member) const {
+    for (std::size_t j = 0; j < ps.size(); ++j) scenario_point(ps[j], list, i, member, j);
+  }
+  // A length in [0, hi]: LIST[i]'s MEMBER, or with a tuple index j its
+  // MEMBER[j][element].
+  void length(double v, double hi, std::string_view hi_text, const char* list, std::size_t i, const char* member,
+              std::string_view why, std::optional<std::size_t> j = std::nullopt, int element = 0) const {
+    if (v >= 0.0 && v <= hi) return;
+    std::string allowed = "0 <= value <= ";
+    allowed += hi_text;
+    allowed += " m";
+    std::string name = member;
+    if (j) name += "[" + std::to_string(*j) + "][" + std::to_string(element) + "]";
+    refuse(v, allowed, list, i, name, why);
+  }
+  void distance(double v, const char* list, std::size_t i, const char* member) const {
+    length(v, kMaxCoordinate, kMaxCoordinateText, list, i, member,
+           "a scenario's distances are at most kMaxCoordinate");
+  }
 
-void check_scene_points(const std::vector<Vector2>& points, const std::string& where, const std::string& field) {
-  for (std::size_t i = 0; i < points.size(); ++i)
-    for (int k = 0; k < 2; ++k)
-      check_scene_value(points[i][k], -kMaxCoordinate, kMaxCoordinate, kMaxCoordinateText, where,
-                        field + "[" + std::to_string(i) + "][" + std::to_string(k) + "]",
-                        "kMaxCoordinate: a scenario's points lie within it");
-}
-
-void check_scene_length(double v, const std::string& where, const std::string& field) {
-  check_scene_value(v, 0.0, kMaxCoordinate, kMaxCoordinateText, where, field,
-                    "a scenario's distances are at most kMaxCoordinate");
-}
+ private:
+  [[noreturn]] void refuse(double v, const std::string& allowed, const char* list, std::size_t i,
+                           const std::string& member, std::string_view why) const {
+    throw OutputError(where_ + ": " + list + "[" + std::to_string(i) + "]: " + member + " is " + format_exact(v) +
+                      ", beyond what a run of viabot's writes there; allowed: " + allowed + " (" +
+                      std::string(why) + ")");
+  }
+  const std::string& where_;
+};
 
 // `where` is "FILE: scene" for sets.json, "FILE" for scene.json.
 void check_scene_coordinates(const SceneOverlay& scene, const std::string& where) {
-  const auto entry = [&](const char* list, std::size_t i) { return where + ": " + list + "[" + std::to_string(i) + "]"; };
+  const SceneChecks check(where);
   for (std::size_t i = 0; i < scene.point_obstacles.size(); ++i) {
     const PointObstacle& o = scene.point_obstacles[i];
-    check_scene_points({o.center}, entry("point_obstacles", i), "'center'");
-    check_scene_length(o.safety_distance, entry("point_obstacles", i), "'safety_distance'");
+    check.scenario_point(o.center, "point_obstacles", i, "'center'", 0);
+    check.distance(o.safety_distance, "point_obstacles", i, "'safety_distance'");
   }
   for (std::size_t i = 0; i < scene.polygon_obstacles.size(); ++i) {
-    const PolygonObstacle& o = scene.polygon_obstacles[i];
-    check_scene_points(o.vertices, entry("polygon_obstacles", i), "'vertices'");
-    check_scene_length(o.safety_distance, entry("polygon_obstacles", i), "'safety_distance'");
+    check.scenario_points(scene.polygon_obstacles[i].vertices, "polygon_obstacles", i, "'vertices'");
+    check.distance(scene.polygon_obstacles[i].safety_distance, "polygon_obstacles", i, "'safety_distance'");
   }
   for (std::size_t i = 0; i < scene.routes.size(); ++i) {
-    check_scene_points(scene.routes[i].waypoints, entry("routes", i), "'waypoints'");
-    check_scene_length(scene.routes[i].corridor_width, entry("routes", i), "'corridor_width'");
+    check.scenario_points(scene.routes[i].waypoints, "routes", i, "'waypoints'");
+    check.distance(scene.routes[i].corridor_width, "routes", i, "'corridor_width'");
   }
   for (std::size_t i = 0; i < scene.intruders.size(); ++i) {
     const IntruderTrack& track = scene.intruders[i];
     for (std::size_t k = 0; k < track.path.size(); ++k)
-      for (int c = 0; c < 2; ++c)
-        check_scene_value(track.path[k].p[c], -kMaxRobotCoordinate, kMaxRobotCoordinate, kMaxRobotCoordinateText,
-                          entry("intruders", i), "'path'[" + std::to_string(k) + "][" + std::to_string(c + 1) + "]",
-                          "an intruder's waypoints lie within kMaxCoordinate = 1e6 m, and 1e-6 m of rounding");
+      check.point(track.path[k].p, kMaxRobotCoordinate, kMaxRobotCoordinateText, "intruders", i, "'path'", k, 1,
+                  "an intruder's waypoints lie within kMaxCoordinate = 1e6 m, and 1e-6 m of rounding");
     for (std::size_t k = 0; k < track.estimates.size(); ++k) {
       const IntruderEstimate& e = track.estimates[k];
-      const std::string at = "'estimates'[" + std::to_string(k) + "]";
-      for (int c = 0; c < 2; ++c)
-        check_scene_value(e.p[c], -kMaxEstimateCoordinate, kMaxEstimateCoordinate, "1e7", entry("intruders", i),
-                          at + "[" + std::to_string(c + 1) + "]",
-                          "an intruder's position within kMaxCoordinate = 1e6 m plus the sensing noise, at most "
-                          "kMaxCoordinate times a normal draw below 8.58");
-      check_scene_value(e.radius, 0.0, kMaxEstimateRadius, "3e6", entry("intruders", i), at + "[3]",
-                        "3 times the sensing noise, which is at most kMaxCoordinate = 1e6 m");
+      check.point(e.p, kMaxEstimateCoordinate, "1e7", "intruders", i, "'estimates'", k, 1,
+                  "an intruder's position within kMaxCoordinate = 1e6 m plus the sensing noise, at most "
+                  "kMaxCoordinate times a normal draw below 8.58");
+      check.length(e.radius, kMaxEstimateRadius, "3e6", "intruders", i, "'estimates'",
+                   "3 times the sensing noise, which is at most kMaxCoordinate = 1e6 m", k, 3);
     }
   }
 }
